@@ -1,0 +1,35 @@
+// Exact limit-surface evaluation per control face with OpenSubdiv's Bfr layer.
+#pragma once
+
+#include <opensubdiv/bfr/refinerSurfaceFactory.h>
+#include <opensubdiv/far/topologyRefiner.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/mesh/mesh_data.h"
+#include "core/subdiv/surface.h"
+
+namespace linea::subdiv {
+
+class LimitEvaluator {
+ public:
+  LimitEvaluator(const mesh::MeshData& base, const SurfaceOptions& options);
+
+  // (u, v) in the face's Bfr::Parameterization; `positions` 3 per control vertex.
+  LimitSample evaluate(int32_t face, double u, double v, const std::vector<double>& positions) const;
+  // The limit at a corner of a face, i.e. the limit point of that control vertex.
+  LimitSample evaluate_corner(int32_t face, int32_t corner,
+                              const std::vector<double>& positions) const;
+  std::size_t face_count() const;
+
+ private:
+  LimitSample evaluate_initialised(const OpenSubdiv::Bfr::Surface<double>& surface,
+                                   const double uv[2], const std::vector<double>& positions) const;
+  void init_surface(int32_t face, OpenSubdiv::Bfr::Surface<double>& surface) const;
+
+  std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> refiner_;
+  std::unique_ptr<OpenSubdiv::Bfr::RefinerSurfaceFactory<>> factory_;
+};
+
+}  // namespace linea::subdiv

@@ -1,0 +1,280 @@
+// A subdivision surface: control mesh, options, refined levels and limit evaluation.
+#include "core/subdiv/surface.h"
+
+#include <opensubdiv/far/primvarRefiner.h>
+
+#include <algorithm>
+#include <string>
+
+#include "core/error.h"
+#include "core/subdiv/limit_evaluator.h"
+#include "core/subdiv/point_array.h"
+#include "core/subdiv/refined_levels.h"
+#include "core/subdiv/vec3.h"
+
+namespace linea::subdiv {
+namespace {
+
+SurfaceOptions merged_options(const mesh::MeshData& data, SurfaceOptions options) {
+  if (data.scheme) options.scheme = *data.scheme;
+  if (data.boundary) options.boundary = *data.boundary;
+  return options;
+}
+
+void check_scheme(const mesh::MeshData& data, mesh::Scheme scheme) {
+  if (scheme != mesh::Scheme::loop) return;
+  for (std::size_t f = 0; f < data.face_count(); ++f) {
+    if (data.face_sizes[f] != 3) {
+      throw Error(Status::invalid_argument,
+                  "options.scheme: Loop subdivision needs a triangle mesh, but face " +
+                      std::to_string(f) + " has " + std::to_string(data.face_sizes[f]) +
+                      " vertices");
+    }
+  }
+}
+
+
+}  // namespace
+
+Surface::Surface(const mesh::MeshData& data, const SurfaceOptions& options)
+    : options_(merged_options(data, options)), control_(data) {
+  check_scheme(data, options_.scheme);
+}
+
+Surface::Surface(const Surface& other) : options_(other.options_), control_(other.control_) {
+  if (other.refined_) refine(other.refined_->level());
+}
+
+Surface::~Surface() = default;
+
+void Surface::invalidate() { limit_.reset(); }
+
+double Surface::edge_sharpness(int32_t v0, int32_t v1) const {
+  return control_.edge_sharpness(v0, v1);
+}
+
+double Surface::vertex_sharpness(int32_t v) const { return control_.vertex_sharpness(v); }
+
+// A crease edit recomputes the refined levels it had, before anything is committed.
+void Surface::set_edge_sharpness(int32_t v0, int32_t v1, double sharpness) {
+  mesh::ControlMesh edited(control_);
+  edited.set_edge_sharpness(v0, v1, sharpness);
+  std::unique_ptr<RefinedLevels> levels;
+  if (refined_)
+    levels = std::make_unique<RefinedLevels>(edited.to_mesh_data(), options_, refined_->level());
+  control_ = std::move(edited);
+  refined_ = std::move(levels);
+  invalidate();
+}
+
+void Surface::set_vertex_sharpness(int32_t v, double sharpness) {
+  mesh::ControlMesh edited(control_);
+  edited.set_vertex_sharpness(v, sharpness);
+  std::unique_ptr<RefinedLevels> levels;
+  if (refined_)
+    levels = std::make_unique<RefinedLevels>(edited.to_mesh_data(), options_, refined_->level());
+  control_ = std::move(edited);
+  refined_ = std::move(levels);
+  invalidate();
+}
+
+void Surface::refine(int32_t level) {
+  if (level < 0 || level > max_level) {
+    throw Error(Status::out_of_range, "level: " + std::to_string(level) +
+                                          " is outside 0.." + std::to_string(max_level));
+  }
+  if (level == refined_level()) return;
+  if (level == 0) {
+    refined_.reset();
+    return;
+  }
+  refined_ = std::make_unique<RefinedLevels>(control_.to_mesh_data(), options_, level);
+}
+
+int32_t Surface::refined_level() const { return refined_ ? refined_->level() : 0; }
+
+void Surface::check_level(int32_t level) const {
+  if (level < 0 || level > refined_level()) {
+    throw Error(Status::out_of_range,
+                "level: " + std::to_string(level) + " is not held; the surface has levels 0.." +
+                    std::to_string(refined_level()) + " (call linea_surface_refine first)");
+  }
+}
+
+std::size_t Surface::level_vertex_count(int32_t level) const {
+  check_level(level);
+  if (level == 0) return control_.vertex_count();
+  return static_cast<std::size_t>(refined_->refiner().GetLevel(level).GetNumVertices());
+}
+
+std::size_t Surface::level_face_count(int32_t level) const {
+  check_level(level);
+  if (level == 0) return control_.face_count();
+  const auto& topology = refined_->refiner().GetLevel(level);
+  std::size_t count = 0;
+  for (int f = 0; f < topology.GetNumFaces(); ++f)
+    if (!topology.IsFaceHole(f)) ++count;
+  return count;
+}
+
+std::size_t Surface::level_face_vertex_count(int32_t level) const {
+  check_level(level);
+  if (level == 0) {
+    std::size_t count = 0;
+    for (auto fh : control_.halfedge_mesh().all_faces())
+      count += control_.halfedge_mesh().valence(fh);
+    return count;
+  }
+  const auto& topology = refined_->refiner().GetLevel(level);
+  std::size_t count = 0;
+  for (int f = 0; f < topology.GetNumFaces(); ++f)
+    if (!topology.IsFaceHole(f)) count += static_cast<std::size_t>(topology.GetFaceVertices(f).size());
+  return count;
+}
+
+void Surface::level_positions(int32_t level, double* out) const {
+  check_level(level);
+  if (level == 0) {
+    std::vector<double> positions;
+    control_.copy_positions(positions);
+    std::copy(positions.begin(), positions.end(), out);
+    return;
+  }
+  const auto& positions = refined_->positions(level);
+  std::copy(positions.begin(), positions.end(), out);
+}
+
+// Faces of refined levels that descend from hole faces are not part of the surface.
+void Surface::level_faces(int32_t level, int32_t* sizes, int32_t* vertices) const {
+  check_level(level);
+  if (level == 0) {
+    std::vector<int32_t> face_sizes, face_vertices;
+    control_.copy_faces(face_sizes, face_vertices);
+    std::copy(face_sizes.begin(), face_sizes.end(), sizes);
+    std::copy(face_vertices.begin(), face_vertices.end(), vertices);
+    return;
+  }
+  const auto& topology = refined_->refiner().GetLevel(level);
+  for (int f = 0; f < topology.GetNumFaces(); ++f) {
+    if (topology.IsFaceHole(f)) continue;
+    const auto loop = topology.GetFaceVertices(f);
+    *sizes++ = loop.size();
+    for (int k = 0; k < loop.size(); ++k) *vertices++ = loop[k];
+  }
+}
+
+void Surface::level_creases(int32_t level, std::vector<mesh::CreaseEdge>& creases) const {
+  check_level(level);
+  if (level == 0) {
+    control_.copy_creases(creases);
+    return;
+  }
+  creases.clear();
+  const auto& topology = refined_->refiner().GetLevel(level);
+  // OpenSubdiv tags boundary edges infinitely sharp; they are not creases.
+  for (int e = 0; e < topology.GetNumEdges(); ++e) {
+    if (topology.IsEdgeBoundary(e)) continue;
+    const float sharpness = topology.GetEdgeSharpness(e);
+    if (sharpness > 0.0f) {
+      const auto ends = topology.GetEdgeVertices(e);
+      creases.push_back({ends[0], ends[1], static_cast<double>(sharpness)});
+    }
+  }
+}
+
+void Surface::level_corners(int32_t level, std::vector<mesh::CornerVertex>& corners) const {
+  check_level(level);
+  if (level == 0) {
+    control_.copy_corners(corners);
+    return;
+  }
+  corners.clear();
+  const auto& topology = refined_->refiner().GetLevel(level);
+  // Boundary corners made sharp by the edge-and-corner rule are not tagged corners.
+  const bool corner_rule = options_.boundary == mesh::BoundaryInterpolation::edge_and_corner;
+  for (int v = 0; v < topology.GetNumVertices(); ++v) {
+    if (corner_rule && topology.IsVertexCorner(v) && topology.IsVertexInfSharp(v)) continue;
+    const float sharpness = topology.GetVertexSharpness(v);
+    if (sharpness > 0.0f) corners.push_back({v, static_cast<double>(sharpness)});
+  }
+}
+
+mesh::MeshData Surface::level_mesh_data(int32_t level) const {
+  mesh::MeshData data;
+  if (level == 0) {
+    data = control_.to_mesh_data();
+  } else {
+    data.positions.resize(3 * level_vertex_count(level));
+    level_positions(level, data.positions.data());
+    data.face_sizes.resize(level_face_count(level));
+    data.face_vertices.resize(level_face_vertex_count(level));
+    level_faces(level, data.face_sizes.data(), data.face_vertices.data());
+    level_creases(level, data.creases);
+    level_corners(level, data.corners);
+  }
+  data.scheme = options_.scheme;
+  data.boundary = options_.boundary;
+  return data;
+}
+
+LimitSample Surface::evaluate_limit(int32_t face, double u, double v) const {
+  if (!limit_) limit_ = std::make_unique<LimitEvaluator>(control_.to_mesh_data(), options_);
+  std::vector<double> positions;
+  control_.copy_positions(positions);
+  return limit_->evaluate(face, u, v, positions);
+}
+
+void Surface::limit_points(int32_t level, double* positions, double* normals) const {
+  check_level(level);
+  if (level == 0) {
+    // Each control vertex's limit point is the limit at its corner of a
+    // face around it; vertices on no (non-hole) face stay where they are.
+    if (!limit_) limit_ = std::make_unique<LimitEvaluator>(control_.to_mesh_data(), options_);
+    std::vector<double> control;
+    control_.copy_positions(control);
+    std::copy(control.begin(), control.end(), positions);
+    if (normals) std::fill(normals, normals + control.size(), 0.0);
+    std::vector<bool> done(control_.vertex_count(), false);
+    const auto& he_mesh = control_.halfedge_mesh();
+    const auto holes = control_.holes();
+    for (auto fh : he_mesh.all_faces()) {
+      if (std::binary_search(holes.begin(), holes.end(), fh.idx())) continue;
+      int32_t corner = 0;
+      for (auto vh : he_mesh.fv_range(fh)) {
+        const auto v = static_cast<std::size_t>(vh.idx());
+        if (!done[v]) {
+          done[v] = true;
+          const LimitSample sample = limit_->evaluate_corner(fh.idx(), corner, control);
+          std::copy(sample.position.begin(), sample.position.end(), positions + 3 * v);
+          if (normals) std::copy(sample.normal.begin(), sample.normal.end(), normals + 3 * v);
+        }
+        ++corner;
+      }
+    }
+    return;
+  }
+  // PrimvarRefiner::Limit works on the last level of a refiner, so a lower
+  // level than the one held gets a refiner of its own.
+  std::unique_ptr<RefinedLevels> own;
+  const RefinedLevels* levels = refined_.get();
+  if (level != refined_->level()) {
+    own = std::make_unique<RefinedLevels>(control_.to_mesh_data(), options_, level);
+    levels = own.get();
+  }
+  const std::size_t n = level_vertex_count(level);
+  std::vector<double> du(3 * n), dv(3 * n);
+  Far::PrimvarRefinerReal<double> primvar(levels->refiner());
+  PointArray src{const_cast<double*>(levels->positions(level).data())};
+  PointArray dst{positions}, tan1{du.data()}, tan2{dv.data()};
+  primvar.Limit(src, dst, tan1, tan2);
+  if (normals) {
+    for (std::size_t v = 0; v < n; ++v) {
+      const Vec3 a{du[3 * v], du[3 * v + 1], du[3 * v + 2]};
+      const Vec3 b{dv[3 * v], dv[3 * v + 1], dv[3 * v + 2]};
+      const Vec3 normal = normalized(cross(a, b));
+      std::copy(normal.begin(), normal.end(), normals + 3 * v);
+    }
+  }
+}
+
+}  // namespace linea::subdiv

@@ -1,0 +1,74 @@
+// A subdivision surface: control mesh, options, refined levels and limit evaluation.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/mesh/control_mesh.h"
+#include "core/subdiv/surface_options.h"
+
+namespace linea::subdiv {
+
+class RefinedLevels;
+class LimitEvaluator;
+
+// A point of the limit surface with its first derivatives and unit normal.
+struct LimitSample {
+  std::array<double, 3> position{};
+  std::array<double, 3> du{};
+  std::array<double, 3> dv{};
+  std::array<double, 3> normal{};
+};
+
+// Level 0 is the control mesh; levels 1..refined_level() come from
+// OpenSubdiv's uniform refinement and stay in OpenSubdiv's flat arrays.
+// Caches (refinement, limit factory) are rebuilt lazily after an edit.
+class Surface {
+ public:
+  // Validates everything; tags in `data` (scheme, boundary) win over `options`.
+  Surface(const mesh::MeshData& data, const SurfaceOptions& options);
+  Surface(const Surface& other);
+  Surface& operator=(const Surface& other) = delete;
+  ~Surface();
+
+  const SurfaceOptions& options() const { return options_; }
+  const mesh::ControlMesh& control_mesh() const { return control_; }
+
+  double edge_sharpness(int32_t v0, int32_t v1) const;
+  void set_edge_sharpness(int32_t v0, int32_t v1, double sharpness);
+  double vertex_sharpness(int32_t v) const;
+  void set_vertex_sharpness(int32_t v, double sharpness);
+
+  // Uniform refinement to `level` (0..max_level). Strong guarantee.
+  void refine(int32_t level);
+  int32_t refined_level() const;
+  static constexpr int32_t max_level = 10;
+
+  // Level queries; throw Error(out_of_range) for a level not held.
+  std::size_t level_vertex_count(int32_t level) const;
+  std::size_t level_face_count(int32_t level) const;
+  std::size_t level_face_vertex_count(int32_t level) const;
+  void level_positions(int32_t level, double* out) const;  // 3 per vertex
+  void level_faces(int32_t level, int32_t* sizes, int32_t* vertices) const;
+  void level_creases(int32_t level, std::vector<mesh::CreaseEdge>& creases) const;
+  void level_corners(int32_t level, std::vector<mesh::CornerVertex>& corners) const;
+  mesh::MeshData level_mesh_data(int32_t level) const;  // for writing files
+
+  // Limit surface at (u, v) of a control face; throws for a bad face or (u, v).
+  LimitSample evaluate_limit(int32_t face, double u, double v) const;
+  // Limit position (and unit normal if requested) of every vertex of a level.
+  void limit_points(int32_t level, double* positions, double* normals) const;
+
+ private:
+  void check_level(int32_t level) const;
+  void invalidate();
+
+  SurfaceOptions options_;
+  mesh::ControlMesh control_;
+  std::unique_ptr<RefinedLevels> refined_;
+  mutable std::unique_ptr<LimitEvaluator> limit_;
+};
+
+}  // namespace linea::subdiv
