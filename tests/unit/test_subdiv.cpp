@@ -294,3 +294,21 @@ TEST(Surface, CopyHoldsTheSameLevels) {
 
 }  // namespace
 }  // namespace linea::subdiv
+
+namespace linea::subdiv {
+namespace {
+
+TEST(Holes, HoleFacesLeaveTheRefinedSurface) {
+  mesh::MeshData data = to_mesh_data(test::cube());
+  data.holes = {0};
+  Surface s(data, {});
+  s.refine(1);
+  EXPECT_EQ(s.level_face_count(0), 6u);       // the control mesh keeps the tagged face
+  EXPECT_EQ(s.level_face_count(1), 5u * 4u);  // the surface has a hole where it was
+  EXPECT_THROW(s.evaluate_limit(0, 0.5, 0.5), Error);
+  EXPECT_NO_THROW(s.evaluate_limit(1, 0.5, 0.5));
+  EXPECT_EQ(s.level_mesh_data(0).holes, std::vector<int32_t>{0});
+}
+
+}  // namespace
+}  // namespace linea::subdiv
