@@ -14,7 +14,8 @@ namespace Bfr = OpenSubdiv::Bfr;
 
 LimitEvaluator::LimitEvaluator(const mesh::MeshData& base, const SurfaceOptions& options)
     : refiner_(make_topology_refiner(base, options)),
-      factory_(std::make_unique<Bfr::RefinerSurfaceFactory<>>(*refiner_)) {}
+      factory_(std::make_unique<Bfr::RefinerSurfaceFactory<>>(*refiner_)),
+      positions_(base.positions) {}
 
 std::size_t LimitEvaluator::face_count() const {
   return static_cast<std::size_t>(refiner_->GetLevel(0).GetNumFaces());
@@ -33,10 +34,9 @@ void LimitEvaluator::init_surface(int32_t face, Bfr::Surface<double>& surface) c
 }
 
 LimitSample LimitEvaluator::evaluate_initialised(const Bfr::Surface<double>& surface,
-                                                 const double uv[2],
-                                                 const std::vector<double>& positions) const {
+                                                 const double uv[2]) const {
   std::vector<double> patch_points(3 * static_cast<std::size_t>(surface.GetNumPatchPoints()));
-  surface.PreparePatchPoints(positions.data(), 3, patch_points.data(), 3);
+  surface.PreparePatchPoints(positions_.data(), 3, patch_points.data(), 3);
   LimitSample sample;
   surface.Evaluate(uv, patch_points.data(), 3, sample.position.data(), sample.du.data(),
                    sample.dv.data());
@@ -44,8 +44,7 @@ LimitSample LimitEvaluator::evaluate_initialised(const Bfr::Surface<double>& sur
   return sample;
 }
 
-LimitSample LimitEvaluator::evaluate(int32_t face, double u, double v,
-                                     const std::vector<double>& positions) const {
+LimitSample LimitEvaluator::evaluate(int32_t face, double u, double v) const {
   Bfr::Surface<double> surface;
   init_surface(face, surface);
   const Bfr::Parameterization param = surface.GetParameterization();
@@ -69,16 +68,15 @@ LimitSample LimitEvaluator::evaluate(int32_t face, double u, double v,
                 "u, v: (" + std::to_string(u) + ", " + std::to_string(v) +
                     ") is outside the parameter domain of face " + std::to_string(face));
   }
-  return evaluate_initialised(surface, uv, positions);
+  return evaluate_initialised(surface, uv);
 }
 
-LimitSample LimitEvaluator::evaluate_corner(int32_t face, int32_t corner,
-                                            const std::vector<double>& positions) const {
+LimitSample LimitEvaluator::evaluate_corner(int32_t face, int32_t corner) const {
   Bfr::Surface<double> surface;
   init_surface(face, surface);
   double uv[2];
   surface.GetParameterization().GetVertexCoord(corner, uv);
-  return evaluate_initialised(surface, uv, positions);
+  return evaluate_initialised(surface, uv);
 }
 
 }  // namespace linea::subdiv

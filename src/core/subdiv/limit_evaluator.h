@@ -12,24 +12,25 @@
 
 namespace linea::subdiv {
 
+// Holds the topology and positions it was built from; rebuilt after an edit.
 class LimitEvaluator {
  public:
   LimitEvaluator(const mesh::MeshData& base, const SurfaceOptions& options);
 
-  // (u, v) in the face's Bfr::Parameterization; `positions` 3 per control vertex.
-  LimitSample evaluate(int32_t face, double u, double v, const std::vector<double>& positions) const;
+  // (u, v) in the face's Bfr::Parameterization.
+  LimitSample evaluate(int32_t face, double u, double v) const;
   // The limit at a corner of a face, i.e. the limit point of that control vertex.
-  LimitSample evaluate_corner(int32_t face, int32_t corner,
-                              const std::vector<double>& positions) const;
+  LimitSample evaluate_corner(int32_t face, int32_t corner) const;
   std::size_t face_count() const;
 
  private:
   LimitSample evaluate_initialised(const OpenSubdiv::Bfr::Surface<double>& surface,
-                                   const double uv[2], const std::vector<double>& positions) const;
+                                   const double uv[2]) const;
   void init_surface(int32_t face, OpenSubdiv::Bfr::Surface<double>& surface) const;
 
   std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> refiner_;
   std::unique_ptr<OpenSubdiv::Bfr::RefinerSurfaceFactory<>> factory_;
+  std::vector<double> positions_;  // 3 per control vertex, as when built
 };
 
 }  // namespace linea::subdiv

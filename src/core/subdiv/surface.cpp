@@ -217,11 +217,13 @@ mesh::MeshData Surface::level_mesh_data(int32_t level) const {
   return data;
 }
 
-LimitSample Surface::evaluate_limit(int32_t face, double u, double v) const {
+const LimitEvaluator& Surface::limit_evaluator() const {
   if (!limit_) limit_ = std::make_unique<LimitEvaluator>(control_.to_mesh_data(), options_);
-  std::vector<double> positions;
-  control_.copy_positions(positions);
-  return limit_->evaluate(face, u, v, positions);
+  return *limit_;
+}
+
+LimitSample Surface::evaluate_limit(int32_t face, double u, double v) const {
+  return limit_evaluator().evaluate(face, u, v);
 }
 
 void Surface::limit_points(int32_t level, double* positions, double* normals) const {
@@ -229,7 +231,7 @@ void Surface::limit_points(int32_t level, double* positions, double* normals) co
   if (level == 0) {
     // Each control vertex's limit point is the limit at its corner of a
     // face around it; vertices on no (non-hole) face stay where they are.
-    if (!limit_) limit_ = std::make_unique<LimitEvaluator>(control_.to_mesh_data(), options_);
+    const LimitEvaluator& limit = limit_evaluator();
     std::vector<double> control;
     control_.copy_positions(control);
     std::copy(control.begin(), control.end(), positions);
@@ -244,7 +246,7 @@ void Surface::limit_points(int32_t level, double* positions, double* normals) co
         const auto v = static_cast<std::size_t>(vh.idx());
         if (!done[v]) {
           done[v] = true;
-          const LimitSample sample = limit_->evaluate_corner(fh.idx(), corner, control);
+          const LimitSample sample = limit.evaluate_corner(fh.idx(), corner);
           std::copy(sample.position.begin(), sample.position.end(), positions + 3 * v);
           if (normals) std::copy(sample.normal.begin(), sample.normal.end(), normals + 3 * v);
         }

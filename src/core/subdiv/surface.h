@@ -63,6 +63,7 @@ class Surface {
 
  private:
   void check_level(int32_t level) const;
+  const LimitEvaluator& limit_evaluator() const;  // built on first use
   void invalidate();
 
   SurfaceOptions options_;
