@@ -312,3 +312,27 @@ TEST(Holes, HoleFacesLeaveTheRefinedSurface) {
 
 }  // namespace
 }  // namespace linea::subdiv
+
+namespace linea::subdiv {
+namespace {
+
+TEST(Limit, BoundaryRuleNoneLeavesBoundaryFacesWithoutLimit) {
+  SurfaceOptions none;
+  none.boundary = mesh::BoundaryInterpolation::none;
+  const Surface s = make_surface(test::grid(3, 3, test::bumpy_height), none);
+  EXPECT_THROW(s.evaluate_limit(0, 0.5, 0.5), Error);       // a boundary face
+  EXPECT_NO_THROW(s.evaluate_limit(4, 0.5, 0.5));           // the inner face
+  std::vector<double> p(3 * 16);
+  ASSERT_NO_THROW(s.limit_points(0, p.data(), nullptr));
+  // Corner (0, 0) is on no face with a limit: it keeps its position.
+  EXPECT_EQ(p[2], test::bumpy_height(0, 0));
+  // Inner vertex (1, 1) is regular: its limit is the B-spline mask (1, 4, 1)/6 squared.
+  const double w[3] = {1.0 / 6, 4.0 / 6, 1.0 / 6};
+  double z = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) z += w[a] * w[b] * test::bumpy_height(a, b);
+  EXPECT_NEAR(p[3 * 5 + 2], z, 1e-14);
+}
+
+}  // namespace
+}  // namespace linea::subdiv

@@ -21,6 +21,8 @@ std::size_t LimitEvaluator::face_count() const {
   return static_cast<std::size_t>(refiner_->GetLevel(0).GetNumFaces());
 }
 
+bool LimitEvaluator::has_limit(int32_t face) const { return factory_->FaceHasLimitSurface(face); }
+
 void LimitEvaluator::init_surface(int32_t face, Bfr::Surface<double>& surface) const {
   if (face < 0 || static_cast<std::size_t>(face) >= face_count()) {
     throw Error(Status::out_of_range, "face: " + std::to_string(face) +
@@ -29,7 +31,8 @@ void LimitEvaluator::init_surface(int32_t face, Bfr::Surface<double>& surface) c
   }
   if (!factory_->InitVertexSurface(face, &surface)) {
     throw Error(Status::invalid_argument,
-                "face: " + std::to_string(face) + " has no limit surface (it is a hole)");
+                "face: " + std::to_string(face) + " has no limit surface (it is a hole, or a boundary face under "
+                    "the 'none' boundary rule)");
   }
 }
 

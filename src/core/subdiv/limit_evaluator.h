@@ -22,6 +22,8 @@ class LimitEvaluator {
   // The limit at a corner of a face, i.e. the limit point of that control vertex.
   LimitSample evaluate_corner(int32_t face, int32_t corner) const;
   std::size_t face_count() const;
+  // False for hole faces, and for boundary faces under the "none" boundary rule.
+  bool has_limit(int32_t face) const;
 
  private:
   LimitSample evaluate_initialised(const OpenSubdiv::Bfr::Surface<double>& surface,

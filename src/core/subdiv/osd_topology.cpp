@@ -1,7 +1,10 @@
 // Builds OpenSubdiv topology refiners from Linea's control mesh arrays.
 #include "core/subdiv/osd_topology.h"
 
+#include <opensubdiv/far/error.h>
 #include <opensubdiv/far/topologyDescriptor.h>
+
+#include <mutex>
 
 #include <vector>
 
@@ -31,10 +34,21 @@ Options::VtxBoundaryInterpolation boundary_rule(mesh::BoundaryInterpolation boun
   return Options::VTX_BOUNDARY_EDGE_AND_CORNER;
 }
 
+// OpenSubdiv prints warnings to stdout by default (e.g. from Bfr's local
+// refinement around valence-2 vertices). A library inside a host's process
+// must not write to the host's terminal, so they are silenced once.
+void ignore_warning(const char*) {}
+
+void silence_opensubdiv_warnings() {
+  static std::once_flag once;
+  std::call_once(once, [] { Far::SetWarningCallback(ignore_warning); });
+}
+
 }  // namespace
 
 std::unique_ptr<Far::TopologyRefiner> make_topology_refiner(const mesh::MeshData& data,
                                                             const SurfaceOptions& options) {
+  silence_opensubdiv_warnings();
   std::vector<int> crease_pairs;
   std::vector<float> crease_weights;
   for (const auto& crease : data.creases) {

@@ -230,7 +230,7 @@ void Surface::limit_points(int32_t level, double* positions, double* normals) co
   check_level(level);
   if (level == 0) {
     // Each control vertex's limit point is the limit at its corner of a
-    // face around it; vertices on no (non-hole) face stay where they are.
+    // face around it; vertices on no face with a limit stay where they are.
     const LimitEvaluator& limit = limit_evaluator();
     std::vector<double> control;
     control_.copy_positions(control);
@@ -238,9 +238,8 @@ void Surface::limit_points(int32_t level, double* positions, double* normals) co
     if (normals) std::fill(normals, normals + control.size(), 0.0);
     std::vector<bool> done(control_.vertex_count(), false);
     const auto& he_mesh = control_.halfedge_mesh();
-    const auto holes = control_.holes();
     for (auto fh : he_mesh.all_faces()) {
-      if (std::binary_search(holes.begin(), holes.end(), fh.idx())) continue;
+      if (!limit.has_limit(fh.idx())) continue;
       int32_t corner = 0;
       for (auto vh : he_mesh.fv_range(fh)) {
         const auto v = static_cast<std::size_t>(vh.idx());
