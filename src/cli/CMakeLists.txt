@@ -1,0 +1,22 @@
+# The `linea` command: a host of the SDK that uses only the public C API (Linea::linea).
+add_executable(linea_cli
+  main.cpp
+  command_info.cpp
+  command_refine.cpp
+  command_demo.cpp
+  demo_models.cpp
+  demo_steps.cpp
+  enum_names.cpp
+  option_checks.cpp
+  info_report.cpp
+  point_stats.cpp
+  surface_queries.cpp)
+set_target_properties(linea_cli PROPERTIES
+  OUTPUT_NAME linea
+  CXX_STANDARD 17
+  CXX_STANDARD_REQUIRED ON
+  CXX_EXTENSIONS OFF)
+target_compile_options(linea_cli PRIVATE -Wall -Wextra)
+# No src/ include path on purpose: the CLI sees linea.h and nothing of the core.
+target_link_libraries(linea_cli PRIVATE Linea::linea CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Installed by cmake/LineaInstall.cmake (with the rpath to the library).
