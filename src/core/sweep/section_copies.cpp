@@ -1,0 +1,79 @@
+// The copies of the section placed, scaled and mitred along the directrix (SPEC 2.5 steps 3-5).
+#include "core/sweep/section_copies.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/subdiv/vec3.h"
+
+namespace linea::sweep {
+namespace {
+
+using curves::add_scaled;
+using curves::norm;
+using curves::scale;
+using curves::sub;
+using subdiv::cross;
+using subdiv::dot;
+using subdiv::normalized;
+
+// The part of `d` in the tangent plane of unit normal `n`, unit length (or zero).
+Vec3 tangential(const Vec3& d, const Vec3& n) { return normalized(add_scaled(d, n, -dot(d, n))); }
+
+// Any unit vector perpendicular to `n`, for a directrix edge along the normal.
+Vec3 any_perpendicular(const Vec3& n) {
+  const Vec3 axis = std::fabs(n[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  return normalized(cross(n, axis));
+}
+
+}  // namespace
+
+std::vector<DirectrixFrame> directrix_frames(const curves::Polyline& directrix,
+                                             const std::vector<Vec3>& normals, bool intrusion) {
+  const auto& p = directrix.points;
+  const std::size_t n = p.size();
+  if (normals.size() != n) {
+    throw Error(Status::internal_error, "directrix_frames: one normal per directrix vertex needed");
+  }
+  std::vector<DirectrixFrame> frames(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    DirectrixFrame& f = frames[i];
+    f.origin = p[i];
+    f.normal = normalized(intrusion ? scale(normals[i], -1.0) : normals[i]);
+    const bool has_in = directrix.closed || i > 0;
+    const bool has_out = directrix.closed || i + 1 < n;
+    const Vec3 in = has_in ? tangential(sub(p[i], p[(i + n - 1) % n]), f.normal) : Vec3{0, 0, 0};
+    const Vec3 out = has_out ? tangential(sub(p[(i + 1) % n], p[i]), f.normal) : Vec3{0, 0, 0};
+    Vec3 bisector = normalized(curves::add(in, out));
+    if (norm(bisector) == 0.0) bisector = norm(out) > 0.0 ? out : in;  // a reversal or an end
+    if (norm(bisector) == 0.0) bisector = any_perpendicular(f.normal);
+    f.across = normalized(cross(bisector, f.normal));
+    f.along = cross(f.across, f.normal);
+    f.turn = (norm(in) > 0.0 && norm(out) > 0.0) ? std::acos(std::clamp(dot(in, out), -1.0, 1.0)) : 0.0;
+    const double half_cos = std::cos(0.5 * f.turn);
+    f.mitre = half_cos > 1.0 / max_mitre ? 1.0 / half_cos : max_mitre;
+  }
+  return frames;
+}
+
+std::vector<std::vector<Vec3>> place_section_copies(const SectionProfile& profile,
+                                                    const std::vector<DirectrixFrame>& frames,
+                                                    const std::vector<SectionScale>& scales) {
+  if (scales.size() != frames.size()) {
+    throw Error(Status::internal_error, "place_section_copies: one scale per frame needed");
+  }
+  std::vector<std::vector<Vec3>> copies(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const DirectrixFrame& f = frames[i];
+    const double width = scales[i].width * f.mitre;
+    copies[i].reserve(profile.points.size());
+    for (const auto& q : profile.points) {
+      copies[i].push_back(add_scaled(add_scaled(f.origin, f.across, q[0] * width), f.normal,
+                                     q[1] * scales[i].height));
+    }
+  }
+  return copies;
+}
+
+}  // namespace linea::sweep
