@@ -1,7 +1,9 @@
-// The editable control mesh: built from validated arrays into OpenMesh, read back as arrays.
+// The editable control mesh: validated arrays kept as compact face loops with adjacency.
 #include "core/mesh/control_mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
 
 #include "core/error.h"
@@ -9,10 +11,6 @@
 
 namespace linea::mesh {
 namespace {
-
-constexpr const char* edge_sharpness_name = "linea:edge_sharpness";
-constexpr const char* vertex_sharpness_name = "linea:vertex_sharpness";
-constexpr const char* hole_name = "linea:hole";
 
 std::string edge_name(int32_t v0, int32_t v1) {
   return "(" + std::to_string(v0) + ", " + std::to_string(v1) + ")";
@@ -25,109 +23,119 @@ void check_sharpness(double sharpness, const char* parameter) {
   }
 }
 
+// Position of v in a face loop, or -1.
+int32_t corner_of(const std::vector<int32_t>& loop, int32_t v) {
+  const auto it = std::find(loop.begin(), loop.end(), v);
+  return it == loop.end() ? -1 : static_cast<int32_t>(it - loop.begin());
+}
+
+// Union-find over vertices, for connected components.
+int32_t find_root(std::vector<int32_t>& parent, int32_t v) {
+  while (parent[v] != v) {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+
 }  // namespace
 
 ControlMesh::ControlMesh(const MeshData& data) {
   check_mesh_data(data);
-  mesh_.add_property(edge_sharpness_, edge_sharpness_name);
-  mesh_.add_property(vertex_sharpness_, vertex_sharpness_name);
-  mesh_.add_property(hole_, hole_name);
   const std::size_t vertex_count = data.vertex_count();
-  mesh_.reserve(vertex_count, data.face_vertices.size() / 2 + vertex_count, data.face_count());
-  for (std::size_t v = 0; v < vertex_count; ++v) {
-    const double* p = &data.positions[3 * v];
-    const auto vh = mesh_.add_vertex(HalfedgeMesh::Point(p[0], p[1], p[2]));
-    mesh_.property(vertex_sharpness_, vh) = 0.0;
-  }
-  std::vector<HalfedgeMesh::VertexHandle> loop;
+  positions_.resize(vertex_count);
+  for (std::size_t v = 0; v < vertex_count; ++v)
+    positions_[v] = {data.positions[3 * v], data.positions[3 * v + 1], data.positions[3 * v + 2]};
+  faces_.resize(data.face_count());
+  vertex_faces_.resize(vertex_count);
   std::size_t offset = 0;
   for (std::size_t f = 0; f < data.face_count(); ++f) {
-    loop.clear();
-    for (int32_t k = 0; k < data.face_sizes[f]; ++k)
-      loop.push_back(mesh_.vertex_handle(static_cast<unsigned>(data.face_vertices[offset + k])));
-    offset += static_cast<std::size_t>(data.face_sizes[f]);
-    const auto fh = mesh_.add_face(loop);
-    if (!fh.is_valid()) {
-      throw Error(Status::invalid_mesh,
-                  "face_vertices: face " + std::to_string(f) +
-                      " cannot join its neighbours into a 2-manifold surface");
+    const auto n = static_cast<std::size_t>(data.face_sizes[f]);
+    faces_[f].assign(data.face_vertices.begin() + offset, data.face_vertices.begin() + offset + n);
+    for (int32_t v : faces_[f]) vertex_faces_[v].push_back(static_cast<int32_t>(f));
+    offset += n;
+  }
+  face_vertex_count_ = offset;
+  hole_.assign(data.face_count(), 0);
+  for (int32_t f : data.holes) hole_[f] = 1;
+  vertex_sharpness_.assign(vertex_count, 0.0);
+  for (const auto& corner : data.corners) vertex_sharpness_[corner.vertex] = corner.sharpness;
+  for (const auto& crease : data.creases) {
+    if (crease.sharpness > 0.0) edge_sharpness_[undirected_edge_key(crease.v0, crease.v1)] = crease.sharpness;
+  }
+}
+
+EdgeFaces ControlMesh::edge_faces(int32_t a, int32_t b) const {
+  EdgeFaces result;
+  if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= positions_.size() ||
+      static_cast<std::size_t>(b) >= positions_.size())
+    return result;
+  for (int32_t f : vertex_faces(a)) {
+    const auto& loop = face(f);
+    const auto n = static_cast<int32_t>(loop.size());
+    const int32_t k = corner_of(loop, a);
+    if (loop[(k + 1) % n] == b || loop[(k + n - 1) % n] == b) {
+      if (result.count < 2) result.faces[result.count] = f;
+      ++result.count;
     }
-    mesh_.property(hole_, fh) = false;
   }
-  for (auto eh : mesh_.edges()) mesh_.property(edge_sharpness_, eh) = 0.0;
-  for (const auto& crease : data.creases)
-    mesh_.property(edge_sharpness_, edge_between(crease.v0, crease.v1)) = crease.sharpness;
-  for (const auto& corner : data.corners)
-    mesh_.property(vertex_sharpness_, mesh_.vertex_handle(corner.vertex)) = corner.sharpness;
-  for (int32_t face : data.holes) mesh_.property(hole_, mesh_.face_handle(face)) = true;
+  return result;
 }
 
-ControlMesh::ControlMesh(const ControlMesh& other) : mesh_(other.mesh_) { bind_properties(); }
-
-ControlMesh& ControlMesh::operator=(const ControlMesh& other) {
-  if (this != &other) {
-    mesh_ = other.mesh_;
-    bind_properties();
+bool ControlMesh::is_boundary_vertex(int32_t v) const {
+  // v is on the boundary when one of its edges has a single face.
+  for (int32_t f : vertex_faces(v)) {
+    const auto& loop = face(f);
+    const auto n = static_cast<int32_t>(loop.size());
+    const int32_t k = corner_of(loop, v);
+    if (is_boundary_edge(v, loop[(k + 1) % n])) return true;
   }
-  return *this;
+  return false;
 }
 
-// OpenMesh copies properties with the mesh; the handles are found again by name.
-void ControlMesh::bind_properties() {
-  mesh_.get_property_handle(edge_sharpness_, edge_sharpness_name);
-  mesh_.get_property_handle(vertex_sharpness_, vertex_sharpness_name);
-  mesh_.get_property_handle(hole_, hole_name);
+std::size_t ControlMesh::valence(int32_t v) const {
+  // A manifold fan of k faces has k edges when closed and k + 1 when open.
+  const std::size_t faces = vertex_faces(v).size();
+  return faces == 0 ? 0 : faces + (is_boundary_vertex(v) ? 1 : 0);
 }
 
 void ControlMesh::copy_positions(std::vector<double>& out) const {
-  out.resize(3 * mesh_.n_vertices());
-  for (auto vh : mesh_.all_vertices()) {
-    const auto& p = mesh_.point(vh);
-    const std::size_t i = 3 * static_cast<std::size_t>(vh.idx());
-    out[i] = p[0];
-    out[i + 1] = p[1];
-    out[i + 2] = p[2];
-  }
+  out.resize(3 * positions_.size());
+  for (std::size_t v = 0; v < positions_.size(); ++v)
+    std::copy(positions_[v].begin(), positions_[v].end(), out.begin() + 3 * v);
 }
 
 void ControlMesh::copy_faces(std::vector<int32_t>& sizes, std::vector<int32_t>& vertices) const {
-  sizes.clear();
+  sizes.resize(faces_.size());
   vertices.clear();
-  sizes.reserve(mesh_.n_faces());
-  vertices.reserve(4 * mesh_.n_faces());
-  for (auto fh : mesh_.all_faces()) {
-    int32_t n = 0;
-    for (auto vh : mesh_.fv_range(fh)) {
-      vertices.push_back(vh.idx());
-      ++n;
-    }
-    sizes.push_back(n);
+  vertices.reserve(face_vertex_count_);
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    sizes[f] = static_cast<int32_t>(faces_[f].size());
+    vertices.insert(vertices.end(), faces_[f].begin(), faces_[f].end());
   }
 }
 
+// Creases are listed in a deterministic order (by vertex pair), whatever the map's order.
 void ControlMesh::copy_creases(std::vector<CreaseEdge>& creases) const {
   creases.clear();
-  for (auto eh : mesh_.all_edges()) {
-    const double s = mesh_.property(edge_sharpness_, eh);
-    if (s > 0.0) {
-      const auto he = mesh_.halfedge_handle(eh, 0);
-      creases.push_back({mesh_.from_vertex_handle(he).idx(), mesh_.to_vertex_handle(he).idx(), s});
-    }
-  }
+  creases.reserve(edge_sharpness_.size());
+  for (const auto& [key, sharpness] : edge_sharpness_)
+    creases.push_back({static_cast<int32_t>(key >> 32), static_cast<int32_t>(key & 0xffffffffu), sharpness});
+  std::sort(creases.begin(), creases.end(), [](const CreaseEdge& x, const CreaseEdge& y) {
+    return x.v0 < y.v0 || (x.v0 == y.v0 && x.v1 < y.v1);
+  });
 }
 
 void ControlMesh::copy_corners(std::vector<CornerVertex>& corners) const {
   corners.clear();
-  for (auto vh : mesh_.all_vertices()) {
-    const double s = mesh_.property(vertex_sharpness_, vh);
-    if (s > 0.0) corners.push_back({vh.idx(), s});
-  }
+  for (std::size_t v = 0; v < vertex_sharpness_.size(); ++v)
+    if (vertex_sharpness_[v] > 0.0) corners.push_back({static_cast<int32_t>(v), vertex_sharpness_[v]});
 }
 
 std::vector<int32_t> ControlMesh::holes() const {
   std::vector<int32_t> out;
-  for (auto fh : mesh_.all_faces())
-    if (mesh_.property(hole_, fh)) out.push_back(fh.idx());
+  for (std::size_t f = 0; f < hole_.size(); ++f)
+    if (hole_[f]) out.push_back(static_cast<int32_t>(f));
   return out;
 }
 
@@ -141,100 +149,104 @@ MeshData ControlMesh::to_mesh_data() const {
   return data;
 }
 
-HalfedgeMesh::VertexHandle ControlMesh::vertex_handle(int32_t v, const char* parameter) const {
-  if (v < 0 || static_cast<std::size_t>(v) >= mesh_.n_vertices()) {
+void ControlMesh::check_vertex(int32_t v, const char* parameter) const {
+  if (v < 0 || static_cast<std::size_t>(v) >= positions_.size()) {
     throw Error(Status::out_of_range, std::string(parameter) + ": vertex " + std::to_string(v) +
                                           " does not exist (the mesh has " +
-                                          std::to_string(mesh_.n_vertices()) + " vertices)");
+                                          std::to_string(positions_.size()) + " vertices)");
   }
-  return mesh_.vertex_handle(static_cast<unsigned>(v));
 }
 
-HalfedgeMesh::EdgeHandle ControlMesh::edge_between(int32_t v0, int32_t v1) const {
-  const auto a = vertex_handle(v0, "v0");
-  const auto b = vertex_handle(v1, "v1");
-  const auto he = mesh_.find_halfedge(a, b);
-  if (!he.is_valid()) {
+void ControlMesh::check_edge(int32_t v0, int32_t v1) const {
+  check_vertex(v0, "v0");
+  check_vertex(v1, "v1");
+  if (!has_edge(v0, v1)) {
     throw Error(Status::invalid_argument,
                 "v0, v1: " + edge_name(v0, v1) + " is not an edge of the control mesh");
   }
-  return mesh_.edge_handle(he);
 }
 
 double ControlMesh::edge_sharpness(int32_t v0, int32_t v1) const {
-  return mesh_.property(edge_sharpness_, edge_between(v0, v1));
+  check_edge(v0, v1);
+  const auto it = edge_sharpness_.find(undirected_edge_key(v0, v1));
+  return it == edge_sharpness_.end() ? 0.0 : it->second;
 }
 
 void ControlMesh::set_edge_sharpness(int32_t v0, int32_t v1, double sharpness) {
   check_sharpness(sharpness, "sharpness");
-  const auto eh = edge_between(v0, v1);
-  mesh_.property(edge_sharpness_, eh) = sharpness;
+  check_edge(v0, v1);
+  if (sharpness > 0.0) {
+    edge_sharpness_[undirected_edge_key(v0, v1)] = sharpness;
+  } else {
+    edge_sharpness_.erase(undirected_edge_key(v0, v1));
+  }
 }
 
 double ControlMesh::vertex_sharpness(int32_t v) const {
-  return mesh_.property(vertex_sharpness_, vertex_handle(v, "v"));
+  check_vertex(v, "v");
+  return vertex_sharpness_[v];
 }
 
 void ControlMesh::set_vertex_sharpness(int32_t v, double sharpness) {
   check_sharpness(sharpness, "sharpness");
-  const auto vh = vertex_handle(v, "v");
-  mesh_.property(vertex_sharpness_, vh) = sharpness;
+  check_vertex(v, "v");
+  vertex_sharpness_[v] = sharpness;
 }
 
 TopologySummary ControlMesh::summary(Scheme scheme) const {
   TopologySummary s;
-  s.vertices = mesh_.n_vertices();
-  s.faces = mesh_.n_faces();
-  s.edges = mesh_.n_edges();
+  s.vertices = positions_.size();
+  s.faces = faces_.size();
+  s.crease_edges = edge_sharpness_.size();
+  // Edges: each interior edge is seen twice (once per direction), a boundary
+  // edge once; boundary edges also give each boundary vertex its successor.
+  std::unordered_map<int32_t, int32_t> boundary_next;
+  for (const auto& loop : faces_) {
+    if (loop.size() != 4) ++s.non_quad_faces;
+    const auto n = loop.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const int32_t a = loop[k], b = loop[(k + 1) % n];
+      if (is_boundary_edge(a, b)) {
+        ++s.edges;
+        ++s.boundary_edges;
+        boundary_next[a] = b;
+      } else if (a < b) {
+        ++s.edges;
+      }
+    }
+  }
+  std::unordered_map<int32_t, bool> walked;
+  for (const auto& [start, next] : boundary_next) {
+    if (walked[start]) continue;
+    ++s.boundary_loops;
+    for (int32_t v = start; !walked[v]; v = boundary_next[v]) walked[v] = true;
+  }
+  const std::size_t regular_interior = scheme == Scheme::loop ? 6 : 4;
+  const std::size_t regular_boundary = scheme == Scheme::loop ? 4 : 3;
   std::size_t used_vertices = 0;
-  const unsigned regular_interior = scheme == Scheme::loop ? 6 : 4;
-  const unsigned regular_boundary = scheme == Scheme::loop ? 4 : 3;
-  for (auto vh : mesh_.all_vertices()) {
-    if (mesh_.is_isolated(vh)) continue;
+  std::vector<int32_t> parent(positions_.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t v = 0; v < positions_.size(); ++v) {
+    if (vertex_faces_[v].empty()) continue;
     ++used_vertices;
-    const unsigned valence = mesh_.valence(vh);
-    const bool boundary = mesh_.is_boundary(vh);
+    const bool boundary = boundary_next.count(static_cast<int32_t>(v)) > 0;
+    const std::size_t valence = vertex_faces_[v].size() + (boundary ? 1 : 0);
     // A boundary vertex of valence 2 is a regular corner under edge-and-corner rules.
     const bool regular = boundary ? (valence == regular_boundary || valence == 2)
                                   : valence == regular_interior;
     if (!regular) ++s.extraordinary_vertices;
-    if (mesh_.property(vertex_sharpness_, vh) > 0.0) ++s.corner_vertices;
+    if (vertex_sharpness_[v] > 0.0) ++s.corner_vertices;
   }
-  for (auto eh : mesh_.all_edges()) {
-    if (mesh_.is_boundary(eh)) ++s.boundary_edges;
-    if (mesh_.property(edge_sharpness_, eh) > 0.0) ++s.crease_edges;
-  }
-  for (auto fh : mesh_.all_faces())
-    if (mesh_.valence(fh) != 4) ++s.non_quad_faces;
-
-  // Boundary loops: follow next_halfedge along boundary halfedges.
-  std::vector<bool> seen(mesh_.n_halfedges(), false);
-  for (auto he : mesh_.all_halfedges()) {
-    if (!mesh_.is_boundary(he) || seen[he.idx()]) continue;
-    ++s.boundary_loops;
-    for (auto h = he; !seen[h.idx()]; h = mesh_.next_halfedge_handle(h)) seen[h.idx()] = true;
-  }
-  // Components by faces: flood fill across edges.
-  std::vector<bool> reached(mesh_.n_faces(), false);
-  std::vector<HalfedgeMesh::FaceHandle> stack;
-  for (auto start : mesh_.all_faces()) {
-    if (reached[start.idx()]) continue;
-    ++s.components;
-    reached[start.idx()] = true;
-    stack.push_back(start);
-    while (!stack.empty()) {
-      const auto fh = stack.back();
-      stack.pop_back();
-      for (auto neighbour : mesh_.ff_range(fh)) {
-        if (!reached[neighbour.idx()]) {
-          reached[neighbour.idx()] = true;
-          stack.push_back(neighbour);
-        }
-      }
-    }
-  }
-  s.euler_characteristic =
-      static_cast<int32_t>(used_vertices) - static_cast<int32_t>(s.edges) + static_cast<int32_t>(s.faces);
+  // Manifold vertices join their faces across edges, so joining the vertices
+  // of every face gives the components of the face graph.
+  for (const auto& loop : faces_)
+    for (std::size_t k = 1; k < loop.size(); ++k)
+      parent[find_root(parent, loop[k])] = find_root(parent, loop[0]);
+  for (std::size_t v = 0; v < positions_.size(); ++v)
+    if (!vertex_faces_[v].empty() && find_root(parent, static_cast<int32_t>(v)) == static_cast<int32_t>(v))
+      ++s.components;
+  s.euler_characteristic = static_cast<int32_t>(used_vertices) - static_cast<int32_t>(s.edges) +
+                           static_cast<int32_t>(s.faces);
   if (s.components == 1)
     s.genus = (2 - s.euler_characteristic - static_cast<int32_t>(s.boundary_loops)) / 2;
   return s;

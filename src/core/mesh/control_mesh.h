@@ -1,23 +1,16 @@
-// The editable control mesh of a surface: an OpenMesh half-edge mesh with crease sharpness.
+// The editable control mesh of a surface: compact face loops with vertex-face adjacency and creases.
 #pragma once
 
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-
+#include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "core/mesh/mesh_data.h"
 
 namespace linea::mesh {
 
-struct MeshTraits : public OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
-  VertexAttributes(OpenMesh::Attributes::Status);
-  EdgeAttributes(OpenMesh::Attributes::Status);
-  FaceAttributes(OpenMesh::Attributes::Status);
-};
-using HalfedgeMesh = OpenMesh::PolyMesh_ArrayKernelT<MeshTraits>;
+using Point3 = std::array<double, 3>;
 
 // Topological summary of a control mesh (what `linea info` prints).
 struct TopologySummary {
@@ -29,28 +22,49 @@ struct TopologySummary {
   std::size_t extraordinary_vertices = 0, non_quad_faces = 0;
 };
 
-// Vertex and face indices are those of the MeshData it was built from; the
-// face loops start at the same vertex. Sharpness lives on edges/vertices so
-// that it follows the topology through local edits.
+// The faces on one edge: one on a boundary edge, two inside.
+struct EdgeFaces {
+  int32_t count = 0;
+  std::array<int32_t, 2> faces{-1, -1};
+};
+
+// Vertex and face indices are those of the MeshData it was built from, and
+// face loops keep their order and first vertex. Indices stay compact (0..n-1)
+// through edits, so a host's own arrays can follow them. Every query a
+// feature needs (faces of a vertex, faces of an edge, boundary tests) costs
+// O(valence): nothing walks the whole mesh except the summary and copies.
 class ControlMesh {
  public:
   // Validates (check_mesh_data) and builds; throws linea::Error.
   explicit ControlMesh(const MeshData& data);
-  ControlMesh(const ControlMesh& other);
-  ControlMesh& operator=(const ControlMesh& other);
 
   MeshData to_mesh_data() const;  // creases, corners, holes included
-  const HalfedgeMesh& halfedge_mesh() const { return mesh_; }
 
-  std::size_t vertex_count() const { return mesh_.n_vertices(); }
-  std::size_t face_count() const { return mesh_.n_faces(); }
+  std::size_t vertex_count() const { return positions_.size(); }
+  std::size_t face_count() const { return faces_.size(); }
+  const Point3& position(int32_t v) const { return positions_[static_cast<std::size_t>(v)]; }
+  const std::vector<int32_t>& face(int32_t f) const { return faces_[static_cast<std::size_t>(f)]; }
+  const std::vector<int32_t>& vertex_faces(int32_t v) const {
+    return vertex_faces_[static_cast<std::size_t>(v)];
+  }
+  bool is_hole(int32_t f) const { return hole_[static_cast<std::size_t>(f)] != 0; }
+
+  EdgeFaces edge_faces(int32_t a, int32_t b) const;  // count 0: not an edge
+  bool has_edge(int32_t a, int32_t b) const { return edge_faces(a, b).count > 0; }
+  bool is_boundary_edge(int32_t a, int32_t b) const { return edge_faces(a, b).count == 1; }
+  bool is_boundary_vertex(int32_t v) const;
+  bool is_isolated(int32_t v) const { return vertex_faces(v).empty(); }
+  // Number of edges at v.
+  std::size_t valence(int32_t v) const;
+
   void copy_positions(std::vector<double>& out) const;
   void copy_faces(std::vector<int32_t>& sizes, std::vector<int32_t>& vertices) const;
+  std::size_t face_vertex_count() const { return face_vertex_count_; }
   void copy_creases(std::vector<CreaseEdge>& creases) const;
   void copy_corners(std::vector<CornerVertex>& corners) const;
   std::vector<int32_t> holes() const;
 
-  // Throws Error(out_of_range / invalid_argument) naming the vertex or edge.
+  // Throw Error(out_of_range / invalid_argument) naming the vertex or edge.
   double edge_sharpness(int32_t v0, int32_t v1) const;
   void set_edge_sharpness(int32_t v0, int32_t v1, double sharpness);
   double vertex_sharpness(int32_t v) const;
@@ -59,14 +73,22 @@ class ControlMesh {
   TopologySummary summary(Scheme scheme) const;
 
  private:
-  void bind_properties();
-  HalfedgeMesh::EdgeHandle edge_between(int32_t v0, int32_t v1) const;
-  HalfedgeMesh::VertexHandle vertex_handle(int32_t v, const char* parameter) const;
+  void check_vertex(int32_t v, const char* parameter) const;
+  void check_edge(int32_t v0, int32_t v1) const;
 
-  HalfedgeMesh mesh_;
-  OpenMesh::EPropHandleT<double> edge_sharpness_;
-  OpenMesh::VPropHandleT<double> vertex_sharpness_;
-  OpenMesh::FPropHandleT<bool> hole_;
+  std::vector<Point3> positions_;
+  std::vector<std::vector<int32_t>> faces_;
+  std::vector<std::vector<int32_t>> vertex_faces_;  // unordered
+  std::vector<char> hole_;
+  std::vector<double> vertex_sharpness_;
+  std::unordered_map<uint64_t, double> edge_sharpness_;  // key: (min << 32) | max; only > 0
+  std::size_t face_vertex_count_ = 0;
 };
+
+// The key of the undirected edge (a, b) in edge maps.
+inline uint64_t undirected_edge_key(int32_t a, int32_t b) {
+  const auto lo = static_cast<uint32_t>(a < b ? a : b), hi = static_cast<uint32_t>(a < b ? b : a);
+  return (static_cast<uint64_t>(lo) << 32) | hi;
+}
 
 }  // namespace linea::mesh

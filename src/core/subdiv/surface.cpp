@@ -119,12 +119,7 @@ std::size_t Surface::level_face_count(int32_t level) const {
 
 std::size_t Surface::level_face_vertex_count(int32_t level) const {
   check_level(level);
-  if (level == 0) {
-    std::size_t count = 0;
-    for (auto fh : control_.halfedge_mesh().all_faces())
-      count += control_.halfedge_mesh().valence(fh);
-    return count;
-  }
+  if (level == 0) return control_.face_vertex_count();
   const auto& topology = refined_->refiner().GetLevel(level);
   std::size_t count = 0;
   for (int f = 0; f < topology.GetNumFaces(); ++f)
@@ -237,19 +232,16 @@ void Surface::limit_points(int32_t level, double* positions, double* normals) co
     std::copy(control.begin(), control.end(), positions);
     if (normals) std::fill(normals, normals + control.size(), 0.0);
     std::vector<bool> done(control_.vertex_count(), false);
-    const auto& he_mesh = control_.halfedge_mesh();
-    for (auto fh : he_mesh.all_faces()) {
-      if (!limit.has_limit(fh.idx())) continue;
-      int32_t corner = 0;
-      for (auto vh : he_mesh.fv_range(fh)) {
-        const auto v = static_cast<std::size_t>(vh.idx());
-        if (!done[v]) {
-          done[v] = true;
-          const LimitSample sample = limit.evaluate_corner(fh.idx(), corner);
-          std::copy(sample.position.begin(), sample.position.end(), positions + 3 * v);
-          if (normals) std::copy(sample.normal.begin(), sample.normal.end(), normals + 3 * v);
-        }
-        ++corner;
+    for (int32_t f = 0; f < static_cast<int32_t>(control_.face_count()); ++f) {
+      if (!limit.has_limit(f)) continue;
+      const auto& loop = control_.face(f);
+      for (int32_t corner = 0; corner < static_cast<int32_t>(loop.size()); ++corner) {
+        const auto v = static_cast<std::size_t>(loop[corner]);
+        if (done[v]) continue;
+        done[v] = true;
+        const LimitSample sample = limit.evaluate_corner(f, corner);
+        std::copy(sample.position.begin(), sample.position.end(), positions + 3 * v);
+        if (normals) std::copy(sample.normal.begin(), sample.normal.end(), normals + 3 * v);
       }
     }
     return;

@@ -10,40 +10,31 @@
 namespace linea::sweep::detail {
 namespace {
 
-using HalfedgeMesh = mesh::HalfedgeMesh;
-
 enum class Border { none, boundary, hole };
 
-// Where the surface ends: OpenMesh boundaries, and faces tagged as holes
+// Where the surface ends: mesh boundaries, and faces tagged as holes
 // (OpenSubdiv leaves those out of the limit surface, so their edges are a border too).
 class Borders {
  public:
-  explicit Borders(const mesh::ControlMesh& mesh)
-      : mesh_(mesh.halfedge_mesh()), hole_(mesh.face_count(), false) {
-    for (int32_t f : mesh.holes()) hole_[static_cast<std::size_t>(f)] = true;
-  }
+  explicit Borders(const mesh::ControlMesh& mesh) : mesh_(mesh) {}
 
-  Border of_edge(HalfedgeMesh::EdgeHandle e) const {
-    if (mesh_.is_boundary(e)) return Border::boundary;
-    for (unsigned side = 0; side < 2; ++side)
-      if (is_hole(mesh_.face_handle(mesh_.halfedge_handle(e, side)))) return Border::hole;
+  Border of_edge(int32_t a, int32_t b) const {
+    const mesh::EdgeFaces faces = mesh_.edge_faces(a, b);
+    if (faces.count == 1) return Border::boundary;
+    for (int32_t side = 0; side < faces.count && side < 2; ++side)
+      if (mesh_.is_hole(faces.faces[side])) return Border::hole;
     return Border::none;
   }
 
-  Border of_vertex(HalfedgeMesh::VertexHandle v) const {
-    if (mesh_.is_boundary(v)) return Border::boundary;
-    for (auto f : mesh_.vf_range(v))
-      if (is_hole(f)) return Border::hole;
+  Border of_vertex(int32_t v) const {
+    if (mesh_.is_boundary_vertex(v)) return Border::boundary;
+    for (int32_t f : mesh_.vertex_faces(v))
+      if (mesh_.is_hole(f)) return Border::hole;
     return Border::none;
   }
 
  private:
-  bool is_hole(HalfedgeMesh::FaceHandle f) const {
-    return f.is_valid() && hole_[static_cast<std::size_t>(f.idx())];
-  }
-
-  const HalfedgeMesh& mesh_;
-  std::vector<bool> hole_;
+  const mesh::ControlMesh& mesh_;
 };
 
 const char* border_text(Border border) {
@@ -97,7 +88,6 @@ DirectrixShape check_vertex_path(const FeatureParams& params, const mesh::Contro
   check_length(params, path, out);
   check_open_for_class(params, path.closed, out);
 
-  const HalfedgeMesh& halfedges = mesh.halfedge_mesh();
   const std::size_t vertex_count = mesh.vertex_count();
   std::vector<bool> usable(n, false);  // in range and not a repeat
   std::unordered_map<int32_t, std::size_t> first_seen;
@@ -129,10 +119,7 @@ DirectrixShape check_vertex_path(const FeatureParams& params, const mesh::Contro
     const std::size_t next = (e + 1) % n;
     if (!usable[e] || !usable[next]) continue;
     const int32_t a = vertices[e], b = vertices[next];
-    const auto halfedge =
-        halfedges.find_halfedge(halfedges.vertex_handle(static_cast<unsigned>(a)),
-                                halfedges.vertex_handle(static_cast<unsigned>(b)));
-    if (!halfedge.is_valid()) {
+    if (!mesh.has_edge(a, b)) {
       const bool closing = next == 0;
       out.push_back({DiagnosticCode::directrix_not_connected,
                      closing ? std::string("directrix") : indexed("directrix", next),
@@ -143,7 +130,7 @@ DirectrixShape check_vertex_path(const FeatureParams& params, const mesh::Contro
                                    vertex_text(b) + ", which are not joined by an edge"});
       continue;
     }
-    const Border border = borders.of_edge(halfedges.edge_handle(halfedge));
+    const Border border = borders.of_edge(a, b);
     if (border != Border::none) {
       edge_on_border[e] = true;
       out.push_back({DiagnosticCode::directrix_on_boundary, indexed("directrix", e),
@@ -162,7 +149,7 @@ DirectrixShape check_vertex_path(const FeatureParams& params, const mesh::Contro
     const std::size_t previous_edge = (i + n - 1) % n;
     if (edge_on_border[i] || edge_on_border[previous_edge]) continue;
     const Border border =
-        borders.of_vertex(halfedges.vertex_handle(static_cast<unsigned>(vertices[i])));
+        borders.of_vertex(vertices[i]);
     if (border != Border::none) {
       out.push_back({DiagnosticCode::directrix_on_boundary, indexed("directrix", i),
                      "the directrix passes through " + vertex_text(vertices[i]) +

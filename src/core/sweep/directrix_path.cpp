@@ -17,7 +17,6 @@ DirectrixPath normalise_directrix(const DirectrixParams& directrix) {
 }
 
 curves::Polyline directrix_polyline(const DirectrixPath& path, const mesh::ControlMesh& mesh) {
-  const auto& halfedges = mesh.halfedge_mesh();
   curves::Polyline polyline;
   polyline.closed = path.closed;
   polyline.points.reserve(path.vertices.size());
@@ -27,8 +26,7 @@ curves::Polyline directrix_polyline(const DirectrixPath& path, const mesh::Contr
       throw Error(Status::out_of_range, "directrix[" + std::to_string(i) + "]: vertex " +
                                             std::to_string(v) + " is not a vertex of the mesh");
     }
-    const auto& p = halfedges.point(halfedges.vertex_handle(static_cast<unsigned>(v)));
-    polyline.points.push_back(Vec3{p[0], p[1], p[2]});
+    polyline.points.push_back(mesh.position(v));
   }
   return polyline;
 }
