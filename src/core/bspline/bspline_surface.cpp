@@ -1,0 +1,334 @@
+// Validation, evaluation (A3.6, A4.4 of The NURBS Book) and differential geometry of
+// BSplineSurface.
+#include "core/bspline/bspline_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "core/bspline/messages.h"
+#include "core/error.h"
+
+namespace linea::bspline {
+
+using detail::format_number;
+using detail::throw_invalid;
+
+namespace {
+
+// Degree errors name the degree, not the knot vector that would carry it.
+KnotVector make_knots(int degree, std::vector<double> knots, const std::string& degree_name,
+                      const std::string& knots_name) {
+  if (degree < 1 || degree > max_degree) {
+    throw_invalid(degree_name,
+                  std::to_string(degree) + " is not in 1.." + std::to_string(max_degree));
+  }
+  return KnotVector(degree, std::move(knots), knots_name);
+}
+
+KnotVector make_uniform_knots(int degree, int count, const std::string& degree_name,
+                              const std::string& count_name, const std::string& knots_name) {
+  if (degree < 1 || degree > max_degree) {
+    throw_invalid(degree_name,
+                  std::to_string(degree) + " is not in 1.." + std::to_string(max_degree));
+  }
+  if (count < degree + 1) {
+    throw_invalid(count_name, std::to_string(count) + " control points are too few for degree " +
+                                  std::to_string(degree) + " (at least " +
+                                  std::to_string(degree + 1) + " are needed)");
+  }
+  return KnotVector::clamped_uniform(degree, count, 0.0, 1.0, knots_name);
+}
+
+std::string net_position(std::size_t k, int count_v) {
+  const auto nv = static_cast<std::size_t>(count_v);
+  return std::to_string(k) + " (i = " + std::to_string(k / nv) + ", j = " + std::to_string(k % nv) +
+         ")";
+}
+
+void validate_net(const KnotVector& u, const KnotVector& v, const std::vector<Vec3>& points,
+                  const std::vector<double>& weights) {
+  const std::size_t nu = static_cast<std::size_t>(u.control_count());
+  const std::size_t nv = static_cast<std::size_t>(v.control_count());
+  if (points.size() != nu * nv) {
+    throw_invalid("control_points", "the knot vectors and degrees make a " + std::to_string(nu) +
+                                        " x " + std::to_string(nv) + " net of " +
+                                        std::to_string(nu * nv) + " points, but " +
+                                        std::to_string(points.size()) + " were given");
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    for (double c : points[k]) {
+      if (!std::isfinite(c)) {
+        throw_invalid("control_points", "point " + net_position(k, v.control_count()) +
+                                            " has a non-finite coordinate (" + format_number(c) +
+                                            ")");
+      }
+    }
+  }
+  if (weights.empty()) return;
+  if (weights.size() != points.size()) {
+    throw_invalid("weights", std::to_string(weights.size()) +
+                                 " weights given; a rational surface needs one per control "
+                                 "point (" +
+                                 std::to_string(points.size()) + "), a polynomial one none");
+  }
+  for (std::size_t k = 0; k < weights.size(); ++k) {
+    if (!std::isfinite(weights[k]) || !(weights[k] > 0.0)) {
+      throw_invalid("weights", "weight " + net_position(k, v.control_count()) + " is " +
+                                   format_number(weights[k]) + "; weights must be finite and > 0");
+    }
+  }
+}
+
+Eigen::Vector3d to_eigen(const Vec3& a) {
+  return Eigen::Vector3d(a[0], a[1], a[2]);
+}
+Vec3 to_vec3(const Eigen::Vector3d& a) {
+  return {a.x(), a.y(), a.z()};
+}
+
+double binomial(int n, int k) {
+  double c = 1.0;
+  for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+  return c;
+}
+
+// |Pu x Pv| against |Pu|^2 + |Pv|^2: scale-free, and it catches a vanishing
+// Pu or Pv (a pole, a collapsed edge) even when rounding leaves a tiny,
+// arbitrarily directed remainder there (rational surfaces do).
+bool degenerate(const Eigen::Vector3d& pu, const Eigen::Vector3d& pv, double cross_length) {
+  return !(cross_length > 1e-12 * (pu.squaredNorm() + pv.squaredNorm()));
+}
+
+std::string at_parameters(double u, double v) {
+  return "(u, v) = (" + format_number(u) + ", " + format_number(v) + ")";
+}
+
+}  // namespace
+
+BSplineSurface::BSplineSurface(KnotVector knots_u, KnotVector knots_v,
+                               std::vector<Vec3> control_points, std::vector<double> weights)
+    : knots_u_(std::move(knots_u)),
+      knots_v_(std::move(knots_v)),
+      points_(std::move(control_points)),
+      weights_(std::move(weights)) {
+  validate_net(knots_u_, knots_v_, points_, weights_);
+}
+
+BSplineSurface::BSplineSurface(int degree_u, int degree_v, std::vector<double> knots_u,
+                               std::vector<double> knots_v, std::vector<Vec3> control_points,
+                               std::vector<double> weights)
+    : BSplineSurface(make_knots(degree_u, std::move(knots_u), "degree_u", "knots_u"),
+                     make_knots(degree_v, std::move(knots_v), "degree_v", "knots_v"),
+                     std::move(control_points), std::move(weights)) {}
+
+BSplineSurface BSplineSurface::uniform(int degree_u, int degree_v, int count_u, int count_v,
+                                       std::vector<Vec3> control_points,
+                                       std::vector<double> weights) {
+  return BSplineSurface(make_uniform_knots(degree_u, count_u, "degree_u", "count_u", "knots_u"),
+                        make_uniform_knots(degree_v, count_v, "degree_v", "count_v", "knots_v"),
+                        std::move(control_points), std::move(weights));
+}
+
+BSplineSurface BSplineSurface::with_control_points(std::vector<Vec3> control_points) const {
+  return BSplineSurface(knots_u_, knots_v_, std::move(control_points), weights_);
+}
+
+Vec3 BSplineSurface::point(double u, double v) const {
+  return derivatives(u, v, 0)[0][0];
+}
+
+SurfacePoint BSplineSurface::evaluate(double u, double v) const {
+  const auto d = derivatives(u, v, 2);
+  SurfacePoint s;
+  s.position = d[0][0];
+  s.du = d[1][0];
+  s.dv = d[0][1];
+  s.duu = d[2][0];
+  s.duv = d[1][1];
+  s.dvv = d[0][2];
+  return s;
+}
+
+std::vector<std::vector<Vec3>> BSplineSurface::derivatives(double u, double v, int order) const {
+  if (order < 0) throw_invalid("order", std::to_string(order) + " is negative");
+  const int span_u = knots_u_.find_span(u, "u");
+  const int span_v = knots_v_.find_span(v, "v");
+  const int p = degree_u();
+  const int q = degree_v();
+  const Eigen::MatrixXd nu = knots_u_.basis_function_derivatives(span_u, u, order);
+  const Eigen::MatrixXd nv = knots_v_.basis_function_derivatives(span_v, v, order);
+  const bool rational = is_rational();
+
+  // Derivatives of the homogeneous surface (w x, w y, w z, w), A3.6; for a
+  // polynomial surface the fourth coordinate is unused.
+  std::vector<std::vector<Eigen::Vector4d>> a(
+      static_cast<std::size_t>(order + 1),
+      std::vector<Eigen::Vector4d>(static_cast<std::size_t>(order + 1), Eigen::Vector4d::Zero()));
+  std::vector<Eigen::Vector4d> row(static_cast<std::size_t>(q + 1));
+  for (int k = 0; k <= order; ++k) {
+    for (int s = 0; s <= q; ++s) {
+      Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+      const int j = span_v - q + s;
+      for (int r = 0; r <= p; ++r) {
+        const int i = span_u - p + r;
+        const Vec3& c = points_[static_cast<std::size_t>(index(i, j))];
+        const double w = rational ? weights_[static_cast<std::size_t>(index(i, j))] : 1.0;
+        const double b = nu(k, r);
+        sum += b * Eigen::Vector4d(w * c[0], w * c[1], w * c[2], w);
+      }
+      row[static_cast<std::size_t>(s)] = sum;
+    }
+    for (int l = 0; k + l <= order; ++l) {
+      Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+      for (int s = 0; s <= q; ++s) sum += nv(l, s) * row[static_cast<std::size_t>(s)];
+      a[k][l] = sum;
+    }
+  }
+
+  std::vector<std::vector<Vec3>> skl(
+      static_cast<std::size_t>(order + 1),
+      std::vector<Vec3>(static_cast<std::size_t>(order + 1), Vec3{0.0, 0.0, 0.0}));
+  if (!rational) {
+    // Weights are all 1 and their derivatives exactly 0: skip the quotient
+    // rule, whose rounding would spoil exact polynomial results.
+    for (int k = 0; k <= order; ++k) {
+      for (int l = 0; k + l <= order; ++l) skl[k][l] = to_vec3(a[k][l].head<3>());
+    }
+    return skl;
+  }
+  // Quotient rule for S = A / w (A4.4).
+  std::vector<std::vector<Eigen::Vector3d>> s(
+      static_cast<std::size_t>(order + 1),
+      std::vector<Eigen::Vector3d>(static_cast<std::size_t>(order + 1), Eigen::Vector3d::Zero()));
+  const double w00 = a[0][0][3];
+  for (int k = 0; k <= order; ++k) {
+    for (int l = 0; k + l <= order; ++l) {
+      Eigen::Vector3d v3 = a[k][l].head<3>();
+      for (int j = 1; j <= l; ++j) v3 -= binomial(l, j) * a[0][j][3] * s[k][l - j];
+      for (int i = 1; i <= k; ++i) {
+        v3 -= binomial(k, i) * a[i][0][3] * s[k - i][l];
+        Eigen::Vector3d v2 = Eigen::Vector3d::Zero();
+        for (int j = 1; j <= l; ++j) v2 += binomial(l, j) * a[i][j][3] * s[k - i][l - j];
+        v3 -= binomial(k, i) * v2;
+      }
+      s[k][l] = v3 / w00;
+      skl[k][l] = to_vec3(s[k][l]);
+    }
+  }
+  return skl;
+}
+
+std::optional<Vec3> BSplineSurface::try_normal(double u, double v) const {
+  const auto d = derivatives(u, v, 1);
+  const Eigen::Vector3d pu = to_eigen(d[1][0]);
+  const Eigen::Vector3d pv = to_eigen(d[0][1]);
+  const Eigen::Vector3d n = pu.cross(pv);
+  const double length = n.norm();
+  if (degenerate(pu, pv, length)) return std::nullopt;
+  return to_vec3(n / length);
+}
+
+Vec3 BSplineSurface::normal(double u, double v) const {
+  const std::optional<Vec3> n = try_normal(u, v);
+  if (!n) {
+    throw Error(Status::invalid_argument,
+                at_parameters(u, v) +
+                    ": the tangent plane is degenerate (Pu and Pv are parallel or zero), so "
+                    "the normal is undefined there");
+  }
+  return *n;
+}
+
+Curvature BSplineSurface::curvature(double u, double v) const {
+  const SurfacePoint s = evaluate(u, v);
+  const Eigen::Vector3d pu = to_eigen(s.du);
+  const Eigen::Vector3d pv = to_eigen(s.dv);
+  const Eigen::Vector3d cross = pu.cross(pv);
+  const double length = cross.norm();
+  if (degenerate(pu, pv, length)) {
+    throw Error(Status::invalid_argument,
+                at_parameters(u, v) +
+                    ": the tangent plane is degenerate (Pu and Pv are parallel or zero), so "
+                    "the curvature is undefined there");
+  }
+  const Eigen::Vector3d n = cross / length;
+  const double e = pu.dot(pu);
+  const double f = pu.dot(pv);
+  const double g = pv.dot(pv);
+  const double l = to_eigen(s.duu).dot(n);
+  const double m = to_eigen(s.duv).dot(n);
+  const double nn = to_eigen(s.dvv).dot(n);
+  // EG - F^2 = |Pu x Pv|^2, the cancellation-free form.
+  const double det = length * length;
+
+  Curvature c;
+  c.normal = to_vec3(n);
+  c.gaussian = (l * nn - m * m) / det;
+  c.mean = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
+  const double discriminant = std::sqrt(std::max(0.0, c.mean * c.mean - c.gaussian));
+  c.k1 = c.mean + discriminant;
+  c.k2 = c.mean - discriminant;
+
+  // Principal directions: II w = k I w in (du, dv); the solver's eigenvectors
+  // are I-orthonormal, so w0 Pu + w1 Pv is already a unit tangent. At an
+  // umbilic any orthonormal pair is right.
+  Eigen::Matrix2d first;
+  first << e, f, f, g;
+  Eigen::Matrix2d second;
+  second << l, m, m, nn;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> solver(second, first);
+  const Eigen::Vector2d w = solver.eigenvectors().col(1);  // eigenvalues ascend: k1 is last
+  const Eigen::Vector3d d1 = (w(0) * pu + w(1) * pv).normalized();
+  c.direction1 = to_vec3(d1);
+  c.direction2 = to_vec3(n.cross(d1));
+  return c;
+}
+
+BasisWeights BSplineSurface::basis_weights(double u, double v) const {
+  const int span_u = knots_u_.find_span(u, "u");
+  const int span_v = knots_v_.find_span(v, "v");
+  const int p = degree_u();
+  const int q = degree_v();
+  const Eigen::MatrixXd nu = knots_u_.basis_function_derivatives(span_u, u, 1);
+  const Eigen::MatrixXd nv = knots_v_.basis_function_derivatives(span_v, v, 1);
+
+  BasisWeights b;
+  const std::size_t count = static_cast<std::size_t>((p + 1) * (q + 1));
+  b.indices.reserve(count);
+  b.alpha.reserve(count);
+  b.beta.reserve(count);
+  b.gamma.reserve(count);
+  for (int r = 0; r <= p; ++r) {
+    for (int s = 0; s <= q; ++s) {
+      b.indices.push_back(index(span_u - p + r, span_v - q + s));
+      b.alpha.push_back(nu(0, r) * nv(0, s));
+      b.beta.push_back(nu(1, r) * nv(0, s));
+      b.gamma.push_back(nu(0, r) * nv(1, s));
+    }
+  }
+  if (!is_rational()) return b;
+
+  // R_k = N_k w_k / W,  dR_k = (dN_k w_k - R_k dW) / W.
+  double w = 0.0;
+  double wu = 0.0;
+  double wv = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double wk = weights_[static_cast<std::size_t>(b.indices[k])];
+    w += b.alpha[k] * wk;
+    wu += b.beta[k] * wk;
+    wv += b.gamma[k] * wk;
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    const double wk = weights_[static_cast<std::size_t>(b.indices[k])];
+    const double r = b.alpha[k] * wk / w;
+    b.beta[k] = (b.beta[k] * wk - r * wu) / w;
+    b.gamma[k] = (b.gamma[k] * wk - r * wv) / w;
+    b.alpha[k] = r;
+  }
+  return b;
+}
+
+}  // namespace linea::bspline

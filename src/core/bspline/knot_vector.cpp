@@ -1,0 +1,198 @@
+// Knot vector validation and the basis-function algorithms of The NURBS Book (A2.1-A2.3).
+#include "core/bspline/knot_vector.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/bspline/messages.h"
+#include "core/error.h"
+
+namespace linea::bspline {
+
+using detail::format_number;
+using detail::throw_invalid;
+
+namespace {
+
+void validate(int degree, const std::vector<double>& knots, const std::string& name) {
+  if (degree < 1 || degree > max_degree) {
+    throw_invalid(
+        name, "degree " + std::to_string(degree) + " is not in 1.." + std::to_string(max_degree));
+  }
+  const std::size_t order = static_cast<std::size_t>(degree) + 1;
+  if (knots.size() < 2 * order) {
+    throw_invalid(name, std::to_string(knots.size()) +
+                            " knots cannot make a clamped knot vector of degree " +
+                            std::to_string(degree) + " (it needs at least " +
+                            std::to_string(2 * order) + ")");
+  }
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (!std::isfinite(knots[i])) {
+      throw_invalid(name, "knot " + std::to_string(i) + " is " + format_number(knots[i]) +
+                              ", not a finite number");
+    }
+    if (i > 0 && knots[i] < knots[i - 1]) {
+      throw_invalid(name, "knot " + std::to_string(i) + " (" + format_number(knots[i]) +
+                              ") is smaller than knot " + std::to_string(i - 1) + " (" +
+                              format_number(knots[i - 1]) + "); knots must be non-decreasing");
+    }
+  }
+  // Walk the runs of equal knots: the first and last must be exactly p + 1
+  // long (clamped), interior ones at most p (a longer run would split the
+  // surface into disconnected pieces).
+  std::size_t run_start = 0;
+  while (run_start < knots.size()) {
+    std::size_t run_end = run_start;
+    while (run_end + 1 < knots.size() && knots[run_end + 1] == knots[run_start]) ++run_end;
+    const std::size_t run = run_end - run_start + 1;
+    const bool first = run_start == 0;
+    const bool last = run_end + 1 == knots.size();
+    const std::string where = "knot " + std::to_string(run_start) + " (" +
+                              format_number(knots[run_start]) + ") is repeated " +
+                              std::to_string(run) + " time" + (run == 1 ? "" : "s");
+    if (first && last) {
+      throw_invalid(name, "all knots are equal (" + format_number(knots[0]) +
+                              "): the parameter domain is empty");
+    }
+    if ((first || last) && run != order) {
+      throw_invalid(name, where + "; a clamped knot vector repeats its " +
+                              (first ? "first" : "last") +
+                              " knot exactly degree + 1 = " + std::to_string(order) + " times");
+    }
+    if (!first && !last && run > order - 1) {
+      throw_invalid(name, where + "; interior knots may repeat at most degree = " +
+                              std::to_string(degree) + " times");
+    }
+    run_start = run_end + 1;
+  }
+}
+
+}  // namespace
+
+KnotVector::KnotVector(int degree, std::vector<double> knots, const std::string& name)
+    : degree_(degree), knots_(std::move(knots)) {
+  validate(degree_, knots_, name);
+}
+
+KnotVector KnotVector::clamped_uniform(int degree, int control_count, double start, double end,
+                                       const std::string& name) {
+  if (degree < 1 || degree > max_degree) {
+    throw_invalid(
+        name, "degree " + std::to_string(degree) + " is not in 1.." + std::to_string(max_degree));
+  }
+  if (control_count < degree + 1) {
+    throw_invalid(name, std::to_string(control_count) + " control points are too few for degree " +
+                            std::to_string(degree) + " (it needs at least " +
+                            std::to_string(degree + 1) + ")");
+  }
+  if (!std::isfinite(start) || !std::isfinite(end) || !(start < end)) {
+    throw_invalid(name, "the domain [" + format_number(start) + ", " + format_number(end) +
+                            "] is not a finite, non-empty interval");
+  }
+  const int spans = control_count - degree;
+  std::vector<double> knots;
+  knots.reserve(static_cast<std::size_t>(control_count + degree + 1));
+  knots.insert(knots.end(), static_cast<std::size_t>(degree + 1), start);
+  for (int i = 1; i < spans; ++i) {
+    // Computed from the index (not accumulated) so the knots are as exact as can be.
+    knots.push_back(start + (end - start) * (static_cast<double>(i) / spans));
+  }
+  knots.insert(knots.end(), static_cast<std::size_t>(degree + 1), end);
+  return KnotVector(degree, std::move(knots), name);
+}
+
+int KnotVector::multiplicity(double t) const {
+  const auto range = std::equal_range(knots_.begin(), knots_.end(), t);
+  return static_cast<int>(range.second - range.first);
+}
+
+int KnotVector::find_span(double t, const std::string& parameter) const {
+  detail::check_parameter(parameter, t, start(), end());
+  const int n = control_count() - 1;
+  if (t >= knots_[static_cast<std::size_t>(n + 1)]) return n;
+  // The last index s in [p, n] with u_s <= t (upper_bound finds the first knot > t).
+  const auto first = knots_.begin() + degree_;
+  const auto last = knots_.begin() + n + 1;
+  return static_cast<int>(std::upper_bound(first, last, t) - knots_.begin()) - 1;
+}
+
+std::vector<double> KnotVector::basis_functions(int span, double t) const {
+  const int p = degree_;
+  std::vector<double> n(static_cast<std::size_t>(p + 1), 0.0);
+  std::vector<double> left(static_cast<std::size_t>(p + 1), 0.0);
+  std::vector<double> right(static_cast<std::size_t>(p + 1), 0.0);
+  n[0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - knots_[span + 1 - j];
+    right[j] = knots_[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      const double temp = n[r] / (right[r + 1] + left[j - r]);
+      n[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    n[j] = saved;
+  }
+  return n;
+}
+
+Eigen::MatrixXd KnotVector::basis_function_derivatives(int span, double t, int order) const {
+  const int p = degree_;
+  Eigen::MatrixXd ders = Eigen::MatrixXd::Zero(order + 1, p + 1);
+  // ndu holds the basis functions (upper triangle) and the knot differences
+  // (lower triangle) of the triangular scheme.
+  Eigen::MatrixXd ndu(p + 1, p + 1);
+  std::vector<double> left(static_cast<std::size_t>(p + 1), 0.0);
+  std::vector<double> right(static_cast<std::size_t>(p + 1), 0.0);
+  ndu(0, 0) = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - knots_[span + 1 - j];
+    right[j] = knots_[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu(j, r) = right[r + 1] + left[j - r];
+      const double temp = ndu(r, j - 1) / ndu(j, r);
+      ndu(r, j) = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu(j, j) = saved;
+  }
+  for (int j = 0; j <= p; ++j) ders(0, j) = ndu(j, p);
+
+  const int top = std::min(order, p);
+  Eigen::MatrixXd a(2, p + 1);
+  for (int r = 0; r <= p; ++r) {
+    int s1 = 0;
+    int s2 = 1;
+    a(0, 0) = 1.0;
+    for (int k = 1; k <= top; ++k) {
+      double d = 0.0;
+      const int rk = r - k;
+      const int pk = p - k;
+      if (r >= k) {
+        a(s2, 0) = a(s1, 0) / ndu(pk + 1, rk);
+        d = a(s2, 0) * ndu(rk, pk);
+      }
+      const int j1 = rk >= -1 ? 1 : -rk;
+      const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
+      for (int j = j1; j <= j2; ++j) {
+        a(s2, j) = (a(s1, j) - a(s1, j - 1)) / ndu(pk + 1, rk + j);
+        d += a(s2, j) * ndu(rk + j, pk);
+      }
+      if (r <= pk) {
+        a(s2, k) = -a(s1, k - 1) / ndu(pk + 1, r);
+        d += a(s2, k) * ndu(r, pk);
+      }
+      ders(k, r) = d;
+      std::swap(s1, s2);
+    }
+  }
+  double factor = p;
+  for (int k = 1; k <= top; ++k) {
+    ders.row(k) *= factor;
+    factor *= p - k;
+  }
+  return ders;
+}
+
+}  // namespace linea::bspline
