@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/mesh/mesh_data.h"
+#include "core/mesh/region_edit.h"
 
 namespace linea::mesh {
 
@@ -72,7 +73,16 @@ class ControlMesh {
 
   TopologySummary summary(Scheme scheme) const;
 
+  // Replaces faces and vertices in O(size of the edit): removed faces and
+  // vertices go, new ones come, indices stay compact. Everything is checked
+  // before anything changes (Error(invalid_argument/invalid_mesh) naming the
+  // element); the new faces must join the rest into a 2-manifold again.
+  TopologyEdit replace_region(const RegionEdit& edit);
+
  private:
+  void check_region(const RegionEdit& edit) const;
+  void move_vertex(int32_t from, int32_t to);
+  void move_face(int32_t from, int32_t to);
   void check_vertex(int32_t v, const char* parameter) const;
   void check_edge(int32_t v0, int32_t v1) const;
 
