@@ -82,6 +82,28 @@ EdgeFaces ControlMesh::edge_faces(int32_t a, int32_t b) const {
   return result;
 }
 
+int32_t ControlMesh::face_of_directed_edge(int32_t a, int32_t b) const {
+  if (a < 0 || static_cast<std::size_t>(a) >= positions_.size()) return -1;
+  for (int32_t f : vertex_faces(a)) {
+    const auto& loop = face(f);
+    const int32_t k = corner_of(loop, a);
+    if (loop[(k + 1) % loop.size()] == b) return f;
+  }
+  return -1;
+}
+
+std::vector<int32_t> ControlMesh::neighbours(int32_t v) const {
+  std::vector<int32_t> out;
+  for (int32_t f : vertex_faces(v)) {
+    const auto& loop = face(f);
+    const auto n = static_cast<int32_t>(loop.size());
+    const int32_t k = corner_of(loop, v);
+    for (int32_t w : {loop[(k + 1) % n], loop[(k + n - 1) % n]})
+      if (std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+  }
+  return out;
+}
+
 bool ControlMesh::is_boundary_vertex(int32_t v) const {
   // v is on the boundary when one of its edges has a single face.
   for (int32_t f : vertex_faces(v)) {

@@ -55,6 +55,10 @@ class ControlMesh {
   bool is_boundary_edge(int32_t a, int32_t b) const { return edge_faces(a, b).count == 1; }
   bool is_boundary_vertex(int32_t v) const;
   bool is_isolated(int32_t v) const { return vertex_faces(v).empty(); }
+  // The face whose loop runs a -> b (the face on the left of that edge), or -1.
+  int32_t face_of_directed_edge(int32_t a, int32_t b) const;
+  // The vertices sharing an edge with v, in no particular order.
+  std::vector<int32_t> neighbours(int32_t v) const;
   // Number of edges at v.
   std::size_t valence(int32_t v) const;
 

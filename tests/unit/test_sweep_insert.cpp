@@ -1,0 +1,183 @@
+// Unit tests of feature insertion into the control mesh: topology, locality, heights, limit cross-section.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/error.h"
+#include "core/mesh/control_mesh.h"
+#include "core/subdiv/surface.h"
+#include "core/sweep/checks.h"
+#include "core/sweep/feature_builder.h"
+#include "support/core_meshes.h"
+
+namespace linea::sweep {
+namespace {
+
+using test::to_mesh_data;
+
+// A tent of width 0.6 and height 0.4, drawn anywhere (here in the xz-plane at y = 5).
+std::vector<Vec3> tent() { return {{-0.3, 5, 0}, {-0.15, 5, 0.4}, {0.15, 5, 0.4}, {0.3, 5, 0}}; }
+
+FeatureParams rib_along_row(int row, int from, int to, int nx, FeatureClass c = FeatureClass::rib) {
+  FeatureParams p;
+  p.feature_class = c;
+  p.section.points = tent();
+  for (int i = from; i <= to; ++i) p.directrix.vertices.push_back(row * (nx + 1) + i);
+  return p;
+}
+
+std::vector<Vec3> up_normals(std::size_t n) { return std::vector<Vec3>(n, Vec3{0, 0, 1}); }
+
+struct Inserted {
+  mesh::TopologyEdit report;
+  FeatureEdit feature;
+};
+
+Inserted insert(mesh::ControlMesh& mesh, const FeatureParams& params, const std::vector<Vec3>& normals) {
+  EXPECT_TRUE(check_feature(params, mesh).empty());
+  Inserted result;
+  result.feature = build_feature_edit(mesh, params, normals);
+  result.report = mesh.replace_region(result.feature.edit);
+  return result;
+}
+
+// Index after the edit of a vertex that existed before it.
+int32_t after(const mesh::TopologyEdit& report, int32_t v) {
+  for (const auto& [from, to] : report.moved_vertices)
+    if (from == v) return to;
+  return v;
+}
+
+TEST(SweepInsert, OpenRibOnAPlaneKeepsTopologyAndEverythingOutside) {
+  const int nx = 10, ny = 6;
+  mesh::ControlMesh mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  const mesh::MeshData before = mesh.to_mesh_data();
+  const FeatureParams params = rib_along_row(3, 2, 7, nx);
+  const Inserted done = insert(mesh, params, up_normals(6));
+
+  // A valid 2-manifold with the same Euler characteristic and one boundary.
+  EXPECT_NO_THROW(mesh::ControlMesh check(mesh.to_mesh_data()));
+  const mesh::TopologySummary s = mesh.summary(mesh::Scheme::catmull_clark);
+  EXPECT_EQ(s.euler_characteristic, 1);
+  EXPECT_EQ(s.boundary_loops, 1u);
+  EXPECT_EQ(s.components, 1u);
+  // 6 directrix vertices go, 6 sections of 4 points come.
+  EXPECT_EQ(s.vertices, before.vertex_count() - 6 + 24);
+  // Every vertex off the directrix keeps its exact position under its mapped index.
+  std::set<int32_t> directrix(params.directrix.vertices.begin(), params.directrix.vertices.end());
+  for (int32_t v = 0; v < static_cast<int32_t>(before.vertex_count()); ++v) {
+    if (directrix.count(v)) continue;
+    const auto& p = mesh.position(after(done.report, v));
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(p[c], before.positions[3 * v + c]) << "vertex " << v;
+  }
+  // The section copies stand on the plane at the directrix vertices, 0.4 high.
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto& ids = done.report.added_vertices;
+    EXPECT_DOUBLE_EQ(mesh.position(ids[4 * i + 1])[2], 0.4);
+    EXPECT_DOUBLE_EQ(mesh.position(ids[4 * i])[2], 0.0);
+    EXPECT_DOUBLE_EQ(mesh.position(ids[4 * i])[1], 3.3);  // S0 on the left of d (+y)
+    EXPECT_DOUBLE_EQ(mesh.position(ids[4 * i + 3])[1], 2.7);
+  }
+  EXPECT_EQ(done.feature.influence_faces, (6u + 1) * 2);  // the strip of quads touching the directrix
+}
+
+// Across a regular strip Catmull-Clark converges to the uniform cubic
+// B-spline of the section's control points: at the middle of a constant rib
+// the limit height is 0.4 * 46/48.
+TEST(SweepInsert, ConstantRibLimitCrossSectionIsTheSectionsBSpline) {
+  const int nx = 12, ny = 6;
+  mesh::ControlMesh mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  const Inserted done = insert(mesh, rib_along_row(3, 2, 10, nx), up_normals(9));
+  const subdiv::Surface surface(mesh.to_mesh_data(), {});
+  // Mf's quads follow the 1-ring faces in the edit; the middle column's row 1..2 quad:
+  const std::size_t ring_faces = done.feature.edit.new_faces.size() - (8 * 3 + 2 * 3);
+  const std::size_t middle = ring_faces + 4 * 3 + 1;
+  const int32_t face = done.report.added_faces[middle];
+  const subdiv::LimitSample centre = surface.evaluate_limit(face, 0.5, 0.5);
+  EXPECT_NEAR(centre.position[2], 0.4 * 46.0 / 48.0, 1e-9);
+  EXPECT_NEAR(centre.position[1], 3.0, 1e-9);  // on the directrix, by symmetry
+}
+
+TEST(SweepInsert, GrooveGoesDownAndBumpVanishesAtItsEnds) {
+  const int nx = 10, ny = 6;
+  mesh::ControlMesh groove_mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  const Inserted groove = insert(groove_mesh, rib_along_row(3, 2, 7, nx, FeatureClass::groove), up_normals(6));
+  EXPECT_DOUBLE_EQ(groove_mesh.position(groove.report.added_vertices[1])[2], -0.4);
+
+  mesh::ControlMesh bump_mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  const mesh::MeshData before = bump_mesh.to_mesh_data();
+  const FeatureParams bump = rib_along_row(3, 2, 7, nx, FeatureClass::bump);
+  const Inserted done = insert(bump_mesh, bump, up_normals(6));
+  // The endpoints stay (not split, not moved); the 4 interior vertices carry sections.
+  EXPECT_EQ(done.report.removed_vertices.size(), 4u);
+  for (int32_t end : {bump.directrix.vertices.front(), bump.directrix.vertices.back()}) {
+    const auto& p = bump_mesh.position(after(done.report, end));
+    EXPECT_EQ(p[0], before.positions[3 * end]);
+    EXPECT_EQ(p[2], 0.0);
+  }
+  EXPECT_EQ(bump_mesh.summary(mesh::Scheme::catmull_clark).euler_characteristic, 1);
+  EXPECT_NO_THROW(mesh::ControlMesh check(bump_mesh.to_mesh_data()));
+}
+
+TEST(SweepInsert, ClosedRibAroundATorusHasNoSeam) {
+  const int nu = 12, nv = 8;
+  mesh::ControlMesh mesh(to_mesh_data(test::torus(nu, nv)));
+  FeatureParams p;
+  p.section.points = {{-0.2, 0, 0}, {-0.1, 0, 0.15}, {0.1, 0, 0.15}, {0.2, 0, 0}};
+  std::vector<Vec3> normals;
+  for (int i = 0; i < nu; ++i) {  // the outer equator: j = 0, normals point away from the axis
+    p.directrix.vertices.push_back(i);
+    const auto& q = mesh.position(i);
+    normals.push_back(subdiv::normalized({q[0], q[1], 0.0}));
+  }
+  p.directrix.closed = true;
+  const Inserted done = insert(mesh, p, normals);
+  const mesh::TopologySummary s = mesh.summary(mesh::Scheme::catmull_clark);
+  EXPECT_EQ(s.genus, 1);
+  EXPECT_EQ(s.boundary_loops, 0u);
+  EXPECT_EQ(s.vertices, 96u - 12 + 48);
+  EXPECT_NO_THROW(mesh::ControlMesh check(mesh.to_mesh_data()));
+  // Every section apex stands 0.15 outside the torus's outer circle of radius 4.
+  for (int i = 0; i < nu; ++i) {
+    const auto& apex = mesh.position(done.report.added_vertices[4 * i + 1]);
+    EXPECT_NEAR(std::hypot(apex[0], apex[1]), 4.0 + 0.15, 0.11);
+  }
+}
+
+TEST(SweepInsert, CreaseOnTheFeatureBoundary) {
+  const int nx = 10, ny = 6;
+  mesh::ControlMesh mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  FeatureParams p = rib_along_row(3, 2, 7, nx);
+  p.crease_sharpness = 3.0;
+  insert(mesh, p, up_normals(6));
+  std::vector<mesh::CreaseEdge> creases;
+  mesh.copy_creases(creases);
+  EXPECT_EQ(creases.size(), 2u * 5 + 4);  // both long sides, and the sides of the end caps
+  for (const auto& c : creases) EXPECT_EQ(c.sharpness, 3.0);
+}
+
+TEST(SweepInsert, SectionWiderThanTheRingIsRefusedAndNothingChanges) {
+  const int nx = 10, ny = 6;
+  mesh::ControlMesh mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  FeatureParams p = rib_along_row(3, 2, 7, nx);
+  p.scaling.k = 5.0;  // 3 units wide on a grid of unit spacing
+  try {
+    build_feature_edit(mesh, p, up_normals(6));
+    FAIL() << "a section wider than the 1-ring was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.status(), Status::invalid_argument);
+    EXPECT_NE(std::string(e.what()).find("wider than the directrix's 1-ring"), std::string::npos);
+  }
+}
+
+TEST(SweepInsert, DirectrixThroughTheBoundaryIsRefused) {
+  const int nx = 6, ny = 4;
+  mesh::ControlMesh mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  FeatureParams p = rib_along_row(2, 0, 3, nx);  // starts on the boundary
+  EXPECT_THROW(build_feature_edit(mesh, p, up_normals(4)), Error);
+}
+
+}  // namespace
+}  // namespace linea::sweep
