@@ -349,9 +349,14 @@ TEST(SweepChecks, EveryCodeIsExercised) {
   std::set<DiagnosticCode> produced;
   for (const BadCase& c : bad_cases())
     for (const Diagnostic& d : check_feature(c.params, *c.mesh)) produced.insert(d.code);
-  for (DiagnosticCode code : all_diagnostic_codes)
+  // The construction's own codes are produced by the insertion tests.
+  std::size_t check_codes = 0;
+  for (DiagnosticCode code : all_diagnostic_codes) {
+    if (is_construction_code(code)) continue;
+    ++check_codes;
     EXPECT_EQ(produced.count(code), 1u) << "no test produces " << code_name(code);
-  EXPECT_EQ(produced.size(), all_diagnostic_codes.size());
+  }
+  EXPECT_EQ(produced.size(), check_codes);
 }
 
 // ---------------------------------------------------------------- all failures at once

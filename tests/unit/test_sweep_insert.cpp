@@ -10,6 +10,7 @@
 #include "core/subdiv/surface.h"
 #include "core/sweep/checks.h"
 #include "core/sweep/feature_builder.h"
+#include "core/sweep/insertion.h"
 #include "support/core_meshes.h"
 
 namespace linea::sweep {
@@ -177,6 +178,64 @@ TEST(SweepInsert, DirectrixThroughTheBoundaryIsRefused) {
   mesh::ControlMesh mesh(to_mesh_data(test::flat_grid(nx, ny)));
   FeatureParams p = rib_along_row(2, 0, 3, nx);  // starts on the boundary
   EXPECT_THROW(build_feature_edit(mesh, p, up_normals(4)), Error);
+}
+
+// Everything a caller can read from a surface's control mesh, for "nothing changed" checks.
+std::string digest(const subdiv::Surface& s) {
+  const mesh::MeshData d = s.control_mesh().to_mesh_data();
+  std::string out(reinterpret_cast<const char*>(d.positions.data()), d.positions.size() * sizeof(double));
+  out.append(reinterpret_cast<const char*>(d.face_vertices.data()), d.face_vertices.size() * sizeof(int32_t));
+  for (const auto& c : d.creases) out += std::to_string(c.v0) + "," + std::to_string(c.v1) + "," + std::to_string(c.sharpness) + ";";
+  return out;
+}
+
+TEST(SweepInsertion, InsertsIntoASurfaceWithLimitNormals) {
+  const int nx = 10, ny = 6;
+  subdiv::Surface surface(to_mesh_data(test::grid(nx, ny, [](int i, int j) { return 0.05 * i - 0.02 * j * j; })), {});
+  surface.refine(2);
+  const InsertionResult result = insert_feature(surface, rib_along_row(3, 2, 7, nx));
+  ASSERT_TRUE(result.diagnostics.empty()) << to_string(result.diagnostics.front());
+  EXPECT_EQ(result.influence_faces, 14u);
+  EXPECT_EQ(result.edit.removed_vertices.size(), 6u);
+  EXPECT_EQ(result.edit.added_vertices.size(), 24u);
+  EXPECT_GE(result.insert_ms, 0.0);
+  EXPECT_EQ(surface.refined_level(), 0);  // levels are refined again on request
+  surface.refine(2);
+  EXPECT_EQ(surface.control_mesh().summary(mesh::Scheme::catmull_clark).euler_characteristic, 1);
+}
+
+TEST(SweepInsertion, RefusedInsertionsReportAndChangeNothing) {
+  const int nx = 10, ny = 6;
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  const std::string before = digest(surface);
+  std::set<DiagnosticCode> produced;
+
+  FeatureParams wide = rib_along_row(3, 2, 7, nx);
+  wide.scaling.k = 5.0;
+  FeatureParams to_boundary = rib_along_row(3, 0, 4, nx);  // its first vertex is on the boundary
+  FeatureParams boss = rib_along_row(3, 2, 7, nx, FeatureClass::boss);
+  boss.section.points = {{0, 0, 0}, {0.2, 0, 0}, {0.2, 0.2, 0}, {0, 0.2, 0}};
+  boss.section.closed = true;
+  boss.directrix.curve = {{5, 3, 0}, {5, 3, 1}};
+  FeatureParams level = rib_along_row(3, 2, 7, nx);
+  level.insertion_level = 2;
+  FeatureParams bad = rib_along_row(3, 2, 7, nx);
+  bad.scaling.k = -1.0;
+  bad.directrix.vertices.push_back(9999);
+  for (const FeatureParams* p : {&wide, &to_boundary, &boss, &level, &bad}) {
+    const InsertionResult result = insert_feature(surface, *p);
+    EXPECT_FALSE(result.diagnostics.empty());
+    for (const auto& d : result.diagnostics) {
+      produced.insert(d.code);
+      EXPECT_FALSE(d.parameter.empty());
+      EXPECT_FALSE(d.message.empty());
+    }
+    EXPECT_EQ(digest(surface), before);
+  }
+  EXPECT_TRUE(produced.count(DiagnosticCode::section_wider_than_ring));
+  EXPECT_TRUE(produced.count(DiagnosticCode::feature_not_buildable));
+  EXPECT_TRUE(produced.count(DiagnosticCode::negative_scale));
+  EXPECT_TRUE(produced.count(DiagnosticCode::directrix_vertex_out_of_range));
 }
 
 }  // namespace

@@ -212,6 +212,33 @@ mesh::MeshData Surface::level_mesh_data(int32_t level) const {
   return data;
 }
 
+mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {
+  mesh::TopologyEdit report = control_.replace_region(edit);
+  refined_.reset();
+  invalidate();
+  return report;
+}
+
+std::vector<std::array<double, 3>> Surface::vertex_limit_normals(const std::vector<int32_t>& vertices) const {
+  const LimitEvaluator& limit = limit_evaluator();
+  std::vector<std::array<double, 3>> normals;
+  normals.reserve(vertices.size());
+  for (int32_t v : vertices) {
+    if (v < 0 || static_cast<std::size_t>(v) >= control_.vertex_count())
+      throw Error(Status::out_of_range, "vertices: " + std::to_string(v) + " is not a control vertex");
+    std::array<double, 3> normal{0, 0, 0};
+    for (int32_t f : control_.vertex_faces(v)) {
+      if (!limit.has_limit(f)) continue;
+      const auto& loop = control_.face(f);
+      const auto corner = static_cast<int32_t>(std::find(loop.begin(), loop.end(), v) - loop.begin());
+      normal = limit.evaluate_corner(f, corner).normal;
+      break;
+    }
+    normals.push_back(normal);
+  }
+  return normals;
+}
+
 const LimitEvaluator& Surface::limit_evaluator() const {
   if (!limit_) limit_ = std::make_unique<LimitEvaluator>(control_.to_mesh_data(), options_);
   return *limit_;

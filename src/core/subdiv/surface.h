@@ -56,6 +56,14 @@ class Surface {
   void level_corners(int32_t level, std::vector<mesh::CornerVertex>& corners) const;
   mesh::MeshData level_mesh_data(int32_t level) const;  // for writing files
 
+  // Replaces a region of the control mesh (ControlMesh::replace_region) and
+  // drops the refined levels, which the caller refines again when it needs
+  // them: the edit itself costs O(size of the edit).
+  mesh::TopologyEdit replace_region(const mesh::RegionEdit& edit);
+
+  // Unit limit normals at control vertices (each from a face around it).
+  std::vector<std::array<double, 3>> vertex_limit_normals(const std::vector<int32_t>& vertices) const;
+
   // Limit surface at (u, v) of a control face; throws for a bad face or (u, v).
   LimitSample evaluate_limit(int32_t face, double u, double v) const;
   // Limit position (and unit normal if requested) of every vertex of a level.

@@ -72,6 +72,10 @@ const char* code_name(DiagnosticCode code) {
       return "insertion_level_invalid";
     case DiagnosticCode::crease_sharpness_negative:
       return "crease_sharpness_negative";
+    case DiagnosticCode::section_wider_than_ring:
+      return "section_wider_than_ring";
+    case DiagnosticCode::feature_not_buildable:
+      return "feature_not_buildable";
   }
   return "unknown";
 }

@@ -42,10 +42,19 @@ enum class DiagnosticCode : int {
   non_finite_value = 25,           // NaN or infinity in any number
   insertion_level_invalid = 26,    // below -1 (-1 means "the default level")
   crease_sharpness_negative = 27,  // feature-boundary crease sharpness < 0
+  // Found while building the feature, after the checks passed (SPEC 2.3's
+  // footprint rule, and what the construction cannot do yet).
+  section_wider_than_ring = 28,    // a face of the directrix's 1-ring would turn over
+  feature_not_buildable = 29,      // e.g. no anchor beyond an open end, an unsupported class
 };
 
+// The codes only the construction finds; check_feature produces the others.
+inline bool is_construction_code(DiagnosticCode code) {
+  return code == DiagnosticCode::section_wider_than_ring || code == DiagnosticCode::feature_not_buildable;
+}
+
 // Every code, in numeric order (for hosts listing them and for tests).
-inline constexpr std::array<DiagnosticCode, 28> all_diagnostic_codes = {
+inline constexpr std::array<DiagnosticCode, 30> all_diagnostic_codes = {
     DiagnosticCode::negative_scale,
     DiagnosticCode::monotone_equal_factors,
     DiagnosticCode::monotone_closed_directrix,
@@ -74,6 +83,8 @@ inline constexpr std::array<DiagnosticCode, 28> all_diagnostic_codes = {
     DiagnosticCode::non_finite_value,
     DiagnosticCode::insertion_level_invalid,
     DiagnosticCode::crease_sharpness_negative,
+    DiagnosticCode::section_wider_than_ring,
+    DiagnosticCode::feature_not_buildable,
 };
 
 // The stable snake_case name hosts and JSON reports print ("negative_scale");

@@ -75,9 +75,10 @@ std::vector<std::vector<int32_t>> split_if_concave(const std::vector<int32_t>& l
 FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParams& params,
                                const std::vector<Vec3>& normals) {
   if (sweeps_region(params.feature_class)) {
-    throw Error(Status::unsupported, std::string("class: ") + class_name(params.feature_class) +
-                                         " is swept along a curve in space; only rib, groove, bump "
-                                         "and cavity are inserted along a mesh path");
+    throw FeatureBuildError(DiagnosticCode::feature_not_buildable, "class",
+                            std::string(class_name(params.feature_class)) +
+                                " features (swept along a curve in space) are not built yet; rib, "
+                                "groove, bump and cavity are");
   }
   const DirectrixPath path = normalise_directrix(params.directrix);
   const curves::Polyline polyline = directrix_polyline(path, mesh);
@@ -90,7 +91,15 @@ FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParam
   auto collapsed = [&](std::size_t i) { return scales[i].width == 0.0 && scales[i].height == 0.0; };
   const bool start_collapses = !path.closed && collapsed(0);
   const bool end_collapses = !path.closed && collapsed(n - 1);
-  const DirectrixSplit split = split_directrix(mesh, path, start_collapses, end_collapses);
+  DirectrixSplit split;
+  try {
+    split = split_directrix(mesh, path, start_collapses, end_collapses);
+  } catch (const Error& error) {
+    const std::string text = error.what();
+    const auto colon = text.find(": ");
+    throw FeatureBuildError(DiagnosticCode::feature_not_buildable, text.substr(0, colon),
+                            colon == std::string::npos ? text : text.substr(colon + 2));
+  }
 
   FeatureEdit result;
   result.section_points = m;
@@ -132,10 +141,10 @@ FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParam
   for (const auto& [f, loop] : ring) {
     const Vec3 before = newell_normal(mesh.face(f), Positions(mesh, {}));
     if (dot(newell_normal(loop, at), before) <= 0.0) {
-      throw Error(Status::invalid_argument,
-                  "section: the section is wider than the directrix's 1-ring: face " + std::to_string(f) +
-                      " next to the directrix would turn over (use a narrower section, a smaller "
-                      "scale, or insert at a coarser level)");
+      throw FeatureBuildError(DiagnosticCode::section_wider_than_ring, "section",
+                              "the section is wider than the directrix's 1-ring: face " + std::to_string(f) +
+                                  " next to the directrix would turn over (use a narrower section, a "
+                                  "smaller scale, or insert at a coarser level)");
     }
     edit.remove_faces.push_back(f);
     for (auto& piece : split_if_concave(loop, at)) edit.new_faces.push_back(std::move(piece));

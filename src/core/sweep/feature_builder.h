@@ -1,10 +1,14 @@
 // The feature mesh Mf and its gluing into the cut directrix 1-ring, as one local region edit (SPEC 2.5-2.6).
 #pragma once
 
+#include <string>
 #include <vector>
+
+#include "core/error.h"
 
 #include "core/mesh/control_mesh.h"
 #include "core/mesh/region_edit.h"
+#include "core/sweep/diagnostic.h"
 #include "core/sweep/feature_params.h"
 
 namespace linea::sweep {
@@ -16,6 +20,17 @@ struct FeatureEdit {
   std::size_t directrix_vertices = 0;  // n: columns of Mf
 };
 
+// A feature the construction cannot build, as the diagnostic a stylist sees.
+class FeatureBuildError : public Error {
+ public:
+  FeatureBuildError(DiagnosticCode code, const std::string& parameter, const std::string& message)
+      : Error(Status::invalid_argument, parameter + ": " + message), diagnostic_{code, parameter, message} {}
+  const Diagnostic& diagnostic() const { return diagnostic_; }
+
+ private:
+  Diagnostic diagnostic_;
+};
+
 // Builds the edit for a rib, groove, bump or cavity whose parameters passed
 // check_feature. `normals` are the surface normals at the directrix vertices
 // (in the order of the normalised path). The m x n feature mesh replaces the
@@ -24,8 +39,9 @@ struct FeatureEdit {
 // become quads between them, full-size open ends close with a fan of
 // triangles to the anchor Pa, vanishing ends collapse onto the endpoint, and
 // a 1-ring quad made concave is split in two triangles. Throws
-// Error(invalid_argument) when the section is wider than the 1-ring (a face
-// of the ring would turn over), naming the directrix vertex.
+// FeatureBuildError when the section is wider than the 1-ring (a face of
+// the ring would turn over) or the cut cannot be made (an end on the
+// boundary, no anchor), naming the directrix vertex.
 FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParams& params,
                                const std::vector<Vec3>& normals);
 

@@ -1,0 +1,26 @@
+// Inserting a sweep-like feature into a surface: checks, construction, local edit, report.
+#pragma once
+
+#include <vector>
+
+#include "core/mesh/region_edit.h"
+#include "core/subdiv/surface.h"
+#include "core/sweep/diagnostic.h"
+#include "core/sweep/feature_params.h"
+
+namespace linea::sweep {
+
+struct InsertionResult {
+  std::vector<Diagnostic> diagnostics;  // empty when the feature was inserted
+  mesh::TopologyEdit edit;              // what changed in the control mesh
+  std::size_t influence_faces = 0;      // faces of the directrix 1-ring replaced
+  double insert_ms = 0.0;               // the construction and the edit, nothing else
+};
+
+// Checks every parameter (all failures at once), builds the feature and
+// applies it as one local edit of the control mesh. On any diagnostic the
+// surface is left exactly as it was. The feature goes into the control
+// mesh (insertion level 0); other levels are reported as not buildable yet.
+InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
+
+}  // namespace linea::sweep
