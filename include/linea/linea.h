@@ -131,9 +131,9 @@ LINEA_API linea_status linea_surface_options_init(linea_surface_options* options
 
 /** Creates a surface from arrays (all copied).
  * @param options NULL for defaults, else initialised by linea_surface_options_init().
- * @param positions #vertex_count by 3 coordinates.
+ * @param positions @p vertex_count by 3 coordinates.
  * @param vertex_count number of vertices (> 0).
- * @param face_sizes #face_count vertex counts, each ≥ 3.
+ * @param face_sizes @p face_count vertex counts, each ≥ 3.
  * @param face_count number of faces (> 0).
  * @param face_vertices concatenated face loops, sum(face_sizes) indices.
  * @param face_vertex_count length of @p face_vertices.
@@ -167,6 +167,8 @@ LINEA_API void linea_surface_release(linea_surface surface);
 
 /** Writes level @p level of the surface to a file chosen by extension:
  * .obj (crease and corner tags kept), .ply, .off, .stl (triangulated).
+ * @param surface the surface to write.
+ * @param path output file name (UTF-8); its extension picks the format.
  * @param level 0 for the control mesh, else a level made by linea_surface_refine(). */
 LINEA_API linea_status linea_surface_write_file(linea_surface surface, const char* path,
                                                 int32_t level);
@@ -260,9 +262,13 @@ LINEA_API linea_status linea_surface_level_faces(linea_surface surface, int32_t 
  * Points of the limit surface, evaluated exactly by OpenSubdiv. @{ */
 
 /** Evaluates the limit surface at (u, v) of control face @p face.
- * Quads use u, v in [0,1]²; triangles the barycentric (u, v, 1−u−v) with
- * u, v ≥ 0, u + v ≤ 1; an n-gon uses OpenSubdiv's quadrangulated
- * parameterisation (Bfr::Parameterization).
+ * The domain is OpenSubdiv's Bfr::Parameterization of the face: a quad
+ * uses u, v in [0,1]²; under Loop a triangle uses u, v ≥ 0, u + v ≤ 1;
+ * other faces (triangles under Catmull-Clark included) are split into
+ * quadrilateral sub-faces (see docs/c-api.md).
+ * @param surface the surface to evaluate.
+ * @param face index of a control-mesh face.
+ * @param u, v parameter of the point inside @p face.
  * @param position 3 doubles, required.
  * @param du, dv 3 doubles each, or NULL: first derivatives.
  * @param normal 3 doubles or NULL: unit normal (du × dv normalised). */
@@ -272,10 +278,213 @@ LINEA_API linea_status linea_surface_limit_evaluate(linea_surface surface, int32
 
 /** Limit position (and optionally unit normal) of every vertex of level
  * @p level; @p capacity is the number of vertices each buffer holds.
- * @param normals NULL or 3 doubles per vertex. */
+ * @param surface the surface to evaluate.
+ * @param level 0 for the control mesh, else a level made by linea_surface_refine().
+ * @param positions 3 doubles per vertex, required.
+ * @param normals NULL or 3 doubles per vertex.
+ * @param capacity number of vertices each of @p positions and @p normals holds. */
 LINEA_API linea_status linea_surface_limit_points(linea_surface surface, int32_t level,
                                                   double* positions, double* normals,
                                                   size_t capacity);
+/** @} */
+
+/* ------------------------------------------------------------------------ */
+/** @name Sweep-like features
+ * Rib, groove, bump and cavity along a path of control-mesh edges: a planar
+ * section swept along the directrix, scaled by a function of arc length,
+ * glued into the surface in place of the directrix. Every failed check is
+ * listed at once in a ::linea_diagnostics handle; a refused insertion
+ * changes nothing. @{ */
+
+/** Feature class. Groove, cavity and pocket go into the surface. */
+typedef enum linea_feature_class {
+  LINEA_FEATURE_RIB = 0,    /**< Open section along a path; full-size ends. */
+  LINEA_FEATURE_GROOVE = 1, /**< A rib into the surface. */
+  LINEA_FEATURE_BUMP = 2,   /**< Like a rib, vanishing at both ends of an open path. */
+  LINEA_FEATURE_CAVITY = 3, /**< A bump into the surface. */
+  LINEA_FEATURE_BOSS = 4,   /**< Closed section swept along a curve in space (not built yet). */
+  LINEA_FEATURE_POCKET = 5  /**< A boss into the surface (not built yet). */
+} linea_feature_class;
+
+/** How the scale factor varies with arc length along the directrix. */
+typedef enum linea_behaviour {
+  LINEA_BEHAVIOUR_CONSTANT = 0, /**< sf = k. */
+  LINEA_BEHAVIOUR_MONOTONE = 1, /**< sf = k0 + (k1 − k0) · l / L. */
+  LINEA_BEHAVIOUR_MIXED = 2     /**< Portions, each constant or monotone. */
+} linea_behaviour;
+
+/** What the section's points are. */
+typedef enum linea_section_kind {
+  LINEA_SECTION_POLYLINE = 0,     /**< The points themselves. */
+  LINEA_SECTION_CUBIC_BSPLINE = 1 /**< The control polygon of a cubic B-spline. */
+} linea_section_kind;
+
+/** The law of one portion of a mixed behaviour. */
+typedef enum linea_portion_law {
+  LINEA_PORTION_CONSTANT = 0, /**< sf = k0 over the portion. */
+  LINEA_PORTION_MONOTONE = 1  /**< sf from k0 to k1 by arc length. */
+} linea_portion_law;
+
+/** One portion of a mixed behaviour, from its start to the next portion's start. */
+typedef struct linea_portion {
+  int32_t start;         /**< Position on the directrix (0 = its first vertex). */
+  linea_portion_law law; /**< Constant or monotone. */
+  double k0;             /**< Value at the start (the constant's value). */
+  double k1;             /**< Value at the end (monotone only). */
+} linea_portion;
+
+/** Parameters of a sweep-like feature; fill with linea_sweep_params_init().
+ * Arrays are borrowed for the length of the call only. */
+typedef struct linea_sweep_params {
+  size_t struct_size;                /**< sizeof(linea_sweep_params), set by init. */
+  linea_feature_class feature_class; /**< Default ::LINEA_FEATURE_RIB. */
+  const double* section_points;      /**< section_point_count by 3 coordinates, anywhere in space. */
+  size_t section_point_count;        /**< At least 2 (3 for a closed section). */
+  linea_section_kind section_kind;   /**< Default ::LINEA_SECTION_POLYLINE. */
+  int32_t section_closed;            /**< Non-zero for a closed loop (boss, pocket). */
+  const int32_t* directrix;          /**< Control-mesh vertex path; consecutive vertices share an edge. */
+  size_t directrix_count;            /**< Number of path vertices. */
+  int32_t directrix_closed;          /**< Non-zero when the path closes (or repeat the first vertex). */
+  linea_behaviour behaviour;         /**< Default ::LINEA_BEHAVIOUR_CONSTANT. */
+  double k;                          /**< Constant scale (default 1). */
+  double k0;                         /**< Monotone scale at the start (default 1). */
+  double k1;                         /**< Monotone scale at the end (default 1). */
+  const linea_portion* portions;     /**< Mixed: portion_count portions in order along the path. */
+  size_t portion_count;              /**< Number of portions. */
+  double alpha;                      /**< Pre-scale of the section (default 1). */
+  int32_t scale_width;               /**< Non-zero (default): sf scales the width. */
+  int32_t scale_height;              /**< Non-zero (default): sf scales the height. */
+  int32_t insertion_level;           /**< 0 (the control mesh) or -1 for the default, which is 0. */
+  double crease_sharpness;           /**< Sharpness of the feature's boundary edges (0 = smooth). */
+} linea_sweep_params;
+
+/** Fills @p params with defaults and sets struct_size.
+ * @param params the struct to fill. */
+LINEA_API linea_status linea_sweep_params_init(linea_sweep_params* params);
+
+/** Opaque list of diagnostics: every failed check of a feature's parameters. */
+typedef struct linea_diagnostics_t* linea_diagnostics;
+
+/** Number of diagnostics in the list.
+ * @param diagnostics the list.
+ * @param count receives the number. */
+LINEA_API linea_status linea_diagnostics_count(linea_diagnostics diagnostics, size_t* count);
+
+/** One diagnostic: a stable code, the parameter it concerns, and a sentence.
+ * The strings are owned by the list and valid until it is released.
+ * @param diagnostics the list.
+ * @param index 0 to count − 1.
+ * @param code receives the code (see linea_diagnostic_code_name()), or NULL.
+ * @param parameter receives e.g. "k0" or "directrix[3]", or NULL.
+ * @param message receives a sentence for a stylist, or NULL. */
+LINEA_API linea_status linea_diagnostics_get(linea_diagnostics diagnostics, size_t index,
+                                             int32_t* code, const char** parameter,
+                                             const char** message);
+
+/** The stable snake_case name of a diagnostic code ("negative_scale"), or "unknown".
+ * @param code a code from linea_diagnostics_get(). */
+LINEA_API const char* linea_diagnostic_code_name(int32_t code);
+
+/** Releases a diagnostics list. NULL is a no-op.
+ * @param diagnostics the list. */
+LINEA_API void linea_diagnostics_release(linea_diagnostics diagnostics);
+
+/** Opaque topology edit: what an insertion changed in the control mesh, for a
+ * host to apply to its own mesh without rebuilding it. Indices stay compact:
+ * after the edit, vertex i is an added vertex if listed among the added
+ * vertices, the old vertex `from` if i is the `to` of a moved pair, and the
+ * old vertex i otherwise (faces likewise). */
+typedef struct linea_edit_t* linea_edit;
+
+/** Sizes of a topology edit and the insertion's report. */
+typedef struct linea_edit_summary {
+  size_t struct_size;             /**< sizeof(linea_edit_summary): set it before the call. */
+  size_t vertices_before;         /**< Control vertices before the edit. */
+  size_t vertices_after;          /**< Control vertices after it. */
+  size_t faces_before;            /**< Faces before the edit. */
+  size_t faces_after;             /**< Faces after it. */
+  size_t removed_vertex_count;    /**< Vertices removed (old indices). */
+  size_t added_vertex_count;      /**< Vertices added (new indices, with positions). */
+  size_t removed_face_count;      /**< Faces removed (old indices). */
+  size_t added_face_count;        /**< Faces added (new indices, with loops). */
+  size_t added_face_vertex_count; /**< Length of the added faces' loops together. */
+  size_t moved_vertex_count;      /**< Kept vertices whose index changed. */
+  size_t moved_face_count;        /**< Kept faces whose index changed. */
+  size_t influence_face_count;    /**< Faces of the directrix 1-ring replaced. */
+  double insert_ms;               /**< Time of the insertion alone, in milliseconds. */
+} linea_edit_summary;
+
+/** Checks a feature's parameters against a surface without changing it.
+ * @param surface the surface.
+ * @param params the feature.
+ * @param diagnostics receives a new list (empty when everything is valid). */
+LINEA_API linea_status linea_surface_check_sweep(linea_surface surface,
+                                                 const linea_sweep_params* params,
+                                                 linea_diagnostics* diagnostics);
+
+/** Inserts a feature into the control mesh. On success the refined levels
+ * are dropped (call linea_surface_refine() again). When a check fails the
+ * call returns ::LINEA_ERROR_INVALID_ARGUMENT with the first failure as the
+ * message, the surface is unchanged, and @p diagnostics (if not NULL)
+ * receives every failure.
+ * @param surface the surface.
+ * @param params the feature.
+ * @param edit receives the topology edit, or NULL if not wanted.
+ * @param diagnostics receives the list of failures (empty on success), or NULL. */
+LINEA_API linea_status linea_surface_insert_sweep(linea_surface surface,
+                                                  const linea_sweep_params* params,
+                                                  linea_edit* edit, linea_diagnostics* diagnostics);
+
+/** Fills @p summary (whose struct_size the caller sets).
+ * @param edit the edit.
+ * @param summary receives the sizes and the report. */
+LINEA_API linea_status linea_edit_get_summary(linea_edit edit, linea_edit_summary* summary);
+
+/** Copies the removed vertex and face indices (before the edit, ascending).
+ * @param edit the edit.
+ * @param vertices receives removed_vertex_count indices, or NULL.
+ * @param vertex_capacity size of @p vertices.
+ * @param faces receives removed_face_count indices, or NULL.
+ * @param face_capacity size of @p faces. */
+LINEA_API linea_status linea_edit_removed(linea_edit edit, int32_t* vertices,
+                                          size_t vertex_capacity, int32_t* faces,
+                                          size_t face_capacity);
+
+/** Copies the added vertices: their indices after the edit and positions.
+ * @param edit the edit.
+ * @param indices receives added_vertex_count indices.
+ * @param positions receives 3 doubles per added vertex.
+ * @param capacity number of vertices both buffers hold. */
+LINEA_API linea_status linea_edit_added_vertices(linea_edit edit, int32_t* indices,
+                                                 double* positions, size_t capacity);
+
+/** Copies the added faces: their indices after the edit and their loops
+ * (vertex indices after the edit).
+ * @param edit the edit.
+ * @param indices receives added_face_count face indices.
+ * @param face_sizes receives added_face_count loop sizes.
+ * @param face_capacity size of @p indices and @p face_sizes.
+ * @param face_vertices receives added_face_vertex_count indices.
+ * @param face_vertex_capacity size of @p face_vertices. */
+LINEA_API linea_status linea_edit_added_faces(linea_edit edit, int32_t* indices,
+                                              int32_t* face_sizes, size_t face_capacity,
+                                              int32_t* face_vertices, size_t face_vertex_capacity);
+
+/** Copies the moved pairs (kept elements whose index changed).
+ * @param edit the edit.
+ * @param vertex_from receives moved_vertex_count old indices, or NULL.
+ * @param vertex_to receives the matching new indices, or NULL.
+ * @param vertex_capacity size of the vertex buffers.
+ * @param face_from receives moved_face_count old indices, or NULL.
+ * @param face_to receives the matching new indices, or NULL.
+ * @param face_capacity size of the face buffers. */
+LINEA_API linea_status linea_edit_moved(linea_edit edit, int32_t* vertex_from, int32_t* vertex_to,
+                                        size_t vertex_capacity, int32_t* face_from,
+                                        int32_t* face_to, size_t face_capacity);
+
+/** Releases an edit. NULL is a no-op.
+ * @param edit the edit. */
+LINEA_API void linea_edit_release(linea_edit edit);
 /** @} */
 
 #ifdef __cplusplus

@@ -10,6 +10,8 @@ namespace {
 const char* kind_name(HandleKind kind) {
   switch (kind) {
     case HandleKind::surface: return "linea_surface";
+    case HandleKind::diagnostics: return "linea_diagnostics";
+    case HandleKind::edit: return "linea_edit";
   }
   return "handle";
 }

@@ -3,21 +3,40 @@
 
 #include <linea/linea.h>
 
+#include <array>
 #include <cstddef>
+#include <memory>
+#include <vector>
 #include <new>
 #include <string>
 
 #include "core/error.h"
+#include "core/mesh/region_edit.h"
 #include "core/subdiv/surface.h"
+#include "core/sweep/diagnostic.h"
 
 // The structs behind the opaque handles of linea.h.
 struct linea_surface_t {
   linea::subdiv::Surface surface;
 };
 
+struct linea_diagnostics_t {
+  std::vector<linea::sweep::Diagnostic> items;
+};
+
+// An edit with what a host needs to apply it: the positions and loops of
+// what was added, read off the surface right after the insertion.
+struct linea_edit_t {
+  linea::mesh::TopologyEdit edit;
+  std::vector<std::array<double, 3>> added_positions;
+  std::vector<std::vector<int32_t>> added_loops;
+  std::size_t influence_faces = 0;
+  double insert_ms = 0.0;
+};
+
 namespace linea::capi {
 
-enum class HandleKind { surface };
+enum class HandleKind { surface, diagnostics, edit };
 
 // Live handles are registered so that a released, foreign or wrong-kind
 // pointer is answered with a status instead of being dereferenced.
@@ -29,6 +48,23 @@ void check_handle(const void* handle, HandleKind kind, const char* parameter);
 inline linea_surface_t& surface_of(linea_surface handle, const char* parameter = "surface") {
   check_handle(handle, HandleKind::surface, parameter);
   return *handle;
+}
+
+inline linea_diagnostics_t& diagnostics_of(linea_diagnostics handle) {
+  check_handle(handle, HandleKind::diagnostics, "diagnostics");
+  return *handle;
+}
+
+inline linea_edit_t& edit_of(linea_edit handle) {
+  check_handle(handle, HandleKind::edit, "edit");
+  return *handle;
+}
+
+// Registers a freshly made handle and hands it out; nothing leaks on failure.
+template <typename T, typename Handle>
+void publish(std::unique_ptr<T> object, HandleKind kind, Handle* out) {
+  register_handle(object.get(), kind);
+  *out = object.release();
 }
 
 void set_error_message(const std::string& message);

@@ -59,10 +59,8 @@ void require_count(std::size_t count, const char* parameter) {
   }
 }
 
-// Registers a freshly made surface and hands it out; nothing leaks on failure.
 void publish(std::unique_ptr<linea_surface_t> surface, linea_surface* out) {
-  linea::capi::register_handle(surface.get(), linea::capi::HandleKind::surface);
-  *out = surface.release();
+  linea::capi::publish(std::move(surface), linea::capi::HandleKind::surface, out);
 }
 
 void require_finite(double value, const char* parameter) {

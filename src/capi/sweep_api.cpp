@@ -1,0 +1,136 @@
+// C entry points for sweep-like features: parameters, checks, insertion and its diagnostics.
+#include <linea/linea.h>
+
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "capi/handles.h"
+#include "capi/sweep_params.h"
+#include "core/sweep/checks.h"
+#include "core/sweep/insertion.h"
+
+using linea::Error;
+using linea::Status;
+using linea::capi::diagnostics_of;
+using linea::capi::guarded;
+using linea::capi::HandleKind;
+using linea::capi::require;
+using linea::capi::surface_of;
+namespace sweep = linea::sweep;
+
+namespace {
+
+void publish_diagnostics(std::vector<sweep::Diagnostic> items, linea_diagnostics* out) {
+  auto list = std::make_unique<linea_diagnostics_t>();
+  list->items = std::move(items);
+  linea::capi::publish(std::move(list), HandleKind::diagnostics, out);
+}
+
+// The call's message when checks fail: how many, and the first in full.
+std::string failure_message(const std::vector<sweep::Diagnostic>& items) {
+  const sweep::Diagnostic& first = items.front();
+  std::string message = first.parameter + ": " + first.message + " [" + sweep::code_name(first.code) + "]";
+  if (items.size() > 1) message += " (and " + std::to_string(items.size() - 1) + " more; see the diagnostics)";
+  return message;
+}
+
+}  // namespace
+
+extern "C" {
+
+LINEA_API linea_status linea_sweep_params_init(linea_sweep_params* params) {
+  return guarded([&] {
+    require(params, "params");
+    std::memset(params, 0, sizeof(*params));
+    params->struct_size = sizeof(*params);
+    params->feature_class = LINEA_FEATURE_RIB;
+    params->section_kind = LINEA_SECTION_POLYLINE;
+    params->behaviour = LINEA_BEHAVIOUR_CONSTANT;
+    params->k = params->k0 = params->k1 = 1.0;
+    params->alpha = 1.0;
+    params->scale_width = params->scale_height = 1;
+    params->insertion_level = -1;
+  });
+}
+
+LINEA_API linea_status linea_surface_check_sweep(linea_surface surface,
+                                                 const linea_sweep_params* params,
+                                                 linea_diagnostics* diagnostics) {
+  return guarded([&] {
+    const auto& s = surface_of(surface).surface;
+    require(diagnostics, "diagnostics");
+    const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
+    publish_diagnostics(sweep::check_feature(feature, s.control_mesh()), diagnostics);
+  });
+}
+
+LINEA_API linea_status linea_surface_insert_sweep(linea_surface surface,
+                                                  const linea_sweep_params* params,
+                                                  linea_edit* edit, linea_diagnostics* diagnostics) {
+  return guarded([&] {
+    auto& s = surface_of(surface).surface;
+    const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
+    // Allocated before the surface changes, so that a success can always be reported.
+    auto result_edit = edit ? std::make_unique<linea_edit_t>() : nullptr;
+    auto result_list = diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr;
+    sweep::InsertionResult result = sweep::insert_feature(s, feature);
+    if (!result.diagnostics.empty()) {
+      const std::string message = failure_message(result.diagnostics);
+      if (result_list) {
+        result_list->items = std::move(result.diagnostics);
+        linea::capi::publish(std::move(result_list), HandleKind::diagnostics, diagnostics);
+      }
+      throw Error(Status::invalid_argument, message);
+    }
+    if (result_edit) {
+      const auto& mesh = s.control_mesh();
+      for (int32_t v : result.edit.added_vertices) result_edit->added_positions.push_back(mesh.position(v));
+      for (int32_t f : result.edit.added_faces) result_edit->added_loops.push_back(mesh.face(f));
+      result_edit->edit = std::move(result.edit);
+      result_edit->influence_faces = result.influence_faces;
+      result_edit->insert_ms = result.insert_ms;
+      linea::capi::publish(std::move(result_edit), HandleKind::edit, edit);
+    }
+    if (result_list) linea::capi::publish(std::move(result_list), HandleKind::diagnostics, diagnostics);
+  });
+}
+
+LINEA_API linea_status linea_diagnostics_count(linea_diagnostics diagnostics, size_t* count) {
+  return guarded([&] {
+    const auto& list = diagnostics_of(diagnostics);
+    require(count, "count");
+    *count = list.items.size();
+  });
+}
+
+LINEA_API linea_status linea_diagnostics_get(linea_diagnostics diagnostics, size_t index,
+                                             int32_t* code, const char** parameter,
+                                             const char** message) {
+  return guarded([&] {
+    const auto& list = diagnostics_of(diagnostics);
+    if (index >= list.items.size()) {
+      throw Error(Status::out_of_range, "index: " + std::to_string(index) + " is past the " +
+                                            std::to_string(list.items.size()) + " diagnostics");
+    }
+    const sweep::Diagnostic& d = list.items[index];
+    if (code) *code = static_cast<int32_t>(d.code);
+    if (parameter) *parameter = d.parameter.c_str();
+    if (message) *message = d.message.c_str();
+  });
+}
+
+LINEA_API const char* linea_diagnostic_code_name(int32_t code) {
+  return sweep::code_name(static_cast<sweep::DiagnosticCode>(code));
+}
+
+LINEA_API void linea_diagnostics_release(linea_diagnostics diagnostics) {
+  if (diagnostics == nullptr) return;
+  guarded([&] {
+    diagnostics_of(diagnostics);
+    linea::capi::unregister_handle(diagnostics);
+    delete diagnostics;
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,67 @@
+// Conversion of the C sweep parameters into the core's FeatureParams, with argument checks.
+#include "capi/sweep_params.h"
+
+#include <string>
+
+#include "capi/handles.h"
+
+namespace linea::capi {
+namespace {
+
+[[noreturn]] void bad_field(const std::string& field, const std::string& what) {
+  throw Error(Status::invalid_argument, "params." + field + ": " + what);
+}
+
+void require_array(const void* pointer, std::size_t count, const char* field) {
+  if (count > (std::size_t{1} << 26)) bad_field(field, std::to_string(count) + " elements is too many");
+  if (count > 0 && pointer == nullptr) bad_field(field, "NULL with a non-zero count");
+}
+
+}  // namespace
+
+sweep::FeatureParams to_feature_params(const linea_sweep_params* params) {
+  require(params, "params");
+  if (params->struct_size < sizeof(linea_sweep_params) || params->struct_size > (std::size_t{1} << 16))
+    bad_field("struct_size", "set it with linea_sweep_params_init()");
+  sweep::FeatureParams out;
+  if (params->feature_class < LINEA_FEATURE_RIB || params->feature_class > LINEA_FEATURE_POCKET)
+    bad_field("feature_class", std::to_string(static_cast<int>(params->feature_class)) + " is not a linea_feature_class");
+  out.feature_class = static_cast<sweep::FeatureClass>(params->feature_class);
+  require_array(params->section_points, params->section_point_count, "section_points");
+  for (std::size_t i = 0; i < params->section_point_count; ++i) {
+    const double* p = params->section_points + 3 * i;
+    out.section.points.push_back({p[0], p[1], p[2]});
+  }
+  if (params->section_kind != LINEA_SECTION_POLYLINE && params->section_kind != LINEA_SECTION_CUBIC_BSPLINE)
+    bad_field("section_kind", std::to_string(static_cast<int>(params->section_kind)) + " is not a linea_section_kind");
+  out.section.kind = params->section_kind == LINEA_SECTION_POLYLINE ? sweep::SectionKind::polyline
+                                                                    : sweep::SectionKind::cubic_bspline;
+  out.section.closed = params->section_closed != 0;
+  require_array(params->directrix, params->directrix_count, "directrix");
+  out.directrix.vertices.assign(params->directrix, params->directrix + params->directrix_count);
+  out.directrix.closed = params->directrix_closed != 0;
+  if (params->behaviour < LINEA_BEHAVIOUR_CONSTANT || params->behaviour > LINEA_BEHAVIOUR_MIXED)
+    bad_field("behaviour", std::to_string(static_cast<int>(params->behaviour)) + " is not a linea_behaviour");
+  out.scaling.behaviour = static_cast<sweep::Behaviour>(params->behaviour);
+  out.scaling.k = params->k;
+  out.scaling.k0 = params->k0;
+  out.scaling.k1 = params->k1;
+  require_array(params->portions, params->portion_count, "portions");
+  for (std::size_t i = 0; i < params->portion_count; ++i) {
+    const linea_portion& p = params->portions[i];
+    if (p.law != LINEA_PORTION_CONSTANT && p.law != LINEA_PORTION_MONOTONE)
+      bad_field("portions[" + std::to_string(i) + "].law", "not a linea_portion_law");
+    out.scaling.portions.push_back({p.start,
+                                    p.law == LINEA_PORTION_CONSTANT ? sweep::PortionLaw::constant
+                                                                    : sweep::PortionLaw::monotone,
+                                    p.k0, p.k1});
+  }
+  out.scaling.alpha = params->alpha;
+  out.scaling.scale_width = params->scale_width != 0;
+  out.scaling.scale_height = params->scale_height != 0;
+  out.insertion_level = params->insertion_level;
+  out.crease_sharpness = params->crease_sharpness;
+  return out;
+}
+
+}  // namespace linea::capi
