@@ -1,0 +1,193 @@
+// Support and influence tests of control points against a deformation area in (u, v).
+#include "core/fdm/influence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/bspline/messages.h"
+#include "core/error.h"
+#include "core/fdm/messages.h"
+
+namespace linea::fdm {
+
+namespace {
+
+void check_threshold(double threshold) {
+  if (!std::isfinite(threshold) || threshold < 0.0 || threshold >= 1.0) {
+    throw Error(Status::invalid_argument,
+                "threshold: " + detail::number(threshold) + " is not in [0, 1)");
+  }
+}
+
+void check_polygon(const bspline::BSplineSurface& s, const std::vector<ParamPoint>& polygon) {
+  if (polygon.size() < 3) {
+    throw Error(Status::invalid_argument, "polygon: " + std::to_string(polygon.size()) +
+                                              " vertices cannot enclose an area (3 or more)");
+  }
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const std::string name = "polygon[" + std::to_string(k) + "]";
+    bspline::detail::check_parameter(name + ".u", polygon[k][0], s.u_start(), s.u_end());
+    bspline::detail::check_parameter(name + ".v", polygon[k][1], s.v_start(), s.v_end());
+  }
+}
+
+// Even-odd rule.
+bool inside(const std::vector<ParamPoint>& polygon, const ParamPoint& p) {
+  bool in = false;
+  for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++) {
+    const ParamPoint& pa = polygon[a];
+    const ParamPoint& pb = polygon[b];
+    if ((pa[1] > p[1]) != (pb[1] > p[1])) {
+      const double u = pa[0] + (p[1] - pa[1]) * (pb[0] - pa[0]) / (pb[1] - pa[1]);
+      if (p[0] < u) in = !in;
+    }
+  }
+  return in;
+}
+
+// Does the segment a-b meet the open box (lo, hi)? Liang–Barsky clipping
+// with strict bounds: the box is open because a basis function vanishes on
+// the border of its support.
+bool segment_meets_open_box(const ParamPoint& a, const ParamPoint& b, const ParamPoint& lo,
+                            const ParamPoint& hi) {
+  double t_min = 0.0;
+  double t_max = 1.0;
+  for (int d = 0; d < 2; ++d) {
+    const double delta = b[d] - a[d];
+    if (delta == 0.0) {
+      if (!(a[d] > lo[d] && a[d] < hi[d])) return false;
+      continue;
+    }
+    double t0 = (lo[d] - a[d]) / delta;
+    double t1 = (hi[d] - a[d]) / delta;
+    if (t0 > t1) std::swap(t0, t1);
+    t_min = std::max(t_min, t0);
+    t_max = std::min(t_max, t1);
+  }
+  const bool point_like = a[0] == b[0] && a[1] == b[1];
+  return point_like || t_min < t_max;
+}
+
+bool polygon_meets_open_box(const std::vector<ParamPoint>& polygon, const ParamPoint& lo,
+                            const ParamPoint& hi) {
+  if (!(lo[0] < hi[0] && lo[1] < hi[1])) return false;  // an empty support
+  for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++) {
+    if (segment_meets_open_box(polygon[b], polygon[a], lo, hi)) return true;
+  }
+  // No edge crosses the box: it lies wholly inside or wholly outside.
+  return inside(polygon, {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])});
+}
+
+// The distinct knot values (span borders) of a knot vector.
+std::vector<double> breakpoints(const bspline::KnotVector& knots) {
+  std::vector<double> b(knots.knots());
+  b.erase(std::unique(b.begin(), b.end()), b.end());
+  return b;
+}
+
+std::vector<bool> fixed_from_influence(const std::vector<double>& influence, double threshold) {
+  std::vector<bool> fixed(influence.size());
+  for (std::size_t k = 0; k < influence.size(); ++k) fixed[k] = !(influence[k] > threshold);
+  return fixed;
+}
+
+}  // namespace
+
+std::vector<double> max_influence(const bspline::BSplineSurface& surface,
+                                  const std::vector<ParamPoint>& samples) {
+  std::vector<double> influence(surface.control_points().size(), 0.0);
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    bspline::BasisWeights w;
+    try {
+      w = surface.basis_weights(samples[s][0], samples[s][1]);
+    } catch (const Error& e) {
+      throw Error(e.status(), "samples[" + std::to_string(s) + "]: " + e.what());
+    }
+    for (std::size_t m = 0; m < w.indices.size(); ++m) {
+      double& value = influence[static_cast<std::size_t>(w.indices[m])];
+      value = std::max(value, w.alpha[m]);
+    }
+  }
+  return influence;
+}
+
+std::vector<bool> fixed_outside_samples(const bspline::BSplineSurface& surface,
+                                        const std::vector<ParamPoint>& samples, double threshold) {
+  check_threshold(threshold);
+  if (samples.empty()) {
+    throw Error(Status::invalid_argument, "samples: an empty area would fix every control point");
+  }
+  return fixed_from_influence(max_influence(surface, samples), threshold);
+}
+
+std::vector<ParamPoint> sample_polygon(const bspline::BSplineSurface& surface,
+                                       const std::vector<ParamPoint>& polygon,
+                                       int samples_per_span) {
+  check_polygon(surface, polygon);
+  if (samples_per_span < 1 || samples_per_span > 1000) {
+    throw Error(Status::invalid_argument,
+                "samples_per_span: " + std::to_string(samples_per_span) + " is not in 1..1000");
+  }
+  const std::vector<double> bu = breakpoints(surface.knots_u());
+  const std::vector<double> bv = breakpoints(surface.knots_v());
+  const int n = samples_per_span;
+  std::vector<ParamPoint> samples;
+  // Interior: a regular grid in each knot-span cell, kept where inside.
+  for (std::size_t a = 0; a + 1 < bu.size(); ++a) {
+    for (std::size_t b = 0; b + 1 < bv.size(); ++b) {
+      for (int r = 0; r < n; ++r) {
+        for (int s = 0; s < n; ++s) {
+          const ParamPoint p{bu[a] + (bu[a + 1] - bu[a]) * (r + 0.5) / n,
+                             bv[b] + (bv[b + 1] - bv[b]) * (s + 0.5) / n};
+          if (inside(polygon, p)) samples.push_back(p);
+        }
+      }
+    }
+  }
+  // Edges, at least as densely as the interior of the finest span.
+  double min_du = surface.u_end() - surface.u_start();
+  double min_dv = surface.v_end() - surface.v_start();
+  for (std::size_t a = 0; a + 1 < bu.size(); ++a) min_du = std::min(min_du, bu[a + 1] - bu[a]);
+  for (std::size_t b = 0; b + 1 < bv.size(); ++b) min_dv = std::min(min_dv, bv[b + 1] - bv[b]);
+  for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++) {
+    const ParamPoint& p0 = polygon[b];
+    const ParamPoint& p1 = polygon[a];
+    const double spans =
+        std::max(std::abs(p1[0] - p0[0]) / min_du, std::abs(p1[1] - p0[1]) / min_dv);
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::min(spans * n, 1e5))));
+    for (int t = 0; t < steps; ++t) {
+      const double f = static_cast<double>(t) / steps;
+      samples.push_back({p0[0] + f * (p1[0] - p0[0]), p0[1] + f * (p1[1] - p0[1])});
+    }
+  }
+  return samples;
+}
+
+std::vector<bool> fixed_outside_polygon(const bspline::BSplineSurface& surface,
+                                        const std::vector<ParamPoint>& polygon, double threshold,
+                                        int samples_per_span) {
+  check_threshold(threshold);
+  check_polygon(surface, polygon);
+  if (threshold > 0.0) {
+    return fixed_from_influence(
+        max_influence(surface, sample_polygon(surface, polygon, samples_per_span)), threshold);
+  }
+  const bspline::KnotVector& ku = surface.knots_u();
+  const bspline::KnotVector& kv = surface.knots_v();
+  const int p = surface.degree_u();
+  const int q = surface.degree_v();
+  std::vector<bool> fixed(surface.control_points().size(), true);
+  for (int i = 0; i < surface.count_u(); ++i) {
+    for (int j = 0; j < surface.count_v(); ++j) {
+      const ParamPoint lo{ku[static_cast<std::size_t>(i)], kv[static_cast<std::size_t>(j)]};
+      const ParamPoint hi{ku[static_cast<std::size_t>(i + p + 1)],
+                          kv[static_cast<std::size_t>(j + q + 1)]};
+      if (polygon_meets_open_box(polygon, lo, hi))
+        fixed[static_cast<std::size_t>(surface.index(i, j))] = false;
+    }
+  }
+  return fixed;
+}
+
+}  // namespace linea::fdm
