@@ -336,3 +336,25 @@ TEST(Limit, BoundaryRuleNoneLeavesBoundaryFacesWithoutLimit) {
 
 }  // namespace
 }  // namespace linea::subdiv
+
+namespace linea::subdiv {
+namespace {
+
+// Normals from the local patch around the vertices equal those of the whole surface.
+TEST(Limit, VertexNormalsFromALocalPatchMatchTheWholeSurface) {
+  mesh::MeshData data = to_mesh_data(test::torus(10, 7));
+  for (std::size_t i = 0; i < data.positions.size(); ++i) data.positions[i] += 0.05 * std::sin(3.0 * i);
+  data.creases = {{0, 1, 2.0}, {1, 2, 10.0}};
+  data.corners = {{11, 1.5}};
+  const Surface s(data, {});
+  std::vector<double> p(3 * 70), n(3 * 70);
+  s.limit_points(0, p.data(), n.data());
+  const std::vector<int32_t> vertices = {0, 1, 2, 11, 35, 69};
+  const auto local = s.vertex_limit_normals(vertices);
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(local[i][c], n[3 * vertices[i] + c], 1e-13) << vertices[i];
+  EXPECT_THROW(s.vertex_limit_normals({70}), Error);
+}
+
+}  // namespace
+}  // namespace linea::subdiv

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <unordered_set>
 
 #include "core/error.h"
 #include "core/mesh/mesh_check.h"
@@ -43,6 +44,14 @@ int32_t find_root(std::vector<int32_t>& parent, int32_t v) {
 ControlMesh::ControlMesh(const MeshData& data) {
   check_mesh_data(data);
   const std::size_t vertex_count = data.vertex_count();
+  // Headroom for the features to come: a vector that must grow copies the
+  // whole mesh, which would make one insertion cost O(mesh) now and then.
+  const auto headroom = [](std::size_t n) { return n + n / 8 + 64; };
+  positions_.reserve(headroom(vertex_count));
+  vertex_faces_.reserve(headroom(vertex_count));
+  vertex_sharpness_.reserve(headroom(vertex_count));
+  faces_.reserve(headroom(data.face_count()));
+  hole_.reserve(headroom(data.face_count()));
   positions_.resize(vertex_count);
   for (std::size_t v = 0; v < vertex_count; ++v)
     positions_[v] = {data.positions[3 * v], data.positions[3 * v + 1], data.positions[3 * v + 2]};
@@ -213,6 +222,36 @@ void ControlMesh::set_vertex_sharpness(int32_t v, double sharpness) {
   check_sharpness(sharpness, "sharpness");
   check_vertex(v, "v");
   vertex_sharpness_[v] = sharpness;
+}
+
+MeshData ControlMesh::extract_faces(const std::vector<int32_t>& faces,
+                                   std::vector<int32_t>& global_vertices) const {
+  MeshData data;
+  std::unordered_map<int32_t, int32_t> local;
+  const std::unordered_set<int32_t> chosen(faces.begin(), faces.end());
+  global_vertices.clear();
+  for (int32_t f : faces) {
+    const auto& loop = face(f);
+    data.face_sizes.push_back(static_cast<int32_t>(loop.size()));
+    for (int32_t v : loop) {
+      const auto [it, inserted] = local.emplace(v, static_cast<int32_t>(global_vertices.size()));
+      if (inserted) {
+        global_vertices.push_back(v);
+        data.positions.insert(data.positions.end(), position(v).begin(), position(v).end());
+        if (vertex_sharpness_[v] > 0.0) data.corners.push_back({it->second, vertex_sharpness_[v]});
+      }
+      data.face_vertices.push_back(it->second);
+    }
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const int32_t a = loop[k], b = loop[(k + 1) % loop.size()];
+      const auto sharp = edge_sharpness_.find(undirected_edge_key(a, b));
+      // Each edge once: from the face that runs a -> b with a < b, or from its only chosen face.
+      if (sharp != edge_sharpness_.end() && (a < b || !chosen.count(face_of_directed_edge(b, a))))
+        data.creases.push_back({local[a], local[b], sharp->second});
+    }
+    if (hole_[f]) data.holes.push_back(static_cast<int32_t>(data.face_sizes.size()) - 1);
+  }
+  return data;
 }
 
 TopologySummary ControlMesh::summary(Scheme scheme) const {

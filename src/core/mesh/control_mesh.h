@@ -77,6 +77,11 @@ class ControlMesh {
 
   TopologySummary summary(Scheme scheme) const;
 
+  // The given faces as a mesh of their own (vertices renumbered in order of
+  // first use, creases, corners and holes kept); `global_vertices` receives
+  // the mesh index of each local vertex.
+  MeshData extract_faces(const std::vector<int32_t>& faces, std::vector<int32_t>& global_vertices) const;
+
   // Replaces faces and vertices in O(size of the edit): removed faces and
   // vertices go, new ones come, indices stay compact. Everything is checked
   // before anything changes (Error(invalid_argument/invalid_mesh) naming the

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/error.h"
 #include "core/subdiv/limit_evaluator.h"
@@ -219,19 +221,40 @@ mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {
   return report;
 }
 
+// The limit surface of a face depends only on the faces around its corners,
+// so the normal at v is exact on the patch of faces around the vertices of
+// v's faces. One patch serves all the vertices: the cost follows them, not
+// the mesh (a feature insertion must not walk the whole surface).
 std::vector<std::array<double, 3>> Surface::vertex_limit_normals(const std::vector<int32_t>& vertices) const {
-  const LimitEvaluator& limit = limit_evaluator();
-  std::vector<std::array<double, 3>> normals;
-  normals.reserve(vertices.size());
+  std::vector<int32_t> patch_faces;
+  std::unordered_set<int32_t> in_patch;
   for (int32_t v : vertices) {
     if (v < 0 || static_cast<std::size_t>(v) >= control_.vertex_count())
       throw Error(Status::out_of_range, "vertices: " + std::to_string(v) + " is not a control vertex");
+    for (int32_t f : control_.vertex_faces(v))
+      for (int32_t corner : control_.face(f))
+        for (int32_t g : control_.vertex_faces(corner))
+          if (in_patch.insert(g).second) patch_faces.push_back(g);
+  }
+  std::vector<int32_t> global;
+  mesh::MeshData patch = control_.extract_faces(patch_faces, global);
+  patch.scheme = options_.scheme;
+  patch.boundary = options_.boundary;
+  std::unordered_map<int32_t, int32_t> local;
+  for (std::size_t i = 0; i < global.size(); ++i) local.emplace(global[i], static_cast<int32_t>(i));
+  const LimitEvaluator limit(patch, options_);
+  std::vector<std::array<double, 3>> normals;
+  normals.reserve(vertices.size());
+  for (int32_t v : vertices) {
     std::array<double, 3> normal{0, 0, 0};
-    for (int32_t f : control_.vertex_faces(v)) {
-      if (!limit.has_limit(f)) continue;
-      const auto& loop = control_.face(f);
-      const auto corner = static_cast<int32_t>(std::find(loop.begin(), loop.end(), v) - loop.begin());
-      normal = limit.evaluate_corner(f, corner).normal;
+    std::size_t offset = 0;
+    for (std::size_t f = 0; f < patch.face_count(); ++f) {
+      const auto size = static_cast<std::size_t>(patch.face_sizes[f]);
+      const auto begin = patch.face_vertices.begin() + offset;
+      const auto it = std::find(begin, begin + size, local.count(v) ? local[v] : -1);
+      offset += size;
+      if (it == begin + size || !limit.has_limit(static_cast<int32_t>(f))) continue;
+      normal = limit.evaluate_corner(static_cast<int32_t>(f), static_cast<int32_t>(it - begin)).normal;
       break;
     }
     normals.push_back(normal);
