@@ -238,5 +238,43 @@ TEST(SweepInsertion, RefusedInsertionsReportAndChangeNothing) {
   EXPECT_TRUE(produced.count(DiagnosticCode::directrix_vertex_out_of_range));
 }
 
+// A groove across two ribs (the thesis's Fig. 23): its directrix runs over
+// the ribs' own section vertices, and every property still holds.
+TEST(SweepInsertion, GrooveAcrossTwoRibs) {
+  const int nx = 12, ny = 12;
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  const auto first = insert_feature(surface, rib_along_row(4, 2, 10, nx));
+  ASSERT_TRUE(first.diagnostics.empty());
+  const auto second = insert_feature(surface, rib_along_row(8, 2, 10, nx));
+  ASSERT_TRUE(second.diagnostics.empty());
+  // Column x = 6 crosses both ribs: below, then r, S2, S1, l of each section copy, then above.
+  auto section_vertex = [&](const InsertionResult& rib, int column, int row) {
+    return rib.edit.added_vertices[static_cast<std::size_t>(4 * column + row)];
+  };
+  const int x = 6, column = x - 2;  // the ribs' directrices start at x = 2
+  FeatureParams groove = rib_along_row(0, 0, 0, nx, FeatureClass::groove);
+  groove.directrix.vertices = {2 * (nx + 1) + x, 3 * (nx + 1) + x};
+  for (int row = 3; row >= 0; --row) groove.directrix.vertices.push_back(section_vertex(first, column, row));
+  for (int j = 5; j <= 7; ++j) groove.directrix.vertices.push_back(j * (nx + 1) + x);
+  for (int row = 3; row >= 0; --row) groove.directrix.vertices.push_back(section_vertex(second, column, row));
+  for (int j = 9; j <= 10; ++j) groove.directrix.vertices.push_back(j * (nx + 1) + x);
+  groove.section.points = {{-0.2, 0, 0}, {-0.1, 0, 0.1}, {0.1, 0, 0.1}, {0.2, 0, 0}};
+  const auto crossing = insert_feature(surface, groove);
+  ASSERT_TRUE(crossing.diagnostics.empty()) << to_string(crossing.diagnostics.front());
+  const mesh::TopologySummary s = surface.control_mesh().summary(mesh::Scheme::catmull_clark);
+  EXPECT_EQ(s.euler_characteristic, 1);
+  EXPECT_EQ(s.boundary_loops, 1u);
+  EXPECT_NO_THROW(mesh::ControlMesh check(surface.control_mesh().to_mesh_data()));
+  // The groove dips below each rib's top and below the plane between them.
+  double lowest_on_plane = 1.0;
+  for (int32_t v : crossing.edit.added_vertices) {
+    const auto& p = surface.control_mesh().position(v);
+    if (std::fabs(p[1] - 6.0) < 0.5) lowest_on_plane = std::min(lowest_on_plane, p[2]);
+  }
+  EXPECT_NEAR(lowest_on_plane, -0.1, 1e-9);
+  surface.refine(2);
+  EXPECT_EQ(surface.refined_level(), 2);
+}
+
 }  // namespace
 }  // namespace linea::sweep
