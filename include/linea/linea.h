@@ -435,6 +435,23 @@ LINEA_API linea_status linea_surface_insert_sweep(linea_surface surface,
                                                   const linea_sweep_params* params,
                                                   linea_edit* edit, linea_diagnostics* diagnostics);
 
+/** Inserts one feature definition at several selections (a pattern): all
+ * members or none. Every member is checked and built before anything
+ * changes; members too close to each other are refused. Diagnostics name
+ * the member ("selections[2].k"). params->directrix is ignored.
+ * @param surface the surface.
+ * @param params the feature shared by all members.
+ * @param directrices the members' vertex paths, one after the other.
+ * @param directrix_counts @p selection_count path lengths.
+ * @param directrix_closed NULL (all open) or @p selection_count flags.
+ * @param selection_count number of members (> 0).
+ * @param edits NULL, or @p selection_count slots receiving each member's edit.
+ * @param diagnostics receives the list of failures (empty on success), or NULL. */
+LINEA_API linea_status linea_surface_insert_sweep_pattern(
+    linea_surface surface, const linea_sweep_params* params, const int32_t* directrices,
+    const size_t* directrix_counts, const int32_t* directrix_closed, size_t selection_count,
+    linea_edit* edits, linea_diagnostics* diagnostics);
+
 /** Fills @p summary (whose struct_size the caller sets).
  * @param edit the edit.
  * @param summary receives the sizes and the report. */

@@ -9,6 +9,7 @@
 #include "capi/sweep_params.h"
 #include "core/sweep/checks.h"
 #include "core/sweep/insertion.h"
+#include "core/sweep/pattern.h"
 
 using linea::Error;
 using linea::Status;
@@ -25,6 +26,18 @@ void publish_diagnostics(std::vector<sweep::Diagnostic> items, linea_diagnostics
   auto list = std::make_unique<linea_diagnostics_t>();
   list->items = std::move(items);
   linea::capi::publish(std::move(list), HandleKind::diagnostics, out);
+}
+
+// The edit handle of one insertion, with the added positions and loops read off the surface.
+std::unique_ptr<linea_edit_t> make_edit(const linea::subdiv::Surface& s, sweep::InsertionResult result) {
+  auto edit = std::make_unique<linea_edit_t>();
+  const auto& mesh = s.control_mesh();
+  for (int32_t v : result.edit.added_vertices) edit->added_positions.push_back(mesh.position(v));
+  for (int32_t f : result.edit.added_faces) edit->added_loops.push_back(mesh.face(f));
+  edit->edit = std::move(result.edit);
+  edit->influence_faces = result.influence_faces;
+  edit->insert_ms = result.insert_ms;
+  return edit;
 }
 
 // The call's message when checks fail: how many, and the first in full.
@@ -71,8 +84,6 @@ LINEA_API linea_status linea_surface_insert_sweep(linea_surface surface,
   return guarded([&] {
     auto& s = surface_of(surface).surface;
     const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
-    // Allocated before the surface changes, so that a success can always be reported.
-    auto result_edit = edit ? std::make_unique<linea_edit_t>() : nullptr;
     auto result_list = diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr;
     sweep::InsertionResult result = sweep::insert_feature(s, feature);
     if (!result.diagnostics.empty()) {
@@ -83,16 +94,42 @@ LINEA_API linea_status linea_surface_insert_sweep(linea_surface surface,
       }
       throw Error(Status::invalid_argument, message);
     }
-    if (result_edit) {
-      const auto& mesh = s.control_mesh();
-      for (int32_t v : result.edit.added_vertices) result_edit->added_positions.push_back(mesh.position(v));
-      for (int32_t f : result.edit.added_faces) result_edit->added_loops.push_back(mesh.face(f));
-      result_edit->edit = std::move(result.edit);
-      result_edit->influence_faces = result.influence_faces;
-      result_edit->insert_ms = result.insert_ms;
-      linea::capi::publish(std::move(result_edit), HandleKind::edit, edit);
-    }
+    if (edit) linea::capi::publish(make_edit(s, std::move(result)), HandleKind::edit, edit);
     if (result_list) linea::capi::publish(std::move(result_list), HandleKind::diagnostics, diagnostics);
+  });
+}
+
+LINEA_API linea_status linea_surface_insert_sweep_pattern(
+    linea_surface surface, const linea_sweep_params* params, const int32_t* directrices,
+    const size_t* directrix_counts, const int32_t* directrix_closed, size_t selection_count,
+    linea_edit* edits, linea_diagnostics* diagnostics) {
+  return guarded([&] {
+    auto& s = surface_of(surface).surface;
+    const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
+    if (selection_count == 0 || selection_count > (std::size_t{1} << 20))
+      throw Error(Status::invalid_argument, "selection_count: must be between 1 and 1048576");
+    require(directrix_counts, "directrix_counts");
+    require(directrices, "directrices");
+    std::vector<sweep::DirectrixParams> selections(selection_count);
+    std::size_t offset = 0;
+    for (std::size_t k = 0; k < selection_count; ++k) {
+      if (directrix_counts[k] > (std::size_t{1} << 26))
+        throw Error(Status::invalid_argument, "directrix_counts[" + std::to_string(k) + "]: too large");
+      selections[k].vertices.assign(directrices + offset, directrices + offset + directrix_counts[k]);
+      selections[k].closed = directrix_closed != nullptr && directrix_closed[k] != 0;
+      offset += directrix_counts[k];
+    }
+    sweep::PatternResult result = sweep::insert_pattern(s, feature, selections);
+    if (!result.diagnostics.empty()) {
+      const std::string message = failure_message(result.diagnostics);
+      if (diagnostics) publish_diagnostics(std::move(result.diagnostics), diagnostics);
+      throw Error(Status::invalid_argument, message);
+    }
+    if (edits) {
+      for (std::size_t k = 0; k < selection_count; ++k)
+        linea::capi::publish(make_edit(s, std::move(result.insertions[k])), HandleKind::edit, &edits[k]);
+    }
+    if (diagnostics) publish_diagnostics({}, diagnostics);
   });
 }
 

@@ -276,3 +276,48 @@ TEST(SweepApi, EditBuffersTooSmall) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SweepApi, PatternOfGroovesAllOrNothing) {
+  linea_surface s = make_grid();
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  const double section[] = {-0.3, 0, 0, -0.15, 0, 0.2, 0.15, 0, 0.2, 0.3, 0, 0};
+  p.section_points = section;
+  p.section_point_count = 4;
+  p.feature_class = LINEA_FEATURE_GROOVE;
+  // Two short paths along rows 1 and 5: neither changes a face the other stands on.
+  const int32_t paths[] = {1 * (nx + 1) + 2, 1 * (nx + 1) + 3, 1 * (nx + 1) + 4,
+                           5 * (nx + 1) + 5, 5 * (nx + 1) + 6, 5 * (nx + 1) + 7};
+  const size_t counts[] = {3, 3};
+  linea_edit edits[2] = {nullptr, nullptr};
+  ASSERT_EQ(linea_surface_insert_sweep_pattern(s, &p, paths, counts, nullptr, 2, edits, nullptr), LINEA_OK)
+      << linea_last_error_message();
+  for (linea_edit e : edits) {
+    linea_edit_summary summary;
+    summary.struct_size = sizeof(summary);
+    ASSERT_EQ(linea_edit_get_summary(e, &summary), LINEA_OK);
+    EXPECT_EQ(summary.added_vertex_count, 12u);
+    linea_edit_release(e);
+  }
+  // Two members too close: refused as a whole, nothing changes.
+  const std::string before = digest(s);
+  const int32_t close[] = {3 * (nx + 1) + 2, 3 * (nx + 1) + 3, 4 * (nx + 1) + 2, 4 * (nx + 1) + 3};
+  const size_t close_counts[] = {2, 2};
+  linea_diagnostics d = nullptr;
+  EXPECT_EQ(linea_surface_insert_sweep_pattern(s, &p, close, close_counts, nullptr, 2, nullptr, &d),
+            LINEA_ERROR_INVALID_ARGUMENT);
+  const char* parameter = nullptr;
+  ASSERT_EQ(linea_diagnostics_get(d, 0, nullptr, &parameter, nullptr), LINEA_OK);
+  EXPECT_EQ(std::string(parameter), "selections[0].directrix");
+  EXPECT_EQ(digest(s), before);
+  linea_diagnostics_release(d);
+  EXPECT_EQ(linea_surface_insert_sweep_pattern(s, &p, close, close_counts, nullptr, 0, nullptr, nullptr),
+            LINEA_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(linea_surface_insert_sweep_pattern(s, &p, nullptr, close_counts, nullptr, 2, nullptr, nullptr),
+            LINEA_ERROR_INVALID_ARGUMENT);
+  linea_surface_release(s);
+}
+
+}  // namespace

@@ -11,6 +11,7 @@
 #include "core/sweep/checks.h"
 #include "core/sweep/feature_builder.h"
 #include "core/sweep/insertion.h"
+#include "core/sweep/pattern.h"
 #include "support/core_meshes.h"
 
 namespace linea::sweep {
@@ -274,6 +275,40 @@ TEST(SweepInsertion, GrooveAcrossTwoRibs) {
   EXPECT_NEAR(lowest_on_plane, -0.1, 1e-9);
   surface.refine(2);
   EXPECT_EQ(surface.refined_level(), 2);
+}
+
+TEST(SweepPattern, OneDefinitionAtSeveralSelections) {
+  const int nx = 12, ny = 14;
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  FeatureParams cavity = rib_along_row(0, 0, 0, nx, FeatureClass::cavity);
+  std::vector<DirectrixParams> selections;
+  for (int row : {3, 7, 11}) selections.push_back(rib_along_row(row, 3, 8, nx).directrix);
+  const PatternResult done = insert_pattern(surface, cavity, selections);
+  ASSERT_TRUE(done.diagnostics.empty()) << to_string(done.diagnostics.front());
+  ASSERT_EQ(done.insertions.size(), 3u);
+  for (const auto& member : done.insertions) {
+    EXPECT_EQ(member.edit.removed_vertices.size(), 4u);  // the ends of a cavity stay
+    EXPECT_DOUBLE_EQ(surface.control_mesh().position(member.edit.added_vertices[1])[2], -0.4);
+  }
+  EXPECT_EQ(surface.control_mesh().summary(mesh::Scheme::catmull_clark).euler_characteristic, 1);
+}
+
+TEST(SweepPattern, OverlappingOrInvalidMembersRefuseTheWholePattern) {
+  const int nx = 12, ny = 14;
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  const std::string before = digest(surface);
+  const FeatureParams rib = rib_along_row(0, 0, 0, nx);
+  const PatternResult close = insert_pattern(surface, rib, {rib_along_row(3, 2, 6, nx).directrix,
+                                                            rib_along_row(5, 2, 6, nx).directrix});
+  ASSERT_EQ(close.diagnostics.size(), 2u);  // each member names the other
+  EXPECT_EQ(close.diagnostics[0].parameter, "selections[0].directrix");
+  EXPECT_NE(close.diagnostics[0].message.find("too close to selection 1"), std::string::npos);
+  EXPECT_EQ(close.diagnostics[1].parameter, "selections[1].directrix");
+  const PatternResult invalid = insert_pattern(surface, rib, {rib_along_row(3, 2, 6, nx).directrix, {{1, 50}, false, {}}});
+  ASSERT_FALSE(invalid.diagnostics.empty());
+  EXPECT_EQ(invalid.diagnostics[0].parameter.rfind("selections[1].", 0), 0u);
+  EXPECT_TRUE(insert_pattern(surface, rib, {}).insertions.empty());
+  EXPECT_EQ(digest(surface), before);
 }
 
 }  // namespace
