@@ -356,6 +356,9 @@ typedef struct linea_sweep_params {
   int32_t scale_height;              /**< Non-zero (default): sf scales the height. */
   int32_t insertion_level;           /**< 0 (the control mesh) or -1 for the default, which is 0. */
   double crease_sharpness;           /**< Sharpness of the feature's boundary edges (0 = smooth). */
+  const double* directrix_curve;     /**< Instead of a path (directrix_count 0): a polyline near the surface, directrix_curve_count by 3. */
+  size_t directrix_curve_count;      /**< Points of the curve; it is snapped onto the edge path that stays within snap_tolerance. */
+  double snap_tolerance;             /**< Largest distance of the snapped path's vertices from the curve. */
 } linea_sweep_params;
 
 /** Fills @p params with defaults and sets struct_size.

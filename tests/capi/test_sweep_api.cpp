@@ -321,3 +321,42 @@ TEST(SweepApi, PatternOfGroovesAllOrNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SweepApi, DirectrixGivenAsACurveNearTheSurface) {
+  linea_surface s = make_grid();
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  const double section[] = {-0.3, 0, 0, -0.15, 0, 0.3, 0.15, 0, 0.3, 0.3, 0, 0};
+  p.section_points = section;
+  p.section_point_count = 4;
+  // Along row 3, a little off the mesh: snapped onto the row's vertices 2..7.
+  const double curve[] = {2.1, 3.05, 0.2, 4.5, 2.95, 0.3, 7.0, 3.1, 0.45};
+  p.directrix_curve = curve;
+  p.directrix_curve_count = 3;
+  p.snap_tolerance = 0.4;
+  linea_edit e = nullptr;
+  ASSERT_EQ(linea_surface_insert_sweep(s, &p, &e, nullptr), LINEA_OK) << linea_last_error_message();
+  std::vector<int32_t> removed(6);
+  ASSERT_EQ(linea_edit_removed(e, removed.data(), removed.size(), nullptr, 0), LINEA_OK);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(removed[i], 3 * (nx + 1) + 2 + i);
+  linea_edit_release(e);
+  // Too far from every edge path: a diagnostic, nothing changes.
+  const std::string before = digest(s);
+  const double far[] = {2, 1, 5, 6, 1, 5};
+  p.directrix_curve = far;
+  p.directrix_curve_count = 2;
+  linea_diagnostics d = nullptr;
+  EXPECT_EQ(linea_surface_insert_sweep(s, &p, nullptr, &d), LINEA_ERROR_INVALID_ARGUMENT);
+  const char* parameter = nullptr;
+  ASSERT_EQ(linea_diagnostics_get(d, 0, nullptr, &parameter, nullptr), LINEA_OK);
+  EXPECT_STREQ(parameter, "directrix_curve");
+  EXPECT_EQ(digest(s), before);
+  linea_diagnostics_release(d);
+  p.directrix_curve = nullptr;
+  EXPECT_EQ(linea_surface_insert_sweep(s, &p, nullptr, nullptr), LINEA_ERROR_INVALID_ARGUMENT);
+  linea_surface_release(s);
+}
+
+}  // namespace

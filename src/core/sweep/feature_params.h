@@ -45,6 +45,11 @@ struct DirectrixParams {
   // section is swept along, as a polyline starting at the section. Ignored by
   // the other classes (the vertex path above is ignored by boss/pocket).
   std::vector<Vec3> curve;
+  // Rib, groove, bump, cavity given by a curve near the surface instead of
+  // a vertex path (vertices left empty): snapped onto the path of mesh edges
+  // that stays within `snap_tolerance` of it (SPEC 2.7).
+  std::vector<Vec3> snap_curve;
+  double snap_tolerance = 0.0;
 };
 
 // A piece of a mixed behaviour: from its start to the next portion's start

@@ -15,12 +15,15 @@ struct InsertionResult {
   mesh::TopologyEdit edit;              // what changed in the control mesh
   std::size_t influence_faces = 0;      // faces of the directrix 1-ring replaced
   double insert_ms = 0.0;               // the construction and the edit, nothing else
+  std::vector<int32_t> directrix;       // the vertex path the feature was inserted along
 };
 
 // Checks every parameter (all failures at once), builds the feature and
 // applies it as one local edit of the control mesh. On any diagnostic the
 // surface is left exactly as it was. The feature goes into the control
 // mesh (insertion level 0); other levels are reported as not buildable yet.
+// A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
+// an edge path first; result.directrix holds the path used.
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
 
 }  // namespace linea::sweep

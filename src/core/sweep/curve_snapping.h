@@ -1,0 +1,30 @@
+// Snapping a directrix given as a curve near the surface onto a path of control-mesh edges (SPEC 2.7).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/curves/polyline.h"
+#include "core/mesh/control_mesh.h"
+
+namespace linea::sweep {
+
+using curves::Vec3;
+
+struct SnappedPath {
+  std::vector<int32_t> vertices;  // the edge path, closed when the curve is
+  bool closed = false;
+  double max_distance = 0.0;      // of its vertices from the curve
+};
+
+// The shortest path of mesh edges whose vertices all lie within `tolerance`
+// of the curve, from the vertex nearest the curve's start to the vertex
+// nearest its end (a closed curve is walked in two halves). The search
+// stays inside that tube around the curve, so its cost follows the curve,
+// except for finding the two end vertices. Throws Error(invalid_argument)
+// naming "directrix_curve" when no such path exists (the curve is farther
+// than the tolerance from every edge path) or the tolerance is not positive.
+SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve,
+                                double tolerance);
+
+}  // namespace linea::sweep
