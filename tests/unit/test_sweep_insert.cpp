@@ -311,5 +311,47 @@ TEST(SweepPattern, OverlappingOrInvalidMembersRefuseTheWholePattern) {
   EXPECT_EQ(digest(surface), before);
 }
 
+// Monotone and mixed heights follow sf by arc length: copy i stands 0.4 * sf(t_i) high.
+TEST(SweepInsert, MonotoneAndMixedHeightsFollowArcLength) {
+  const int nx = 12, ny = 6;
+  mesh::ControlMesh mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  FeatureParams monotone = rib_along_row(3, 1, 9, nx);  // 9 vertices, 8 unit edges
+  monotone.scaling.behaviour = Behaviour::monotone;
+  monotone.scaling.k0 = 0.5;
+  monotone.scaling.k1 = 1.5;
+  monotone.scaling.scale_width = false;  // height only: the width stays inside the 1-ring
+  const Inserted done = insert(mesh, monotone, up_normals(9));
+  for (int i = 0; i < 9; ++i) {
+    const double sf = 0.5 + 1.0 * i / 8.0;
+    EXPECT_NEAR(mesh.position(done.report.added_vertices[4 * i + 1])[2], 0.4 * sf, 1e-14) << i;
+    EXPECT_NEAR(mesh.position(done.report.added_vertices[4 * i])[1], 3.3, 1e-14);  // width unscaled
+  }
+
+  mesh::ControlMesh mixed_mesh(to_mesh_data(test::flat_grid(nx, ny)));
+  FeatureParams mixed = rib_along_row(3, 1, 9, nx);
+  mixed.scaling.behaviour = Behaviour::mixed;
+  mixed.scaling.portions = {{0, PortionLaw::monotone, 0.5, 1.0}, {4, PortionLaw::monotone, 1.0, 0.5}};
+  const Inserted peak = insert(mixed_mesh, mixed, up_normals(9));
+  for (int i = 0; i < 9; ++i) {
+    const double sf = i <= 4 ? 0.5 + 0.5 * i / 4.0 : 1.0 - 0.5 * (i - 4) / 4.0;
+    EXPECT_NEAR(mixed_mesh.position(peak.report.added_vertices[4 * i + 1])[2], 0.4 * sf, 1e-14) << i;
+  }
+}
+
+// Creases outside the influence area survive; one on a ring edge follows its side.
+TEST(SweepInsert, CreasesOutsideTheAreaSurvive) {
+  const int nx = 10, ny = 6;
+  mesh::MeshData data = to_mesh_data(test::flat_grid(nx, ny));
+  const int32_t far_a = 0 * (nx + 1) + 1, far_b = 0 * (nx + 1) + 2;       // on the boundary, far away
+  const int32_t ring_a = 3 * (nx + 1) + 4, ring_b = 4 * (nx + 1) + 4;     // leaves the directrix upwards
+  data.creases = {{far_a, far_b, 2.0}, {ring_a, ring_b, 1.5}};
+  mesh::ControlMesh mesh(data);
+  const Inserted done = insert(mesh, rib_along_row(3, 2, 7, nx), up_normals(6));
+  EXPECT_EQ(mesh.edge_sharpness(after(done.report, far_a), after(done.report, far_b)), 2.0);
+  // Vertex (4, 3) was split: the crease now starts at its left section end (row 0 of column 2).
+  const int32_t left_end = done.report.added_vertices[4 * 2];
+  EXPECT_EQ(mesh.edge_sharpness(left_end, after(done.report, ring_b)), 1.5);
+}
+
 }  // namespace
 }  // namespace linea::sweep
