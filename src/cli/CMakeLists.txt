@@ -3,14 +3,20 @@ add_executable(linea_cli
   main.cpp
   command_info.cpp
   command_refine.cpp
+  command_sweep.cpp
   command_demo.cpp
   demo_models.cpp
   demo_steps.cpp
   enum_names.cpp
   option_checks.cpp
   info_report.cpp
+  json_file.cpp
   point_stats.cpp
-  surface_queries.cpp)
+  surface_queries.cpp
+  sweep_insertion.cpp
+  sweep_names.cpp
+  sweep_spec.cpp
+  sweep_text.cpp)
 set_target_properties(linea_cli PROPERTIES
   OUTPUT_NAME linea
   CXX_STANDARD 17

@@ -2,7 +2,6 @@
 #include <linea/linea.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -14,6 +13,7 @@
 #include "command.h"
 #include "demo_models.h"
 #include "demo_steps.h"
+#include "json_file.h"
 
 namespace linea_cli {
 
@@ -22,13 +22,6 @@ namespace {
 struct DemoOptions {
   std::string out_dir = "linea-demo";
 };
-
-void write_report(const std::filesystem::path& path, const nlohmann::ordered_json& report) {
-  std::ofstream file(path);
-  file << report.dump(2) << '\n';
-  file.close();
-  if (!file) throw std::runtime_error(path.string() + ": cannot write the report");
-}
 
 int run_demo(const DemoOptions& options) {
   const std::filesystem::path out_dir(options.out_dir);
@@ -54,7 +47,7 @@ int run_demo(const DemoOptions& options) {
   }
 
   const std::filesystem::path report_path = out_dir / "report.json";
-  write_report(report_path, report);
+  write_json_file(report_path, report);
   std::cout << "wrote " << report_path.string() << '\n';
   return 0;
 }

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace linea_cli {
 
@@ -17,6 +18,18 @@ void add_vertex(DemoModel& model, double x, double y, double z) {
 void add_quad(DemoModel& model, int32_t a, int32_t b, int32_t c, int32_t d) {
   model.face_sizes.push_back(4);
   model.face_vertices.insert(model.face_vertices.end(), {a, b, c, d});
+}
+
+// A feature with the library's defaults but for its class and section. Sections are
+// drawn in the xz plane, x across the directrix, bulging towards +z: only their
+// shape matters, the library places a copy at every directrix vertex.
+DemoFeature make_feature(std::string name, linea_feature_class feature_class,
+                         std::vector<double> section) {
+  DemoFeature feature;
+  feature.name = std::move(name);
+  feature.spec.scalars.feature_class = feature_class;
+  feature.spec.section_points = std::move(section);
+  return feature;
 }
 
 }  // namespace
@@ -59,6 +72,29 @@ DemoModel make_vase_model() {
   add_vertex(model, 0.0, 0.0, 0.05);
   for (int32_t j = 0; j < segments; j += 2)
     add_quad(model, pole, ring_vertex(0, j + 2), ring_vertex(0, j + 1), ring_vertex(0, j));
+
+  // A rib around the belly: the closed ring 3 (radius 1, all interior vertices). The
+  // section, 0.16 wide, fits between rings 2 and 4 (about 0.3 away); its boundary is
+  // creased for a crisp line.
+  DemoFeature rib = make_feature("rib", LINEA_FEATURE_RIB,
+                                 {-0.08, 0, 0, -0.045, 0, 0.06, 0.045, 0, 0.06, 0.08, 0, 0});
+  rib.spec.scalars.directrix_closed = 1;
+  rib.spec.scalars.crease_sharpness = 2.0;
+  std::vector<int32_t>& ring = rib.selections.emplace_back();
+  for (int32_t j = 0; j < segments; ++j) ring.push_back(ring_vertex(3, j));
+  model.features.push_back(std::move(rib));
+
+  // A pattern of four cavities: the same parameters on four vertical paths (rings 4 to
+  // 8, every quarter turn; ring 9 is the boundary). A cavity vanishes at both ends of
+  // its path and keeps the end vertices, so only rings 5 to 7 are cut, whose 1-rings
+  // stay clear of the rib's. The narrowest of them has 0.165 between neighbours, so
+  // the section is 0.12 wide.
+  DemoFeature cavities = make_feature("cavities", LINEA_FEATURE_CAVITY,
+                                      {-0.06, 0, 0, -0.03, 0, 0.035, 0.03, 0, 0.035, 0.06, 0, 0});
+  for (int32_t j = 0; j < segments; j += segments / 4)
+    cavities.selections.push_back({ring_vertex(4, j), ring_vertex(5, j), ring_vertex(6, j),
+                                   ring_vertex(7, j), ring_vertex(8, j)});
+  model.features.push_back(std::move(cavities));
   return model;
 }
 
@@ -92,6 +128,18 @@ DemoModel make_door_panel_model() {
   for (int32_t c = 0; c < columns; ++c)
     model.creases.push_back(
         {grid_vertex(crease_row, c), grid_vertex(crease_row, c + 1), crease_sharpness});
+
+  // The handle recess: a groove along row 2, below the character line, from column 2
+  // to 6. Mixed scale: two monotone portions meeting at the maximum in the middle
+  // (position 2 of 5), so the recess is deepest and widest under the hand.
+  DemoFeature groove = make_feature("groove", LINEA_FEATURE_GROOVE,
+                                    {-0.06, 0, 0, -0.035, 0, 0.045, 0.035, 0, 0.045, 0.06, 0, 0});
+  groove.spec.scalars.behaviour = LINEA_BEHAVIOUR_MIXED;
+  groove.spec.portions = {{0, LINEA_PORTION_MONOTONE, 0.3, 1.0},
+                          {2, LINEA_PORTION_MONOTONE, 1.0, 0.3}};
+  std::vector<int32_t>& path = groove.selections.emplace_back();
+  for (int32_t c = 2; c <= 6; ++c) path.push_back(grid_vertex(2, c));
+  model.features.push_back(std::move(groove));
   return model;
 }
 

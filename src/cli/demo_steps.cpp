@@ -4,11 +4,15 @@
 #include <linea/linea.h>
 
 #include <array>
+#include <numeric>
+#include <stdexcept>
 
 #include "info_report.h"
 #include "point_stats.h"
 #include "stopwatch.h"
 #include "surface_queries.h"
+#include "sweep_insertion.h"
+#include "sweep_names.h"
 
 namespace linea_cli {
 
@@ -126,6 +130,108 @@ void sample_limit(DemoContext& c) {
         << ", max refined-to-limit distance at level " << c.refine_level << " " << distance << '\n';
 }
 
+// The model's vertex indices as they are now. The selections are written in the
+// model's own indices, but every insertion renumbers vertices (indices stay compact:
+// the removed directrix vertices' slots are reused, and some kept vertices move), so
+// each edit's removed list and moved pairs are applied to the whole table.
+class VertexTable {
+ public:
+  explicit VertexTable(std::size_t count) : current_(count) {
+    std::iota(current_.begin(), current_.end(), 0);
+  }
+  std::vector<int32_t> map(const std::vector<int32_t>& original) const {
+    std::vector<int32_t> now;
+    for (int32_t v : original) {
+      if (current_.at(static_cast<std::size_t>(v)) < 0)
+        throw std::logic_error("vertex " + std::to_string(v) +
+                               " was removed by an earlier feature");
+      now.push_back(current_[static_cast<std::size_t>(v)]);
+    }
+    return now;
+  }
+  void apply(const SweepOutcome& outcome) {
+    for (int32_t& v : current_)
+      if (v >= 0) v = outcome.map_vertex(v);
+  }
+
+ private:
+  std::vector<int32_t> current_;  // -1 once removed
+};
+
+nlohmann::ordered_json insert_feature(DemoContext& c, const DemoFeature& feature,
+                                      VertexTable& vertices) {
+  linea_surface s = c.surface.get();
+  const LevelCounts before = level_counts(s, 0);
+  const Stopwatch watch;
+  nlohmann::ordered_json members = nlohmann::ordered_json::array();
+  std::size_t influence_faces = 0;
+  double insert_ms = 0.0;
+  SweepSpec spec = feature.spec;
+  for (const std::vector<int32_t>& selection : feature.selections) {
+    spec.directrix = vertices.map(selection);
+    const SweepOutcome outcome = insert_sweep(s, spec);
+    if (!outcome.inserted) {
+      const SweepDiagnostic& first = outcome.diagnostics.front();
+      throw std::runtime_error(feature.name + ": " + first.parameter + ": " + first.message + " [" +
+                               first.code + "]");
+    }
+    vertices.apply(outcome);
+    influence_faces += outcome.summary.influence_face_count;
+    insert_ms += outcome.summary.insert_ms;
+    members.push_back({{"directrix", spec.directrix},
+                       {"influence_faces", outcome.summary.influence_face_count},
+                       {"insert_ms", outcome.summary.insert_ms},
+                       {"removed_vertices", outcome.summary.removed_vertex_count},
+                       {"added_vertices", outcome.summary.added_vertex_count},
+                       {"moved_vertices", outcome.summary.moved_vertex_count}});
+  }
+  const LevelCounts after = level_counts(s, 0);
+  check(linea_surface_refine(s, c.feature_level), c.model.name);
+  const LevelCounts refined = level_counts(s, c.feature_level);
+  const double total_ms = watch.elapsed_ms();
+
+  const std::string file_name = c.model.name + "_" + feature.name + ".obj";
+  const linea_sweep_params& p = feature.spec.scalars;
+  c.out << "  " << feature.name << ": " << feature.selections.size() << " x "
+        << feature_class_name(p.feature_class) << " (" << behaviour_name(p.behaviour) << "), "
+        << influence_faces << " influence faces, " << before.vertices << " -> " << after.vertices
+        << " control vertices, insertion " << insert_ms << " ms\n";
+  c.write_level(file_name, c.feature_level);
+  return {{"name", feature.name},
+          {"class", feature_class_name(p.feature_class)},
+          {"behaviour", behaviour_name(p.behaviour)},
+          {"status", "ok"},
+          {"pattern_size", feature.selections.size()},
+          {"influence_faces", influence_faces},
+          {"insert_ms", insert_ms},
+          {"vertices_before", before.vertices},
+          {"vertices_after", after.vertices},
+          {"faces_before", before.faces},
+          {"faces_after", after.faces},
+          {"level", c.feature_level},
+          {"level_vertices", refined.vertices},
+          {"level_faces", refined.faces},
+          {"file", file_name},
+          {"total_ms", total_ms},
+          {"members", members}};
+}
+
+// The model's features, in order, each on top of the ones before (so the second
+// result shows both); each result is refined and written.
+void insert_features(DemoContext& c) {
+  const Stopwatch watch;
+  VertexTable vertices(c.model.positions.size() / 3);
+  c.entry["features"] = nlohmann::ordered_json::array();
+  nlohmann::ordered_json earlier = nlohmann::ordered_json::array();
+  for (const DemoFeature& feature : c.model.features) {
+    nlohmann::ordered_json entry = insert_feature(c, feature, vertices);
+    entry["on_top_of"] = earlier;  // the features already in the mesh it was inserted into
+    earlier.push_back(feature.name);
+    c.entry["features"].push_back(std::move(entry));
+  }
+  c.entry["timings_ms"]["features"] = watch.elapsed_ms();
+}
+
 }  // namespace
 
 const std::vector<DemoStep>& demo_steps() {
@@ -137,6 +243,7 @@ const std::vector<DemoStep>& demo_steps() {
       {"refine", refine},
       {"write refined mesh", write_refined_mesh},
       {"sample limit surface", sample_limit},
+      {"insert sweep features", insert_features},
   };
   // clang-format on
   return steps;

@@ -24,6 +24,7 @@ struct DemoContext {
   std::filesystem::path out_dir;
   std::ostream& out;
   int32_t refine_level = 3;
+  int32_t feature_level = 2;  // the level each sweep feature's result is written at
   SurfaceHandle surface;
   nlohmann::ordered_json entry = nlohmann::ordered_json::object();
 

@@ -44,9 +44,9 @@ int main(int argc, char** argv) {
     CLI::App app{"Linea: styling features on Catmull-Clark subdivision surfaces.", "linea"};
     app.set_version_flag("--version", std::string(linea_version()), "Print the Linea version");
     app.require_subcommand(1);
-    const std::vector<linea_cli::Command> commands{linea_cli::register_info_command(app),
-                                                   linea_cli::register_refine_command(app),
-                                                   linea_cli::register_demo_command(app)};
+    const std::vector<linea_cli::Command> commands{
+        linea_cli::register_info_command(app), linea_cli::register_refine_command(app),
+        linea_cli::register_sweep_command(app), linea_cli::register_demo_command(app)};
     // Set after the subcommands are added: CLI11 copies a parent's footer into new children.
     app.footer("Run 'linea COMMAND --help' for the options of one command.");
     try {

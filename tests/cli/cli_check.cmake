@@ -83,3 +83,35 @@ function(linea_file_size file out_var)
   endif()
   set(${out_var} ${size} PARENT_SCOPE)
 endfunction()
+
+# Sets <out_var> to the number of vertex lines in an OBJ file.
+function(linea_obj_vertex_count file out_var)
+  file(STRINGS "${file}" vertices REGEX "^v ")
+  list(LENGTH vertices count)
+  set(${out_var} ${count} PARENT_SCOPE)
+endfunction()
+
+# Writes a flat grid of <columns> x <rows> unit quads in the plane z = 0 as an OBJ.
+# Vertex (column c, row r) has 0-based index r * (columns + 1) + c and sits at (c, r, 0);
+# faces are counter-clockwise seen from +z (normals point up).
+function(linea_write_grid_obj file columns rows)
+  set(text "# ${columns} x ${rows} quad grid written by the CLI tests\n")
+  foreach(r RANGE ${rows})
+    foreach(c RANGE ${columns})
+      string(APPEND text "v ${c} ${r} 0\n")
+    endforeach()
+  endforeach()
+  math(EXPR last_row "${rows} - 1")
+  math(EXPR last_column "${columns} - 1")
+  math(EXPR stride "${columns} + 1")
+  foreach(r RANGE ${last_row})
+    foreach(c RANGE ${last_column})
+      math(EXPR a "${r} * ${stride} + ${c} + 1")  # OBJ indices are 1-based
+      math(EXPR b "${a} + 1")
+      math(EXPR d "${a} + ${stride}")
+      math(EXPR e "${d} + 1")
+      string(APPEND text "f ${a} ${b} ${e} ${d}\n")
+    endforeach()
+  endforeach()
+  file(WRITE "${file}" "${text}")
+endfunction()

@@ -40,8 +40,8 @@ if(EXISTS "${WORK_DIR}/out.obj")
 endif()
 
 # Help and version succeed on every command.
-linea_check(help ARGS --help STDOUT "info" "refine" "demo")
-foreach(command info refine demo)
+linea_check(help ARGS --help STDOUT "info" "refine" "sweep" "demo")
+foreach(command info refine sweep demo)
   linea_check("${command}_help" ARGS ${command} --help STDOUT "Usage: linea ${command}")
 endforeach()
 linea_check(version ARGS --version STDOUT "^[0-9]+\\.[0-9]+\\.[0-9]+")
