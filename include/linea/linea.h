@@ -455,6 +455,40 @@ LINEA_API linea_status linea_surface_insert_sweep_pattern(
     const size_t* directrix_counts, const int32_t* directrix_closed, size_t selection_count,
     linea_edit* edits, linea_diagnostics* diagnostics);
 
+/** How the members of a generated pattern follow each other. */
+typedef enum linea_pattern_kind {
+  LINEA_PATTERN_TRANSLATION = 0, /**< Each copy moved by step from the one before. */
+  LINEA_PATTERN_ROTATION = 1     /**< Each copy turned by angle about the axis. */
+} linea_pattern_kind;
+
+/** The transform of a generated pattern; fill with linea_pattern_transform_init(). */
+typedef struct linea_pattern_transform {
+  size_t struct_size;         /**< sizeof(linea_pattern_transform), set by init. */
+  linea_pattern_kind kind;    /**< Default ::LINEA_PATTERN_TRANSLATION. */
+  double step[3];             /**< Translation from one copy to the next. */
+  double axis_point[3];       /**< Rotation: a point of the axis. */
+  double axis_direction[3];   /**< Rotation: the axis direction (default +z). */
+  double angle;               /**< Rotation: radians from one copy to the next. */
+} linea_pattern_transform;
+
+/** Fills @p transform with defaults and sets struct_size.
+ * @param transform the struct to fill. */
+LINEA_API linea_status linea_pattern_transform_init(linea_pattern_transform* transform);
+
+/** Inserts @p count copies of a feature: the first along params->directrix,
+ * each next one along that directrix moved by the transform, projected back
+ * onto the surface and snapped onto an edge path. All members or none, as
+ * in linea_surface_insert_sweep_pattern().
+ * @param surface the surface.
+ * @param params the feature; its directrix is the first member's.
+ * @param count number of members (≥ 1).
+ * @param transform how the members follow each other.
+ * @param edits NULL, or @p count slots receiving each member's edit.
+ * @param diagnostics receives the list of failures (empty on success), or NULL. */
+LINEA_API linea_status linea_surface_insert_sweep_generated_pattern(
+    linea_surface surface, const linea_sweep_params* params, int32_t count,
+    const linea_pattern_transform* transform, linea_edit* edits, linea_diagnostics* diagnostics);
+
 /** Fills @p summary (whose struct_size the caller sets).
  * @param edit the edit.
  * @param summary receives the sizes and the report. */

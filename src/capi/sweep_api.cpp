@@ -1,6 +1,7 @@
 // C entry points for sweep-like features: parameters, checks, insertion and its diagnostics.
 #include <linea/linea.h>
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -9,6 +10,7 @@
 #include "capi/sweep_params.h"
 #include "core/sweep/checks.h"
 #include "core/sweep/insertion.h"
+#include "core/sweep/generated_pattern.h"
 #include "core/sweep/pattern.h"
 
 using linea::Error;
@@ -46,6 +48,23 @@ std::string failure_message(const std::vector<sweep::Diagnostic>& items) {
   std::string message = first.parameter + ": " + first.message + " [" + sweep::code_name(first.code) + "]";
   if (items.size() > 1) message += " (and " + std::to_string(items.size() - 1) + " more; see the diagnostics)";
   return message;
+}
+
+// Inserts a pattern; publishes one edit per member, or every failure.
+void insert_and_publish_pattern(linea::subdiv::Surface& s, const sweep::FeatureParams& feature,
+                                const std::vector<sweep::DirectrixParams>& selections, linea_edit* edits,
+                                linea_diagnostics* diagnostics) {
+  sweep::PatternResult result = sweep::insert_pattern(s, feature, selections);
+  if (!result.diagnostics.empty()) {
+    const std::string message = failure_message(result.diagnostics);
+    if (diagnostics) publish_diagnostics(std::move(result.diagnostics), diagnostics);
+    throw Error(Status::invalid_argument, message);
+  }
+  if (edits) {
+    for (std::size_t k = 0; k < selections.size(); ++k)
+      linea::capi::publish(make_edit(s, std::move(result.insertions[k])), HandleKind::edit, &edits[k]);
+  }
+  if (diagnostics) publish_diagnostics({}, diagnostics);
 }
 
 }  // namespace
@@ -119,17 +138,60 @@ LINEA_API linea_status linea_surface_insert_sweep_pattern(
       selections[k].closed = directrix_closed != nullptr && directrix_closed[k] != 0;
       offset += directrix_counts[k];
     }
-    sweep::PatternResult result = sweep::insert_pattern(s, feature, selections);
-    if (!result.diagnostics.empty()) {
-      const std::string message = failure_message(result.diagnostics);
-      if (diagnostics) publish_diagnostics(std::move(result.diagnostics), diagnostics);
+    insert_and_publish_pattern(s, feature, selections, edits, diagnostics);
+  });
+}
+
+LINEA_API linea_status linea_pattern_transform_init(linea_pattern_transform* transform) {
+  return guarded([&] {
+    require(transform, "transform");
+    std::memset(transform, 0, sizeof(*transform));
+    transform->struct_size = sizeof(*transform);
+    transform->kind = LINEA_PATTERN_TRANSLATION;
+    transform->axis_direction[2] = 1.0;
+  });
+}
+
+LINEA_API linea_status linea_surface_insert_sweep_generated_pattern(
+    linea_surface surface, const linea_sweep_params* params, int32_t count,
+    const linea_pattern_transform* transform, linea_edit* edits, linea_diagnostics* diagnostics) {
+  return guarded([&] {
+    auto& s = surface_of(surface).surface;
+    const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
+    require(transform, "transform");
+    if (transform->struct_size < sizeof(linea_pattern_transform) || transform->struct_size > (std::size_t{1} << 16))
+      throw Error(Status::invalid_argument, "transform.struct_size: set it with linea_pattern_transform_init()");
+    if (transform->kind != LINEA_PATTERN_TRANSLATION && transform->kind != LINEA_PATTERN_ROTATION)
+      throw Error(Status::invalid_argument, "transform.kind: not a linea_pattern_kind");
+    sweep::PatternTransform t;
+    t.kind = transform->kind == LINEA_PATTERN_ROTATION ? sweep::PatternTransform::Kind::rotation
+                                                       : sweep::PatternTransform::Kind::translation;
+    for (int c = 0; c < 3; ++c) {
+      t.step[c] = transform->step[c];
+      t.axis_point[c] = transform->axis_point[c];
+      t.axis_direction[c] = transform->axis_direction[c];
+    }
+    t.angle = transform->angle;
+    for (double value : {t.step[0], t.step[1], t.step[2], t.axis_point[0], t.axis_point[1], t.axis_point[2],
+                         t.axis_direction[0], t.axis_direction[1], t.axis_direction[2], t.angle})
+      if (!std::isfinite(value)) throw Error(Status::invalid_argument, "transform: every value must be finite");
+    if (t.kind == sweep::PatternTransform::Kind::rotation &&
+        t.axis_direction[0] == 0 && t.axis_direction[1] == 0 && t.axis_direction[2] == 0)
+      throw Error(Status::invalid_argument, "transform.axis_direction: must not be zero");
+    if (count < 1) throw Error(Status::invalid_argument, "count: must be at least 1");
+    std::vector<sweep::DirectrixParams> selections;
+    try {
+      selections = sweep::generate_pattern_selections(s.control_mesh(), feature.directrix, count, t);
+    } catch (const Error& error) {
+      const std::string text = error.what();
+      const auto colon = text.find(": ");
+      std::vector<sweep::Diagnostic> found{{sweep::DiagnosticCode::feature_not_buildable, text.substr(0, colon),
+                                            colon == std::string::npos ? text : text.substr(colon + 2)}};
+      const std::string message = failure_message(found);
+      if (diagnostics) publish_diagnostics(std::move(found), diagnostics);
       throw Error(Status::invalid_argument, message);
     }
-    if (edits) {
-      for (std::size_t k = 0; k < selection_count; ++k)
-        linea::capi::publish(make_edit(s, std::move(result.insertions[k])), HandleKind::edit, &edits[k]);
-    }
-    if (diagnostics) publish_diagnostics({}, diagnostics);
+    insert_and_publish_pattern(s, feature, selections, edits, diagnostics);
   });
 }
 

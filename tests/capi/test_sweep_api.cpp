@@ -360,3 +360,53 @@ TEST(SweepApi, DirectrixGivenAsACurveNearTheSurface) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SweepApi, GeneratedPatternTranslatedAlongTheGrid) {
+  linea_surface s = make_grid();
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  const double section[] = {-0.3, 0, 0, -0.15, 0, 0.2, 0.15, 0, 0.2, 0.3, 0, 0};
+  p.section_points = section;
+  p.section_point_count = 4;
+  p.feature_class = LINEA_FEATURE_BUMP;
+  const int32_t base[] = {1 * (nx + 1) + 1, 1 * (nx + 1) + 2, 1 * (nx + 1) + 3};
+  p.directrix = base;
+  p.directrix_count = 3;
+  linea_pattern_transform t;
+  ASSERT_EQ(linea_pattern_transform_init(&t), LINEA_OK);
+  t.step[0] = 5.0;  // two bumps along row 1, five edges apart
+  linea_edit edits[2] = {nullptr, nullptr};
+  ASSERT_EQ(linea_surface_insert_sweep_generated_pattern(s, &p, 2, &t, edits, nullptr), LINEA_OK)
+      << linea_last_error_message();
+  for (int k = 0; k < 2; ++k) {
+    int32_t removed = -1;
+    ASSERT_EQ(linea_edit_removed(edits[k], &removed, 1, nullptr, 0), LINEA_OK);
+    EXPECT_EQ(removed, 1 * (nx + 1) + 2 + 5 * k);  // the middle vertex of each copy
+    linea_edit_release(edits[k]);
+  }
+  // A copy that falls between the edges: refused as a whole, the member named.
+  const std::string before = digest(s);
+  t.step[0] = 0.5;
+  t.step[1] = 0.5;
+  linea_diagnostics d = nullptr;
+  EXPECT_EQ(linea_surface_insert_sweep_generated_pattern(s, &p, 2, &t, nullptr, &d), LINEA_ERROR_INVALID_ARGUMENT);
+  const char* parameter = nullptr;
+  ASSERT_EQ(linea_diagnostics_get(d, 0, nullptr, &parameter, nullptr), LINEA_OK);
+  EXPECT_STREQ(parameter, "pattern.member[1]");
+  linea_diagnostics_release(d);
+  EXPECT_EQ(digest(s), before);
+  t.kind = static_cast<linea_pattern_kind>(7);
+  EXPECT_EQ(linea_surface_insert_sweep_generated_pattern(s, &p, 2, &t, nullptr, nullptr), LINEA_ERROR_INVALID_ARGUMENT);
+  linea_pattern_transform_init(&t);
+  t.angle = NAN;
+  EXPECT_EQ(linea_surface_insert_sweep_generated_pattern(s, &p, 2, &t, nullptr, nullptr), LINEA_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(linea_surface_insert_sweep_generated_pattern(s, &p, 0, &t, nullptr, nullptr), LINEA_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(linea_surface_insert_sweep_generated_pattern(s, &p, 2, nullptr, nullptr, nullptr), LINEA_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(linea_pattern_transform_init(nullptr), LINEA_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(digest(s), before);
+  linea_surface_release(s);
+}
+
+}  // namespace

@@ -1,0 +1,111 @@
+// Generated patterns: copies of a directrix translated or rotated, re-projected and snapped onto edge paths.
+#include "core/sweep/generated_pattern.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+#include "core/subdiv/vec3.h"
+#include "core/sweep/curve_snapping.h"
+#include "core/sweep/directrix_path.h"
+
+namespace linea::sweep {
+namespace {
+
+using curves::add_scaled;
+using curves::sub;
+using subdiv::cross;
+using subdiv::dot;
+
+Vec3 moved(const Vec3& p, const PatternTransform& t, int times) {
+  if (t.kind == PatternTransform::Kind::translation) return add_scaled(p, t.step, times);
+  // Rodrigues' rotation of p about the axis by times * angle.
+  const Vec3 k = subdiv::normalized(t.axis_direction);
+  const Vec3 v = sub(p, t.axis_point);
+  const double a = t.angle * times, c = std::cos(a), s = std::sin(a);
+  const Vec3 kv = cross(k, v);
+  const double kd = dot(k, v) * (1.0 - c);
+  return {t.axis_point[0] + v[0] * c + kv[0] * s + k[0] * kd, t.axis_point[1] + v[1] * c + kv[1] * s + k[1] * kd,
+          t.axis_point[2] + v[2] * c + kv[2] * s + k[2] * kd};
+}
+
+// The closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision Detection 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = sub(p, b);
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return add_scaled(a, ab, d1 / (d1 - d3));
+  const Vec3 cp = sub(p, c);
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return add_scaled(a, ac, d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return add_scaled(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return add_scaled(add_scaled(a, ab, vb * denom), ac, vc * denom);
+}
+
+// p projected onto the faces around the mesh vertex nearest to it.
+Vec3 project_onto_mesh(const mesh::ControlMesh& mesh, const Vec3& p) {
+  int32_t nearest = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
+    if (mesh.is_isolated(v)) continue;
+    const double d = curves::distance(mesh.position(v), p);
+    if (d < best) {
+      best = d;
+      nearest = v;
+    }
+  }
+  Vec3 result = mesh.position(nearest);
+  best = curves::distance(result, p);
+  for (int32_t f : mesh.vertex_faces(nearest)) {
+    const auto& loop = mesh.face(f);
+    for (std::size_t k = 1; k + 1 < loop.size(); ++k) {
+      const Vec3 q = closest_on_triangle(p, mesh.position(loop[0]), mesh.position(loop[k]), mesh.position(loop[k + 1]));
+      if (curves::distance(q, p) < best) {
+        best = curves::distance(q, p);
+        result = q;
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+std::vector<DirectrixParams> generate_pattern_selections(const mesh::ControlMesh& mesh,
+                                                         const DirectrixParams& base, int count,
+                                                         const PatternTransform& transform) {
+  if (count < 1 || count > 10000)
+    throw Error(Status::invalid_argument, "pattern: the count must be between 1 and 10000");
+  const DirectrixPath path = normalise_directrix(base);
+  if (path.vertices.size() < 2) throw Error(Status::invalid_argument, "pattern: the base directrix needs 2 vertices");
+  const curves::Polyline polyline = directrix_polyline(path, mesh);
+  const double step = curves::length(polyline) /
+                      static_cast<double>(path.closed ? path.vertices.size() : path.vertices.size() - 1);
+  std::vector<DirectrixParams> members{base};
+  for (int k = 1; k < count; ++k) {
+    curves::Polyline copy;
+    copy.closed = path.closed;
+    for (const Vec3& p : polyline.points) copy.points.push_back(project_onto_mesh(mesh, moved(p, transform, k)));
+    try {
+      const SnappedPath snapped = snap_curve_to_edges(mesh, copy, 0.5 * step);
+      members.push_back({snapped.vertices, snapped.closed, {}, {}, 0.0});
+    } catch (const Error& error) {
+      const std::string text = error.what();
+      throw Error(Status::invalid_argument, "pattern.member[" + std::to_string(k) + "]: " +
+                                                text.substr(text.find(": ") + 2));
+    }
+  }
+  return members;
+}
+
+}  // namespace linea::sweep
