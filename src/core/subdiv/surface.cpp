@@ -58,9 +58,9 @@ double Surface::edge_sharpness(int32_t v0, int32_t v1) const {
 double Surface::vertex_sharpness(int32_t v) const { return control_.vertex_sharpness(v); }
 
 // A crease edit recomputes the refined levels it had, before anything is committed.
-void Surface::set_edge_sharpness(int32_t v0, int32_t v1, double sharpness) {
+void Surface::edit_creases(const std::function<void(mesh::ControlMesh&)>& edit) {
   mesh::ControlMesh edited(control_);
-  edited.set_edge_sharpness(v0, v1, sharpness);
+  edit(edited);
   std::unique_ptr<RefinedLevels> levels;
   if (refined_)
     levels = std::make_unique<RefinedLevels>(edited.to_mesh_data(), options_, refined_->level());
@@ -69,15 +69,12 @@ void Surface::set_edge_sharpness(int32_t v0, int32_t v1, double sharpness) {
   invalidate();
 }
 
+void Surface::set_edge_sharpness(int32_t v0, int32_t v1, double sharpness) {
+  edit_creases([&](mesh::ControlMesh& m) { m.set_edge_sharpness(v0, v1, sharpness); });
+}
+
 void Surface::set_vertex_sharpness(int32_t v, double sharpness) {
-  mesh::ControlMesh edited(control_);
-  edited.set_vertex_sharpness(v, sharpness);
-  std::unique_ptr<RefinedLevels> levels;
-  if (refined_)
-    levels = std::make_unique<RefinedLevels>(edited.to_mesh_data(), options_, refined_->level());
-  control_ = std::move(edited);
-  refined_ = std::move(levels);
-  invalidate();
+  edit_creases([&](mesh::ControlMesh& m) { m.set_vertex_sharpness(v, sharpness); });
 }
 
 void Surface::refine(int32_t level) {

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -71,6 +72,7 @@ class Surface {
 
  private:
   void check_level(int32_t level) const;
+  void edit_creases(const std::function<void(mesh::ControlMesh&)>& edit);
   const LimitEvaluator& limit_evaluator() const;  // built on first use
   void invalidate();
 
