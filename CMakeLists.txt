@@ -45,6 +45,7 @@ find_package(CLI11 REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(src)
+include(LineaAbi)
 
 include(LineaInstall)
 

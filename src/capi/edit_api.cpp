@@ -2,6 +2,7 @@
 #include <linea/linea.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "capi/handles.h"
@@ -28,7 +29,8 @@ LINEA_API linea_status linea_edit_get_summary(linea_edit edit, linea_edit_summar
   return guarded([&] {
     const auto& e = edit_of(edit);
     require(summary, "summary");
-    if (summary->struct_size < sizeof(linea_edit_summary) || summary->struct_size > (std::size_t{1} << 16))
+    if (summary->struct_size < offsetof(linea_edit_summary, insert_ms) + sizeof(double) ||
+        summary->struct_size > (std::size_t{1} << 16))
       throw Error(Status::invalid_argument, "summary.struct_size: set it to sizeof(linea_edit_summary) before the call");
     linea_edit_summary s;
     std::memset(&s, 0, sizeof(s));
@@ -46,7 +48,7 @@ LINEA_API linea_status linea_edit_get_summary(linea_edit edit, linea_edit_summar
     s.moved_face_count = e.edit.moved_faces.size();
     s.influence_face_count = e.influence_faces;
     s.insert_ms = e.insert_ms;
-    *summary = s;
+    linea::capi::copy_out(summary, s);
   });
 }
 

@@ -4,7 +4,9 @@
 #include <linea/linea.h>
 
 #include <array>
+#include <algorithm>
 #include <cstddef>
+#include <cstring>
 #include <memory>
 #include <vector>
 #include <new>
@@ -73,6 +75,26 @@ void set_error_message(const std::string& message);
 inline void require(const void* pointer, const char* parameter) {
   if (pointer == nullptr)
     throw Error(Status::invalid_argument, std::string(parameter) + ": must not be NULL");
+}
+
+// The value of an enum field as the caller stored it. Loading an enum
+// object that holds a value outside its enumerators is undefined behaviour,
+// so the bytes are read as an integer before they are checked.
+template <typename Enum>
+int32_t enum_value(const Enum& field) {
+  static_assert(sizeof(Enum) == sizeof(int32_t), "C enums are int-sized");
+  int32_t value = 0;
+  std::memcpy(&value, &field, sizeof(value));
+  return value;
+}
+
+// Copies a filled output struct into the caller's, which may come from an
+// older, smaller header: only the caller's struct_size bytes are written.
+template <typename Struct>
+void copy_out(Struct* out, Struct filled) {
+  const std::size_t size = std::min(out->struct_size, sizeof(Struct));
+  filled.struct_size = size;
+  std::memcpy(static_cast<void*>(out), &filled, size);
 }
 
 // Throws Error(buffer_too_small) when `capacity` < `needed`.

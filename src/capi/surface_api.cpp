@@ -2,6 +2,7 @@
 #include <linea/linea.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -28,16 +29,16 @@ subdiv::SurfaceOptions to_core_options(const linea_surface_options* options) {
     throw Error(Status::invalid_argument,
                 "options.struct_size: set it with linea_surface_options_init()");
   }
-  switch (options->scheme) {
+  switch (linea::capi::enum_value(options->scheme)) {
     case LINEA_SCHEME_CATMULL_CLARK: core.scheme = mesh::Scheme::catmull_clark; break;
     case LINEA_SCHEME_LOOP: core.scheme = mesh::Scheme::loop; break;
     case LINEA_SCHEME_BILINEAR: core.scheme = mesh::Scheme::bilinear; break;
     default:
       throw Error(Status::invalid_argument, "options.scheme: " +
-                                                std::to_string(static_cast<int>(options->scheme)) +
+                                                std::to_string(linea::capi::enum_value(options->scheme)) +
                                                 " is not a linea_scheme");
   }
-  switch (options->boundary) {
+  switch (linea::capi::enum_value(options->boundary)) {
     case LINEA_BOUNDARY_EDGE_AND_CORNER:
       core.boundary = mesh::BoundaryInterpolation::edge_and_corner;
       break;
@@ -45,7 +46,7 @@ subdiv::SurfaceOptions to_core_options(const linea_surface_options* options) {
     case LINEA_BOUNDARY_NONE: core.boundary = mesh::BoundaryInterpolation::none; break;
     default:
       throw Error(Status::invalid_argument,
-                  "options.boundary: " + std::to_string(static_cast<int>(options->boundary)) +
+                  "options.boundary: " + std::to_string(linea::capi::enum_value(options->boundary)) +
                       " is not a linea_boundary");
   }
   return core;
@@ -177,7 +178,8 @@ LINEA_API linea_status linea_surface_get_info(linea_surface surface, linea_surfa
   return guarded([&] {
     const auto& s = surface_of(surface).surface;
     require(info, "info");
-    if (info->struct_size < sizeof(linea_surface_info) || info->struct_size > (std::size_t{1} << 16))
+    if (info->struct_size < offsetof(linea_surface_info, refined_level) + sizeof(int32_t) ||
+        info->struct_size > (std::size_t{1} << 16))
       throw Error(Status::invalid_argument,
                   "info.struct_size: set it to sizeof(linea_surface_info) before the call");
     const mesh::TopologySummary t = s.control_mesh().summary(s.options().scheme);
@@ -197,7 +199,7 @@ LINEA_API linea_status linea_surface_get_info(linea_surface surface, linea_surfa
     result.extraordinary_vertex_count = t.extraordinary_vertices;
     result.non_quad_face_count = t.non_quad_faces;
     result.refined_level = s.refined_level();
-    *info = result;
+    linea::capi::copy_out(info, result);
   });
 }
 

@@ -161,11 +161,12 @@ LINEA_API linea_status linea_surface_insert_sweep_generated_pattern(
     require(transform, "transform");
     if (transform->struct_size < sizeof(linea_pattern_transform) || transform->struct_size > (std::size_t{1} << 16))
       throw Error(Status::invalid_argument, "transform.struct_size: set it with linea_pattern_transform_init()");
-    if (transform->kind != LINEA_PATTERN_TRANSLATION && transform->kind != LINEA_PATTERN_ROTATION)
+    const int32_t kind = linea::capi::enum_value(transform->kind);
+    if (kind != LINEA_PATTERN_TRANSLATION && kind != LINEA_PATTERN_ROTATION)
       throw Error(Status::invalid_argument, "transform.kind: not a linea_pattern_kind");
     sweep::PatternTransform t;
-    t.kind = transform->kind == LINEA_PATTERN_ROTATION ? sweep::PatternTransform::Kind::rotation
-                                                       : sweep::PatternTransform::Kind::translation;
+    t.kind = kind == LINEA_PATTERN_ROTATION ? sweep::PatternTransform::Kind::rotation
+                                            : sweep::PatternTransform::Kind::translation;
     for (int c = 0; c < 3; ++c) {
       t.step[c] = transform->step[c];
       t.axis_point[c] = transform->axis_point[c];

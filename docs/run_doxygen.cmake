@@ -1,0 +1,17 @@
+# Runs Doxygen for the docs.doxygen test and fails on a non-zero exit or any warning.
+# cmake -DDOXYGEN=... -DDOXYFILE=... -DOUTPUT_DIR=... -DWARN_LOG=... -P run_doxygen.cmake
+file(REMOVE_RECURSE "${OUTPUT_DIR}")
+file(MAKE_DIRECTORY "${OUTPUT_DIR}")
+execute_process(COMMAND "${DOXYGEN}" "${DOXYFILE}" RESULT_VARIABLE result)
+set(warnings "")
+if(EXISTS "${WARN_LOG}")
+  file(READ "${WARN_LOG}" warnings)
+  string(STRIP "${warnings}" warnings)
+endif()
+if(NOT result EQUAL 0 OR NOT warnings STREQUAL "")
+  message(FATAL_ERROR "Doxygen failed (exit ${result}) or warned:\n${warnings}")
+endif()
+if(NOT EXISTS "${OUTPUT_DIR}/html/index.html")
+  message(FATAL_ERROR "Doxygen wrote no ${OUTPUT_DIR}/html/index.html")
+endif()
+message(STATUS "docs.doxygen: no warnings; HTML in ${OUTPUT_DIR}/html")
