@@ -1,6 +1,8 @@
 // Handle registry and thread-local error messages of the C ABI.
 #include "capi/handles.h"
 
+#include <algorithm>
+#include <cstring>
 #include <mutex>
 #include <unordered_map>
 
@@ -23,12 +25,17 @@ struct Registry {
   std::unordered_map<const void*, HandleKind> live;
 };
 
+// Never destroyed: a host may release handles from its own static
+// destructors, which can run after ours would have.
 Registry& registry() {
-  static Registry instance;
-  return instance;
+  static Registry* instance = new Registry;
+  return *instance;
 }
 
-thread_local std::string last_error;
+// A plain buffer, not a std::string: it has no destructor, so a failing
+// call made while threads or the process shut down still finds it intact.
+constexpr std::size_t max_message = 2048;
+thread_local char last_error[max_message] = "";
 
 }  // namespace
 
@@ -60,7 +67,11 @@ void check_handle(const void* handle, HandleKind kind, const char* parameter) {
   }
 }
 
-void set_error_message(const std::string& message) { last_error = message; }
+void set_error_message(const std::string& message) {
+  const std::size_t n = std::min(message.size(), max_message - 1);
+  std::memcpy(last_error, message.data(), n);
+  last_error[n] = '\0';
+}
 
 void require_capacity(std::size_t capacity, std::size_t needed, const char* parameter,
                       const char* unit) {
@@ -75,8 +86,6 @@ void require_capacity(std::size_t capacity, std::size_t needed, const char* para
 
 extern "C" {
 
-LINEA_API const char* linea_last_error_message(void) {
-  return linea::capi::last_error.c_str();
-}
+LINEA_API const char* linea_last_error_message(void) { return linea::capi::last_error; }
 
 }

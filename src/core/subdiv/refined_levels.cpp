@@ -24,11 +24,27 @@ void interpolate_positions(const Far::TopologyRefiner& refiner, const std::vecto
 }
 
 RefinedLevels::RefinedLevels(const mesh::MeshData& base, const SurfaceOptions& options, int level)
-    : refiner_(make_topology_refiner(base, options)), level_(level) {
-  Far::TopologyRefiner::UniformOptions uniform(level);
-  uniform.fullTopologyInLastLevel = true;  // edges of the last level carry its creases
-  refiner_->RefineUniform(uniform);
+    : refiner_(make_topology_refiner(base, options)), options_(options), level_(level) {
+  topology_.face_sizes = base.face_sizes;
+  topology_.face_vertices = base.face_vertices;
+  topology_.creases = base.creases;
+  topology_.corners = base.corners;
+  topology_.holes = base.holes;
+  refiner_->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
   interpolate_positions(*refiner_, base.positions, positions_);
+}
+
+const Far::TopologyRefiner& RefinedLevels::refiner_with_edges() const {
+  if (!with_edges_) {
+    // The factory takes its vertex count from the positions; their values do not matter.
+    mesh::MeshData counted = topology_;
+    counted.positions.assign(3 * static_cast<std::size_t>(refiner_->GetLevel(0).GetNumVertices()), 0.0);
+    with_edges_ = make_topology_refiner(counted, options_);
+    Far::TopologyRefiner::UniformOptions uniform(level_);
+    uniform.fullTopologyInLastLevel = true;
+    with_edges_->RefineUniform(uniform);
+  }
+  return *with_edges_;
 }
 
 }  // namespace linea::subdiv

@@ -164,7 +164,7 @@ void Surface::level_creases(int32_t level, std::vector<mesh::CreaseEdge>& crease
     return;
   }
   creases.clear();
-  const auto& topology = refined_->refiner().GetLevel(level);
+  const auto& topology = refined_->refiner_with_edges().GetLevel(level);
   // OpenSubdiv tags boundary edges infinitely sharp; they are not creases.
   for (int e = 0; e < topology.GetNumEdges(); ++e) {
     if (topology.IsEdgeBoundary(e)) continue;
@@ -183,7 +183,8 @@ void Surface::level_corners(int32_t level, std::vector<mesh::CornerVertex>& corn
     return;
   }
   corners.clear();
-  const auto& topology = refined_->refiner().GetLevel(level);
+  // The corner test counts the faces at each vertex, which needs full topology.
+  const auto& topology = refined_->refiner_with_edges().GetLevel(level);
   // Boundary corners made sharp by the edge-and-corner rule are not tagged corners.
   const bool corner_rule = options_.boundary == mesh::BoundaryInterpolation::edge_and_corner;
   for (int v = 0; v < topology.GetNumVertices(); ++v) {
@@ -303,7 +304,7 @@ void Surface::limit_points(int32_t level, double* positions, double* normals) co
   }
   const std::size_t n = level_vertex_count(level);
   std::vector<double> du(3 * n), dv(3 * n);
-  Far::PrimvarRefinerReal<double> primvar(levels->refiner());
+  Far::PrimvarRefinerReal<double> primvar(levels->refiner_with_edges());
   PointArray src{const_cast<double*>(levels->positions(level).data())};
   PointArray dst{positions}, tan1{du.data()}, tan2{dv.data()};
   primvar.Limit(src, dst, tan1, tan2);

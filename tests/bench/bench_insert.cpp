@@ -1,0 +1,119 @@
+// Insertion of the same 32-vertex constant rib into flat quad grids of 10k, 100k and 1M quads.
+//
+// The sweep issue asks that insertion cost depend on the feature, not on the
+// mesh: t(1M) / t(10k) <= 1.2 and under 1 ms. Each size gets one surface made
+// once (untimed); every iteration inserts the rib along a fresh row of that
+// surface (rows 4 apart, so no two 1-rings touch), timed by the wall clock
+// around linea_surface_insert_sweep alone. The table printed at the end gives
+// the medians and the ratios to the 10k case measured in the same run
+// (printed, not asserted: these machines are shared).
+#include <benchmark/benchmark.h>
+#include <linea/linea.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace {
+
+constexpr int kRibVertices = 32;
+constexpr int kRowStep = 4;
+
+struct Grid {
+  int n = 0;  // n x n quads
+  linea_surface surface = nullptr;
+  int next_row = 2;
+};
+
+// A flat n x n grid of unit quads; vertex (i, j) has index j * (n + 1) + i.
+linea_surface make_grid(int n) {
+  std::vector<double> positions;
+  std::vector<int32_t> sizes, vertices;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) positions.insert(positions.end(), {double(i), double(j), 0.0});
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const int32_t a = j * (n + 1) + i;
+      sizes.push_back(4);
+      vertices.insert(vertices.end(), {a, a + 1, a + n + 2, a + n + 1});
+    }
+  }
+  linea_surface s = nullptr;
+  if (linea_surface_create(nullptr, positions.data(), positions.size() / 3, sizes.data(), sizes.size(),
+                           vertices.data(), vertices.size(), &s) != LINEA_OK) {
+    std::fprintf(stderr, "bench_insert: %s\n", linea_last_error_message());
+    std::exit(1);
+  }
+  return s;
+}
+
+Grid& grid(int n) {
+  static std::map<int, std::unique_ptr<Grid>> grids;
+  auto& g = grids[n];
+  if (!g) {
+    g = std::make_unique<Grid>();
+    g->n = n;
+    g->surface = make_grid(n);
+  }
+  return *g;
+}
+
+std::map<int, std::vector<double>>& samples() {
+  static std::map<int, std::vector<double>> all;
+  return all;
+}
+
+void BM_insert_rib(benchmark::State& state) {
+  Grid& g = grid(static_cast<int>(state.range(0)));
+  const double section[] = {-0.3, 0, 0, -0.15, 0, 0.4, 0.15, 0, 0.4, 0.3, 0, 0};
+  std::vector<int32_t> path(kRibVertices);
+  for (auto _ : state) {
+    if (g.next_row + 2 >= g.n) {
+      state.SkipWithError("out of fresh rows");
+      break;
+    }
+    const int first = (g.n - kRibVertices) / 2;
+    for (int k = 0; k < kRibVertices; ++k) path[k] = g.next_row * (g.n + 1) + first + k;
+    g.next_row += kRowStep;
+    linea_sweep_params p;
+    linea_sweep_params_init(&p);
+    p.section_points = section;
+    p.section_point_count = 4;
+    p.directrix = path.data();
+    p.directrix_count = path.size();
+    const auto start = std::chrono::steady_clock::now();
+    const linea_status status = linea_surface_insert_sweep(g.surface, &p, nullptr, nullptr);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (status != LINEA_OK) {
+      state.SkipWithError(linea_last_error_message());
+      break;
+    }
+    state.SetIterationTime(seconds);
+    samples()[g.n].push_back(seconds * 1e3);
+  }
+  state.counters["quads"] = double(g.n) * g.n;
+}
+BENCHMARK(BM_insert_rib)->Arg(100)->Arg(316)->Arg(1000)->UseManualTime()->Iterations(20)->Unit(benchmark::kMicrosecond);
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  const double base = median(samples()[100]);
+  std::printf("\nInsertion of a %d-vertex constant rib (median of %zu insertions per size)\n", kRibVertices,
+              samples()[100].size());
+  std::printf("%10s %12s %14s\n", "quads", "median ms", "t / t(10k)");
+  for (const auto& [n, v] : samples())
+    std::printf("%10d %12.4f %14.3f\n", n * n, median(v), base > 0 ? median(v) / base : 0.0);
+  benchmark::Shutdown();
+  return 0;
+}
