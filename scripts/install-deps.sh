@@ -11,7 +11,7 @@ LINEA_PACKAGES=(
   # toolchain and build
   g++ cmake make pkg-config ccache binutils python3
   # libraries (find_package in CMakeLists.txt)
-  libosd-dev libeigen3-dev libopenmesh-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libosd-dev libeigen3-dev libopenmesh-dev nlohmann-json3-dev libcli11-dev libfmt-dev libstb-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # docs (Doxygen without dot) and the ABI baseline check (abidw, abidiff)

@@ -47,9 +47,8 @@ LimitSample LimitEvaluator::evaluate_initialised(const Bfr::Surface<double>& sur
   return sample;
 }
 
-LimitSample LimitEvaluator::evaluate(int32_t face, double u, double v) const {
-  Bfr::Surface<double> surface;
-  init_surface(face, surface);
+void LimitEvaluator::check_domain(const Bfr::Surface<double>& surface, int32_t face, double u,
+                                  double v) {
   const Bfr::Parameterization param = surface.GetParameterization();
   const double uv[2] = {u, v};
   bool inside = std::isfinite(u) && std::isfinite(v) && u >= 0.0 && v >= 0.0;
@@ -71,7 +70,40 @@ LimitSample LimitEvaluator::evaluate(int32_t face, double u, double v) const {
                 "u, v: (" + std::to_string(u) + ", " + std::to_string(v) +
                     ") is outside the parameter domain of face " + std::to_string(face));
   }
+}
+
+LimitSample LimitEvaluator::evaluate(int32_t face, double u, double v) const {
+  Bfr::Surface<double> surface;
+  init_surface(face, surface);
+  check_domain(surface, face, u, v);
+  const double uv[2] = {u, v};
   return evaluate_initialised(surface, uv);
+}
+
+LimitSecondSample LimitEvaluator::evaluate_second_initialised(const Bfr::Surface<double>& surface,
+                                                              const double uv[2]) const {
+  std::vector<double> patch_points(3 * static_cast<std::size_t>(surface.GetNumPatchPoints()));
+  surface.PreparePatchPoints(positions_.data(), 3, patch_points.data(), 3);
+  LimitSecondSample sample;
+  surface.Evaluate(uv, patch_points.data(), 3, sample.position.data(), sample.du.data(),
+                   sample.dv.data(), sample.duu.data(), sample.duv.data(), sample.dvv.data());
+  return sample;
+}
+
+LimitSecondSample LimitEvaluator::evaluate_second(int32_t face, double u, double v) const {
+  Bfr::Surface<double> surface;
+  init_surface(face, surface);
+  check_domain(surface, face, u, v);
+  const double uv[2] = {u, v};
+  return evaluate_second_initialised(surface, uv);
+}
+
+LimitSecondSample LimitEvaluator::evaluate_second_corner(int32_t face, int32_t corner) const {
+  Bfr::Surface<double> surface;
+  init_surface(face, surface);
+  double uv[2];
+  surface.GetParameterization().GetVertexCoord(corner, uv);
+  return evaluate_second_initialised(surface, uv);
 }
 
 LimitSample LimitEvaluator::evaluate_corner(int32_t face, int32_t corner) const {

@@ -4,6 +4,7 @@
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/far/topologyRefiner.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -11,6 +12,16 @@
 #include "core/subdiv/surface.h"
 
 namespace linea::subdiv {
+
+// A limit point with its first and second partial derivatives (no normal).
+struct LimitSecondSample {
+  std::array<double, 3> position{};
+  std::array<double, 3> du{};
+  std::array<double, 3> dv{};
+  std::array<double, 3> duu{};
+  std::array<double, 3> duv{};
+  std::array<double, 3> dvv{};
+};
 
 // Holds the topology and positions it was built from; rebuilt after an edit.
 class LimitEvaluator {
@@ -21,6 +32,9 @@ class LimitEvaluator {
   LimitSample evaluate(int32_t face, double u, double v) const;
   // The limit at a corner of a face, i.e. the limit point of that control vertex.
   LimitSample evaluate_corner(int32_t face, int32_t corner) const;
+  // As evaluate / evaluate_corner, with the second derivatives (for curvature).
+  LimitSecondSample evaluate_second(int32_t face, double u, double v) const;
+  LimitSecondSample evaluate_second_corner(int32_t face, int32_t corner) const;
   std::size_t face_count() const;
   // False for hole faces, and for boundary faces under the "none" boundary rule.
   bool has_limit(int32_t face) const;
@@ -28,7 +42,12 @@ class LimitEvaluator {
  private:
   LimitSample evaluate_initialised(const OpenSubdiv::Bfr::Surface<double>& surface,
                                    const double uv[2]) const;
+  LimitSecondSample evaluate_second_initialised(const OpenSubdiv::Bfr::Surface<double>& surface,
+                                                const double uv[2]) const;
   void init_surface(int32_t face, OpenSubdiv::Bfr::Surface<double>& surface) const;
+  // Throws unless (u, v) lies in the face's parameter domain.
+  static void check_domain(const OpenSubdiv::Bfr::Surface<double>& surface, int32_t face, double u,
+                           double v);
 
   std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> refiner_;
   std::unique_ptr<OpenSubdiv::Bfr::RefinerSurfaceFactory<>> factory_;
