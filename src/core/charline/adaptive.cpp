@@ -1,0 +1,231 @@
+// Auto-adaptive constraint insertion (SPEC §3.7): add points where the surface misses a line.
+// line.
+#include "core/charline/adaptive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/charline/projection.h"
+#include "core/curves/polyline.h"
+#include "core/error.h"
+
+namespace linea::charline {
+
+const char* stop_reason_name(StopReason reason) {
+  switch (reason) {
+    case StopReason::success:
+      return "success";
+    case StopReason::no_progress:
+      return "no_progress";
+    case StopReason::max_steps:
+      return "max_steps";
+  }
+  return "unknown";
+}
+
+LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const PlannedLine& line,
+                                int samples_per_interval) {
+  LineDeviation result;
+  const std::size_t n = line.points.size();
+  if (n == 0) return result;
+  const std::size_t intervals = line.geometry.closed ? n : n - 1;
+  for (std::size_t a = 0; a < intervals; ++a) {
+    const PlannedPoint& p = line.points[a];
+    const PlannedPoint& q = line.points[(a + 1) % n];
+    double fa = p.fraction, fb = q.fraction;
+    if (fb <= fa) fb += 1.0;  // the closing interval of a closed line
+    IntervalDeviation interval;
+    for (int s = 0; s <= samples_per_interval; ++s) {
+      const double t = static_cast<double>(s) / samples_per_interval;
+      const double fraction = fa + t * (fb - fa);
+      const LinePoint sample = point_at_fraction(line.geometry, fraction);
+      const SurfaceProjection projection =
+          project_point_from(deformed, sample.point, p.u + t * (q.u - p.u), p.v + t * (q.v - p.v));
+      if (projection.distance > interval.max_distance) {
+        interval.max_distance = projection.distance;
+        interval.worst_fraction = sample.fraction;
+      }
+    }
+    if (interval.max_distance > result.max_distance) {
+      result.max_distance = interval.max_distance;
+      result.worst_fraction = interval.worst_fraction;
+    }
+    result.intervals.push_back(interval);
+  }
+  return result;
+}
+
+namespace {
+
+double largest(const std::vector<LineDeviation>& deviations) {
+  double d = 0.0;
+  for (const LineDeviation& x : deviations) d = std::max(d, x.max_distance);
+  return d;
+}
+
+std::vector<LineDeviation> measure_all(const bspline::BSplineSurface& deformed,
+                                       const FeaturePlan& plan, int samples) {
+  std::vector<LineDeviation> result;
+  for (const PlannedLine& line : plan.lines)
+    result.push_back(measure_deviation(deformed, line, samples));
+  return result;
+}
+
+std::string sci(double x) {
+  std::ostringstream out;
+  out.precision(3);
+  out << std::scientific << x;
+  return out.str();
+}
+
+// Inserts a point at `fraction` into the line's sorted points; false when a
+// point is already there (the worst sample is a constraint point: adding it
+// again would be a redundant row and cannot help).
+bool insert_point(const bspline::BSplineSurface& original, PlannedLine& line, double fraction,
+                  double min_spacing) {
+  auto& pts = line.points;
+  auto at = std::lower_bound(pts.begin(), pts.end(), fraction,
+                             [](const PlannedPoint& p, double f) { return p.fraction < f; });
+  const double gap = 1e-9;
+  if (at != pts.end() && std::abs(at->fraction - fraction) < gap) return false;
+  if (at != pts.begin() && std::abs((at - 1)->fraction - fraction) < gap) return false;
+  // Tangency where the neighbours have it, so relaxed ends stay relaxed.
+  const PlannedPoint& before = at == pts.begin() ? pts.back() : *(at - 1);
+  const PlannedPoint& after = at == pts.end() ? pts.front() : *at;
+  const bool tangency = before.tangency && after.tangency;
+  const PlannedPoint p = plan_point(original, line, fraction, tangency);
+  // The local knot span: refined areas allow denser points.
+  const auto& ku = original.knots_u();
+  const auto& kv = original.knots_v();
+  const int su = ku.find_span(p.u, "u"), sv = kv.find_span(p.v, "v");
+  const double span =
+      0.5 * ((ku[static_cast<std::size_t>(su + 1)] - ku[static_cast<std::size_t>(su)]) +
+             (kv[static_cast<std::size_t>(sv + 1)] - kv[static_cast<std::size_t>(sv)]));
+  for (const PlannedPoint* q : {&before, &after}) {
+    if (std::hypot(p.u - q->u, p.v - q->v) < min_spacing * span) return false;
+  }
+  pts.insert(at, p);
+  return true;
+}
+
+}  // namespace
+
+AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
+                              const bspline::BSplineSurface& original, FeaturePlan& plan,
+                              const AdaptiveOptions& options) {
+  if (!(std::isfinite(options.epsilon_max) && options.epsilon_max > 0.0)) {
+    throw Error(Status::invalid_argument, "options: epsilon_max must be finite and > 0");
+  }
+  if (options.max_steps < 0)
+    throw Error(Status::invalid_argument, "options: max_steps must be >= 0");
+  if (!(options.min_spacing >= 0.0 && std::isfinite(options.min_spacing))) {
+    throw Error(Status::invalid_argument, "options: min_spacing must be finite and >= 0");
+  }
+  if (options.patience < 0) throw Error(Status::invalid_argument, "options: patience must be >= 0");
+  if (options.samples_per_interval < 1) {
+    throw Error(Status::invalid_argument, "options: samples_per_interval must be >= 1");
+  }
+  AdaptiveResult result;
+  result.diagonal = curves::bounding_box_diagonal(original.control_points());
+  result.epsilon = options.epsilon_max * result.diagonal;
+
+  result.solve = fdm::solve(equilibrium, original, build_constraints(plan), options.solve);
+  result.total_iterations = result.solve.iterations;
+  result.deviations = measure_all(original.with_control_points(result.solve.control_points), plan,
+                                  options.samples_per_interval);
+
+  // The best state so far: insertions may make things worse for a step or
+  // two (a new constraint point pulls the net into a new "tent" before its
+  // neighbours follow), so up to options.patience steps without a new best
+  // are tolerated; the loop then falls back to the best plan.
+  FeaturePlan best_plan = plan;
+  AdaptiveResult best = result;
+  int stalled = 0;
+  int steps = 0;
+  int added_total = 0;
+  while (true) {
+    const double current = largest(result.deviations);
+    if (current <= result.epsilon) {
+      best = result;
+      best_plan = plan;
+      best.reason = StopReason::success;
+      best.message = "every line is within " + sci(options.epsilon_max) +
+                     " of the diagonal (largest deviation " + sci(current / result.diagonal) +
+                     ") after " + std::to_string(steps) + " insertion step(s)";
+      break;
+    }
+    if (steps >= options.max_steps) {
+      best.reason = StopReason::max_steps;
+      best.message = "stopped after the maximum of " + std::to_string(options.max_steps) +
+                     " insertion step(s) with a largest relative deviation of " +
+                     sci(largest(best.deviations) / result.diagonal) + " > " +
+                     sci(options.epsilon_max);
+      break;
+    }
+    int added = 0;
+    for (std::size_t i = 0; i < plan.lines.size(); ++i) {
+      // Every interval over the bound gets a point: one point per line and
+      // step converges far more slowly and oscillates more.
+      for (const IntervalDeviation& interval : result.deviations[i].intervals) {
+        if (interval.max_distance <= result.epsilon) continue;
+        if (insert_point(original, plan.lines[i], interval.worst_fraction, options.min_spacing))
+          ++added;
+      }
+    }
+    if (added == 0) {
+      best.reason = StopReason::no_progress;
+      best.message =
+          "no progress: no point can be added (the worst samples are constraint "
+          "points or closer than min_spacing to one; largest "
+          "relative deviation " +
+          sci(largest(best.deviations) / result.diagonal) + ")";
+      break;
+    }
+    fdm::SolveResult next;
+    try {
+      next = fdm::solve(equilibrium, original, build_constraints(plan), options.solve);
+    } catch (const Error& error) {
+      best.reason = StopReason::no_progress;
+      // The solver's sentence lists every dependent constraint; the start
+      // of it says enough here.
+      std::string why = error.what();
+      if (why.size() > 240) why = why.substr(0, 240) + "...";
+      best.message = "no progress: the solver refused the added constraints (" + why + ")";
+      break;
+    }
+    if (!next.converged) {
+      best.reason = StopReason::no_progress;
+      best.message = "no progress: the solve with the added constraints did not converge";
+      break;
+    }
+    ++steps;
+    added_total += added;
+    result.total_iterations += next.iterations;
+    best.total_iterations = result.total_iterations;
+    result.deviations = measure_all(original.with_control_points(next.control_points), plan,
+                                    options.samples_per_interval);
+    result.solve = std::move(next);
+    result.steps = steps;
+    result.constraints_added = added_total;
+    if (largest(result.deviations) < largest(best.deviations)) {
+      best = result;
+      best_plan = plan;
+      stalled = 0;
+    } else if (++stalled > options.patience) {
+      best.reason = StopReason::no_progress;
+      best.message = "no progress: " + std::to_string(stalled) +
+                     " insertion step(s) in a row did not lower the largest relative deviation "
+                     "below " +
+                     sci(largest(best.deviations) / result.diagonal);
+      break;
+    }
+  }
+  best.total_iterations = result.total_iterations;
+  best.steps_tried = steps;
+  plan = std::move(best_plan);
+  result = std::move(best);
+  return result;
+}
+
+}  // namespace linea::charline

@@ -1,0 +1,111 @@
+// The character-line feature: target and limiting lines as FDM constraints and fixed nodes.
+// nodes.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/bspline/bspline_surface.h"
+#include "core/charline/distribution.h"
+#include "core/curves/polyline.h"
+#include "core/fdm/bar_network.h"
+#include "core/fdm/constraints.h"
+#include "core/fdm/influence.h"
+
+namespace linea::charline {
+
+enum class Condition {
+  position,           // P(u, v) = target point
+  position_tangency,  // and the tangent plane contains the target's tangent (seed §4.2.1)
+};
+
+// A 3D line the deformed surface must contain.
+struct TargetLine {
+  curves::Polyline target;  // open
+  // Which surface points move onto the target, paired by arc-length
+  // fraction; without it the target's points are projected onto the surface.
+  std::optional<curves::Polyline> initial;
+  DistributionLaw law = DistributionLaw::arc_length;
+  int count = 8;
+  Condition condition = Condition::position;
+  // No tangency on the first and last `relaxation` fraction of the points
+  // (seed Fig. 6: a smooth blend where the line runs out), in [0, 0.5).
+  double relaxation = 0.0;
+};
+
+// A closed line on (or near) the surface bounding the deformation area: its
+// points stay where they are on the original surface.
+struct LimitingLine {
+  curves::Polyline line;  // closed (or open with the last point equal to the first)
+  DistributionLaw law = DistributionLaw::arc_length;
+  int count = 30;
+  bool tangency = false;  // also keep the original tangent plane
+};
+
+struct CharacterLineFeature {
+  std::vector<TargetLine> targets;
+  LimitingLine limiting;
+  fdm::Topology topology = fdm::Topology::grid;
+  double force_density = 1.0;
+  // fdm::fixed_outside_polygon's threshold: 0 = the exact support test.
+  double influence_threshold = 0.0;
+  int border_rows = 0;  // also fix this many rows at the net's border (0 = none)
+};
+
+// One constraint point of a line: where on the surface (u, v), where it
+// must go (target), and the line's direction there.
+struct PlannedPoint {
+  double fraction = 0.0;  // arc-length fraction along the line
+  double u = 0.0;
+  double v = 0.0;
+  Vec3 target{};
+  Vec3 tangent{};
+  bool tangency = false;
+  Vec3 normal{};  // the tangency plane's normal (only when tangency)
+};
+
+// A line with its constraint points sorted by fraction.
+struct PlannedLine {
+  std::string name;  // "target 0", "limiting"
+  bool limiting = false;
+  curves::Polyline geometry;                // what the deformed surface must contain
+  std::optional<curves::Polyline> initial;  // target lines only
+  Condition condition = Condition::position;
+  std::vector<PlannedPoint> points;
+};
+
+// Everything the solve needs, validated.
+struct FeaturePlan {
+  std::vector<PlannedLine> lines;     // the targets in order, then the limiting line
+  std::vector<fdm::ParamPoint> area;  // the limiting line's (u, v) polygon
+  std::vector<bool> fixed;            // per control point
+};
+
+// Validates the feature against the surface and plans it. Errors (nothing
+// is changed, the inputs are const): Error(invalid_argument) naming the
+// parameter: "targets: ..." (none), "targets[K].target: ..." (fewer than 2
+// points, non-finite, zero length, or a constraint point outside the
+// limiting line's area), "targets[K].initial: ...", "targets[K].count: ...",
+// "targets[K].relaxation: ...", "limiting.line: ..." (not closed, fewer than
+// 3 points, non-finite, zero length), "limiting.count: ...",
+// "influence_threshold: ...", "border_rows: ...", "force_density: ...".
+FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
+                         const CharacterLineFeature& feature);
+
+// The constraint point of `line` at arc-length fraction `fraction`, found
+// the same way plan_feature finds the others (used by the adaptive loop).
+PlannedPoint plan_point(const bspline::BSplineSurface& surface, const PlannedLine& line,
+                        double fraction, bool tangency);
+
+// The bar network with the plan's fixed nodes.
+fdm::BarNetwork build_network(const bspline::BSplineSurface& surface,
+                              const CharacterLineFeature& feature, const FeaturePlan& plan);
+
+// Every planned point as constraints, named "target 0, point 3".
+fdm::ConstraintSet build_constraints(const FeaturePlan& plan);
+
+// Even-odd rule point-in-polygon in (u, v).
+bool inside_polygon(const std::vector<fdm::ParamPoint>& polygon, double u, double v);
+
+}  // namespace linea::charline

@@ -1,0 +1,118 @@
+// Closest points on a BSplineSurface: Newton on the squared distance, started from a coarse grid.
+#include "core/charline/projection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/curves/vec3_ops.h"
+#include "core/error.h"
+
+namespace linea::charline {
+
+namespace {
+
+using curves::dot;
+using curves::norm;
+using curves::sub;
+
+double squared_distance(const bspline::BSplineSurface& surface, const Vec3& query, double u,
+                        double v) {
+  const Vec3 r = sub(surface.point(u, v), query);
+  return dot(r, r);
+}
+
+}  // namespace
+
+SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, const Vec3& query,
+                                     double u0, double v0) {
+  if (!curves::is_finite(query)) {
+    throw Error(Status::invalid_argument, "query: the point is not finite");
+  }
+  const double u_lo = surface.u_start(), u_hi = surface.u_end();
+  const double v_lo = surface.v_start(), v_hi = surface.v_end();
+  const double span = std::max(u_hi - u_lo, v_hi - v_lo);
+  double u = std::isfinite(u0) ? std::clamp(u0, u_lo, u_hi) : u_lo;
+  double v = std::isfinite(v0) ? std::clamp(v0, v_lo, v_hi) : v_lo;
+  double f = squared_distance(surface, query, u, v);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const bspline::SurfacePoint sp = surface.evaluate(u, v);
+    const Vec3 r = sub(sp.position, query);
+    const double gu = dot(sp.du, r), gv = dot(sp.dv, r);
+    double h00 = dot(sp.du, sp.du) + dot(sp.duu, r);
+    double h01 = dot(sp.du, sp.dv) + dot(sp.duv, r);
+    double h11 = dot(sp.dv, sp.dv) + dot(sp.dvv, r);
+    double det = h00 * h11 - h01 * h01;
+    if (!(h00 > 0.0) || !(det > 1e-14 * (h00 * h00 + h11 * h11))) {
+      // Far from a regular minimum the true Hessian may be indefinite; the
+      // Gauss-Newton one (the first fundamental form) always points downhill.
+      h00 = dot(sp.du, sp.du);
+      h01 = dot(sp.du, sp.dv);
+      h11 = dot(sp.dv, sp.dv);
+      det = h00 * h11 - h01 * h01;
+      if (!(det > 0.0)) break;  // degenerate tangent plane: keep what we have
+    }
+    const double step_u = -(h11 * gu - h01 * gv) / det;
+    const double step_v = -(h00 * gv - h01 * gu) / det;
+    double scale = 1.0;
+    bool moved = false;
+    for (int halving = 0; halving < 30; ++halving, scale *= 0.5) {
+      const double un = std::clamp(u + scale * step_u, u_lo, u_hi);
+      const double vn = std::clamp(v + scale * step_v, v_lo, v_hi);
+      const double fn = squared_distance(surface, query, un, vn);
+      if (fn <= f) {
+        const double change = std::abs(un - u) + std::abs(vn - v);
+        u = un;
+        v = vn;
+        f = fn;
+        moved = change > 1e-16 * span;
+        break;
+      }
+    }
+    if (!moved) break;
+    if (std::abs(scale * step_u) + std::abs(scale * step_v) < 1e-15 * span) break;
+  }
+  SurfaceProjection result;
+  result.u = u;
+  result.v = v;
+  result.point = surface.point(u, v);
+  result.distance = norm(sub(result.point, query));
+  return result;
+}
+
+SurfaceProjection project_point(const bspline::BSplineSurface& surface, const Vec3& query,
+                                int grid_size) {
+  if (!curves::is_finite(query)) {
+    throw Error(Status::invalid_argument, "query: the point is not finite");
+  }
+  if (grid_size < 2) {
+    throw Error(Status::invalid_argument, "grid_size: must be at least 2");
+  }
+  double best = std::numeric_limits<double>::infinity();
+  double best_u = surface.u_start(), best_v = surface.v_start();
+  for (int a = 0; a < grid_size; ++a) {
+    const double u =
+        surface.u_start() + (surface.u_end() - surface.u_start()) * a / (grid_size - 1);
+    for (int b = 0; b < grid_size; ++b) {
+      const double v =
+          surface.v_start() + (surface.v_end() - surface.v_start()) * b / (grid_size - 1);
+      const double f = squared_distance(surface, query, u, v);
+      if (f < best) {
+        best = f;
+        best_u = u;
+        best_v = v;
+      }
+    }
+  }
+  return project_point_from(surface, query, best_u, best_v);
+}
+
+std::vector<SurfaceProjection> project_polyline(const bspline::BSplineSurface& surface,
+                                                const curves::Polyline& polyline) {
+  std::vector<SurfaceProjection> result;
+  result.reserve(polyline.points.size());
+  for (const Vec3& p : polyline.points) result.push_back(project_point(surface, p));
+  return result;
+}
+
+}  // namespace linea::charline

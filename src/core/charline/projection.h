@@ -1,0 +1,41 @@
+// Closest points on a BSplineSurface: Newton on the squared distance, started from a coarse grid.
+#pragma once
+
+#include <vector>
+
+#include "core/bspline/bspline_surface.h"
+#include "core/curves/polyline.h"
+
+namespace linea::charline {
+
+using Vec3 = subdiv::Vec3;
+
+// The surface point closest to a query point and where it is.
+struct SurfaceProjection {
+  double u = 0.0;
+  double v = 0.0;
+  Vec3 point{};
+  double distance = 0.0;
+};
+
+// The closest point to `query`: the best of a grid_size x grid_size grid of
+// samples (ends included) is refined by project_point_from. A coarse grid
+// suffices for the gently curved patches styling works on; a surface that
+// folds back onto itself may need a finer one. The result stays inside the
+// domain (a minimum on the boundary is a constrained one). Errors:
+// Error(invalid_argument) "query: ..." (not finite) / "grid_size: ..." (< 2).
+SurfaceProjection project_point(const bspline::BSplineSurface& surface, const Vec3& query,
+                                int grid_size = 12);
+
+// Newton's method on f(u, v) = |S(u, v) - query|^2 / 2 from (u0, v0) (clamped
+// into the domain): the full Hessian where it is positive definite, the
+// Gauss-Newton one elsewhere, with step halving so that f never grows.
+// Converges quadratically near a regular minimum (about 1e-15 in u, v).
+SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, const Vec3& query,
+                                     double u0, double v0);
+
+// project_point for every point of the polyline, in order.
+std::vector<SurfaceProjection> project_polyline(const bspline::BSplineSurface& surface,
+                                                const curves::Polyline& polyline);
+
+}  // namespace linea::charline

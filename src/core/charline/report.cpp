@@ -1,0 +1,71 @@
+// The quality report of a character-line deformation (SPEC §3.8): deviations, counts, curvature.
+// time.
+#include "core/charline/report.h"
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/fdm/influence.h"
+
+namespace linea::charline {
+
+FeatureReport make_report(const bspline::BSplineSurface& deformed, const FeaturePlan& plan,
+                          const fdm::Equilibrium& equilibrium, const AdaptiveResult& adaptive,
+                          double seconds, int samples_per_span) {
+  FeatureReport report;
+  report.diagonal = adaptive.diagonal;
+  report.solve_iterations = adaptive.total_iterations;
+  report.adaptive_steps = adaptive.steps;
+  report.constraints_added = adaptive.constraints_added;
+  report.stop = adaptive.reason;
+  report.stop_message = adaptive.message;
+  report.free_nodes = equilibrium.free_count();
+  report.fixed_nodes = equilibrium.fixed_count();
+  report.seconds = seconds;
+  for (std::size_t i = 0; i < plan.lines.size(); ++i) {
+    const PlannedLine& line = plan.lines[i];
+    LineReport r;
+    r.name = line.name;
+    r.limiting = line.limiting;
+    r.position_constraints = static_cast<int>(line.points.size());
+    for (const PlannedPoint& p : line.points) r.tangency_constraints += p.tangency ? 1 : 0;
+    if (i < adaptive.deviations.size()) r.max_deviation = adaptive.deviations[i].max_distance;
+    r.relative_deviation = report.diagonal > 0.0 ? r.max_deviation / report.diagonal : 0.0;
+    report.lines.push_back(r);
+  }
+  double k_min = std::numeric_limits<double>::infinity();
+  double k_max = -std::numeric_limits<double>::infinity();
+  for (const fdm::ParamPoint& uv : fdm::sample_polygon(deformed, plan.area, samples_per_span)) {
+    if (!deformed.try_normal(uv[0], uv[1])) continue;
+    const double k = deformed.curvature(uv[0], uv[1]).gaussian;
+    k_min = std::min(k_min, k);
+    k_max = std::max(k_max, k);
+  }
+  if (k_min <= k_max) {
+    report.gaussian_min = k_min;
+    report.gaussian_max = k_max;
+  }
+  return report;
+}
+
+std::string format_report(const FeatureReport& report) {
+  std::ostringstream out;
+  out.precision(3);
+  for (const LineReport& line : report.lines) {
+    out << line.name << ": " << line.position_constraints << " position + "
+        << line.tangency_constraints << " tangency constraints, relative max deviation "
+        << std::scientific << line.relative_deviation << std::defaultfloat << "\n";
+  }
+  out << "free nodes " << report.free_nodes << ", fixed " << report.fixed_nodes
+      << "; solver iterations " << report.solve_iterations << ", adaptive steps "
+      << report.adaptive_steps << " (+" << report.constraints_added << " points), knots added "
+      << report.knots_added << "\n";
+  out << "Gaussian curvature in the area: [" << std::scientific << report.gaussian_min << ", "
+      << report.gaussian_max << "]" << std::defaultfloat << "; time " << report.seconds << " s\n";
+  out << "stop: " << stop_reason_name(report.stop) << " - " << report.stop_message << "\n";
+  return out.str();
+}
+
+}  // namespace linea::charline
