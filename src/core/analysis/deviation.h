@@ -4,15 +4,12 @@
 #include <array>
 #include <vector>
 
+#include "core/mesh/closest_point.h"
 #include "core/mesh/mesh_data.h"
 
 namespace linea::analysis {
 
-// Closest point to p on the triangle (a, b, c) (Ericson, Real-Time Collision Detection 5.1.5).
-std::array<double, 3> closest_point_on_triangle(const std::array<double, 3>& p,
-                                                const std::array<double, 3>& a,
-                                                const std::array<double, 3>& b,
-                                                const std::array<double, 3>& c);
+using mesh::closest_point_on_triangle;
 
 // For every vertex of `from`, its unsigned distance to the surface of `to`
 // (polygons fan-split into triangles), exact: a uniform grid of cells only

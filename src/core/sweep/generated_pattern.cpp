@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/mesh/closest_point.h"
 #include "core/subdiv/vec3.h"
 #include "core/sweep/curve_snapping.h"
 #include "core/sweep/directrix_path.h"
@@ -30,28 +31,6 @@ Vec3 moved(const Vec3& p, const PatternTransform& t, int times) {
           t.axis_point[2] + v[2] * c + kv[2] * s + k[2] * kd};
 }
 
-// The closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision Detection 5.1.5).
-Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Vec3 bp = sub(p, b);
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return add_scaled(a, ab, d1 / (d1 - d3));
-  const Vec3 cp = sub(p, c);
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return add_scaled(a, ac, d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return add_scaled(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const double denom = 1.0 / (va + vb + vc);
-  return add_scaled(add_scaled(a, ab, vb * denom), ac, vc * denom);
-}
-
 // p projected onto the faces around the mesh vertex nearest to it.
 Vec3 project_onto_mesh(const mesh::ControlMesh& mesh, const Vec3& p) {
   int32_t nearest = -1;
@@ -69,7 +48,7 @@ Vec3 project_onto_mesh(const mesh::ControlMesh& mesh, const Vec3& p) {
   for (int32_t f : mesh.vertex_faces(nearest)) {
     const auto& loop = mesh.face(f);
     for (std::size_t k = 1; k + 1 < loop.size(); ++k) {
-      const Vec3 q = closest_on_triangle(p, mesh.position(loop[0]), mesh.position(loop[k]), mesh.position(loop[k + 1]));
+      const Vec3 q = mesh::closest_point_on_triangle(p, mesh.position(loop[0]), mesh.position(loop[k]), mesh.position(loop[k + 1]));
       if (curves::distance(q, p) < best) {
         best = curves::distance(q, p);
         result = q;
