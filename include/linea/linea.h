@@ -541,6 +541,73 @@ LINEA_API linea_status linea_edit_moved(linea_edit edit, int32_t* vertex_from, i
 LINEA_API void linea_edit_release(linea_edit edit);
 /** @} */
 
+/* ------------------------------------------------------------------------ */
+/** @name Surface analysis and pictures
+ * Curvature of the limit surface, and headless pictures of a surface with a
+ * curvature or light-line field drawn on it (a deterministic software
+ * rasteriser; no GPU, no window). @{ */
+
+/** A scalar field drawn on the surface by linea_surface_render_png(). */
+typedef enum linea_field {
+  LINEA_FIELD_NONE = 0,       /**< Plain shading, no field. */
+  LINEA_FIELD_GAUSSIAN = 1,   /**< Gaussian curvature K of the limit surface. */
+  LINEA_FIELD_MEAN = 2,       /**< Mean curvature H of the limit surface. */
+  LINEA_FIELD_ISOPHOTE = 3,   /**< Isophote value ⟨N, B⟩ of the limit normal N and light direction B. */
+  LINEA_FIELD_REFLECTION = 4  /**< Reflection-line value of the light line A + tB seen from the camera. */
+} linea_field;
+
+/** Gaussian and mean curvature of the limit surface at every vertex of
+ * level @p level (at the limit point of the vertex). Sign convention: with
+ * the unit normal N = du × dv / |du × dv|, a sphere with outward normals has
+ * H = −1/R and K = 1/R². Where the normal is undefined both values are 0.
+ * The vertex count comes from linea_surface_level_counts(). Nothing is
+ * written on failure.
+ * @param surface the surface to evaluate.
+ * @param level 0 for the control mesh, else a level made by linea_surface_refine().
+ * @param gaussian NULL or one double per vertex: receives K.
+ * @param mean NULL or one double per vertex: receives H (at least one of
+ *        @p gaussian and @p mean is required).
+ * @param capacity number of vertices each of @p gaussian and @p mean holds. */
+LINEA_API linea_status linea_surface_limit_curvature(linea_surface surface, int32_t level,
+                                                     double* gaussian, double* mean,
+                                                     size_t capacity);
+
+/** Options of linea_surface_render_png(); fill with linea_render_options_init(). */
+typedef struct linea_render_options {
+  size_t struct_size;         /**< sizeof(linea_render_options), set by init. */
+  int32_t width;              /**< Picture width in pixels, 1..8192 (default 800). */
+  int32_t height;             /**< Picture height in pixels, 1..8192 (default 600). */
+  int32_t level;              /**< Level drawn: -1 (default) for the highest held, else a held level. */
+  linea_field field;          /**< Field drawn; ::LINEA_FIELD_NONE (default) for plain shading. */
+  double range;               /**< Colours span [−range, range]; ≤ 0 (default): max |value|. */
+  int32_t stripes;            /**< Non-zero: black and white bands of the field (isophote stripes
+                                   with ::LINEA_FIELD_ISOPHOTE) instead of a colour map; the band
+                                   width is range / 10 (max |value| / 10 when range ≤ 0). */
+  double light_direction[3];  /**< Light direction B of isophotes and the light line (default 0,0,1). */
+  double light_point[3];      /**< A point A of the light line of reflection lines (default 0,0,0). */
+  int32_t wireframe;          /**< Non-zero: draw the control mesh over the surface (default 0). */
+  int32_t auto_frame;         /**< Non-zero (default): keep the view direction, fit the camera to the surface. */
+  double camera_position[3];  /**< Eye position (default 3,−4,2.5); the eye of reflection lines. */
+  double camera_target[3];    /**< Point looked at (default 0,0,0). */
+  double camera_up[3];        /**< Up direction (default 0,0,1). */
+  double field_of_view;       /**< Vertical field of view in degrees, in (0, 180) (default 35). */
+} linea_render_options;
+
+/** Fills @p options with defaults and sets struct_size.
+ * @param options the struct to fill. */
+LINEA_API linea_status linea_render_options_init(linea_render_options* options);
+
+/** Renders level options->level of the surface (its limit points, shaded
+ * with limit normals) headless and writes a PNG file. The same surface and
+ * options always give the same bytes. A failed call writes no file.
+ * @param surface the surface to draw.
+ * @param options NULL for defaults, else initialised by linea_render_options_init().
+ * @param path output file name (UTF-8), e.g. "surface.png". */
+LINEA_API linea_status linea_surface_render_png(linea_surface surface,
+                                                const linea_render_options* options,
+                                                const char* path);
+/** @} */
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

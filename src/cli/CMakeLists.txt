@@ -3,6 +3,7 @@ add_executable(linea_cli
   main.cpp
   command_info.cpp
   command_refine.cpp
+  command_render.cpp
   command_sweep.cpp
   command_demo.cpp
   demo_models.cpp

@@ -18,5 +18,6 @@ Command register_info_command(CLI::App& parent);
 Command register_refine_command(CLI::App& parent);
 Command register_demo_command(CLI::App& parent);
 Command register_sweep_command(CLI::App& parent);
+Command register_render_command(CLI::App& parent);
 
 }  // namespace linea_cli

@@ -21,6 +21,19 @@ void DemoContext::write_level(const std::string& file_name, int32_t level) {
   check(linea_surface_write_file(surface.get(), path.string().c_str(), level), path.string());
   out << "wrote " << path.string() << '\n';
   entry["files"].push_back(file_name);
+  // A picture of the same level next to it: the mean-curvature map.
+  const std::string picture_name = path.stem().string() + ".png";
+  const std::filesystem::path picture = out_dir / picture_name;
+  linea_render_options render{};
+  check(linea_render_options_init(&render));
+  render.width = 480;
+  render.height = 360;
+  render.level = level;
+  render.field = LINEA_FIELD_MEAN;
+  check(linea_surface_render_png(surface.get(), &render, picture.string().c_str()),
+        picture.string());
+  out << "wrote " << picture.string() << '\n';
+  entry["files"].push_back(picture_name);
 }
 
 namespace {

@@ -1,0 +1,155 @@
+// `linea render FILE -o PICTURE.png`: a headless picture of a mesh file's limit surface, with an
+// optional curvature or light-line map.
+#include <linea/linea.h>
+
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "option_checks.h"
+#include "surface_handle.h"
+
+namespace linea_cli {
+
+namespace {
+
+struct RenderCliOptions {
+  std::string input;
+  std::string output;
+  std::string map = "none";
+  double range = 0.0;
+  bool stripes = false;
+  int32_t levels = 3;
+  std::string camera;  // "px,py,pz;tx,ty,tz"
+  std::string size = "800x600";
+  bool wireframe = false;
+};
+
+const std::map<std::string, linea_field>& field_names() {
+  static const std::map<std::string, linea_field> names{{"none", LINEA_FIELD_NONE},
+                                                        {"gaussian", LINEA_FIELD_GAUSSIAN},
+                                                        {"mean", LINEA_FIELD_MEAN},
+                                                        {"isophote", LINEA_FIELD_ISOPHOTE},
+                                                        {"reflection", LINEA_FIELD_REFLECTION}};
+  return names;
+}
+
+std::vector<std::string> field_choices() {
+  std::vector<std::string> choices;
+  for (const auto& entry : field_names()) choices.push_back(entry.first);
+  return choices;
+}
+
+// Parses "a,b,c" into three finite numbers; false on anything else.
+bool parse_triple(const std::string& text, std::array<double, 3>& out) {
+  std::istringstream in(text);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(in >> out[i]) || !std::isfinite(out[i])) return false;
+    if (i < 2) {
+      char comma = 0;
+      if (!(in >> comma) || comma != ',') return false;
+    }
+  }
+  in >> std::ws;
+  return in.eof();
+}
+
+// "px,py,pz;tx,ty,tz" into the eye position and the point looked at.
+bool parse_camera(const std::string& text, std::array<double, 3>& position,
+                  std::array<double, 3>& target) {
+  const std::size_t semicolon = text.find(';');
+  if (semicolon == std::string::npos) return false;
+  return parse_triple(text.substr(0, semicolon), position) &&
+         parse_triple(text.substr(semicolon + 1), target);
+}
+
+// "WxH" into two whole numbers in 1..8192.
+bool parse_size(const std::string& text, int32_t& width, int32_t& height) {
+  std::istringstream in(text);
+  long w = 0, h = 0;
+  char x = 0;
+  if (!(in >> w) || !(in >> x) || (x != 'x' && x != 'X') || !(in >> h)) return false;
+  in >> std::ws;
+  if (!in.eof() || w < 1 || w > 8192 || h < 1 || h > 8192) return false;
+  width = static_cast<int32_t>(w);
+  height = static_cast<int32_t>(h);
+  return true;
+}
+
+int run_render(const RenderCliOptions& options) {
+  const SurfaceHandle surface = SurfaceHandle::from_file(options.input, nullptr);
+  check(linea_surface_refine(surface.get(), options.levels), "--levels");
+
+  linea_render_options render{};
+  check(linea_render_options_init(&render));
+  // The validators already checked these, so the parses and lookups cannot fail.
+  parse_size(options.size, render.width, render.height);
+  render.level = options.levels;
+  render.field = field_names().at(options.map);
+  if (options.stripes && render.field == LINEA_FIELD_NONE) render.field = LINEA_FIELD_ISOPHOTE;
+  render.stripes = options.stripes ? 1 : 0;
+  render.range = options.range;
+  render.wireframe = options.wireframe ? 1 : 0;
+  if (!options.camera.empty()) {
+    std::array<double, 3> position{}, target{};
+    parse_camera(options.camera, position, target);
+    for (std::size_t i = 0; i < 3; ++i) {
+      render.camera_position[i] = position[i];
+      render.camera_target[i] = target[i];
+    }
+    render.auto_frame = 0;  // the camera is exactly where the user put it
+  }
+  check(linea_surface_render_png(surface.get(), &render, options.output.c_str()), options.output);
+  std::cout << "wrote " << options.output << '\n';
+  return 0;
+}
+
+}  // namespace
+
+Command register_render_command(CLI::App& parent) {
+  auto options = std::make_shared<RenderCliOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "render", "Render a mesh file's limit surface to a PNG, optionally with a curvature map");
+  app->add_option("FILE", options->input, "Input mesh (.obj .ply .off)")->required();
+  app->add_option("-o,--output", options->output, "Output picture (.png)")->required();
+  app->add_option("--map", options->map, "Field drawn on the surface")
+      ->transform(one_of(field_choices()))
+      ->capture_default_str();
+  app->add_option("--range", options->range,
+                  "Symmetric range of the colour map (<= 0: the largest |value|)")
+      ->capture_default_str();
+  app->add_flag("--stripes", options->stripes,
+                "Black and white bands instead of colours (isophote stripes by default)");
+  app->add_option("-l,--levels", options->levels, "Refinement levels before drawing")
+      ->check(non_negative_integer())
+      ->capture_default_str();
+  app->add_option("--camera", options->camera,
+                  "Eye and target as \"px,py,pz;tx,ty,tz\" (default: framed automatically)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            std::array<double, 3> p{}, t{};
+            return parse_camera(value, p, t)
+                       ? std::string()
+                       : "'" + value + "' is not \"px,py,pz;tx,ty,tz\" (six finite numbers)";
+          },
+          "EYE;TARGET"));
+  app->add_option("--size", options->size, "Picture size WxH, each 1..8192")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            int32_t w = 0, h = 0;
+            return parse_size(value, w, h) ? std::string()
+                                           : "'" + value + "' is not WxH with W, H in 1..8192";
+          },
+          "WxH"))
+      ->capture_default_str();
+  app->add_flag("--wireframe", options->wireframe, "Draw the control mesh over the surface");
+  return Command{app, [options] { return run_render(*options); }};
+}
+
+}  // namespace linea_cli
