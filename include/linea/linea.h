@@ -608,6 +608,173 @@ LINEA_API linea_status linea_surface_render_png(linea_surface surface,
                                                 const char* path);
 /** @} */
 
+/* ------------------------------------------------------------------------ */
+/** @name B-spline surfaces and character lines
+ * Tensor-product (optionally rational) B-spline surfaces with clamped knot
+ * vectors, and character lines applied to them by the Force Density Method.
+ * Control point (i, j), i along u and j along v, is at index i * count_v + j
+ * (3 doubles each). @{ */
+
+/** Opaque handle of a B-spline surface. */
+typedef struct linea_bspline_t* linea_bspline;
+
+/** Creates a B-spline surface from arrays (all copied).
+ * @param degree_u degree along u, 1..9.
+ * @param degree_v degree along v, 1..9.
+ * @param count_u control points along u (> degree_u).
+ * @param count_v control points along v (> degree_v).
+ * @param knots_u @p knot_count_u clamped, non-decreasing knots, or NULL for
+ *        clamped uniform knots on [0, 1].
+ * @param knot_count_u length of @p knots_u: count_u + degree_u + 1 (ignored when NULL).
+ * @param knots_v like @p knots_u along v, or NULL.
+ * @param knot_count_v length of @p knots_v (ignored when NULL).
+ * @param control_points count_u * count_v * 3 finite coordinates.
+ * @param weights NULL (polynomial) or count_u * count_v weights > 0 (NURBS).
+ * @param out receives the new handle; untouched on failure. */
+LINEA_API linea_status linea_bspline_create(int32_t degree_u, int32_t degree_v, int32_t count_u,
+                                            int32_t count_v, const double* knots_u,
+                                            size_t knot_count_u, const double* knots_v,
+                                            size_t knot_count_v, const double* control_points,
+                                            const double* weights, linea_bspline* out);
+
+/** Creates a B-spline surface from a file in Linea's text format
+ * (docs/bspline-format.md).
+ * @param path file name (UTF-8).
+ * @param out receives the new handle; untouched on failure. */
+LINEA_API linea_status linea_bspline_create_from_file(const char* path, linea_bspline* out);
+
+/** Writes the surface to a file chosen by extension: .bspline (Linea's text
+ * format, bit-identical on reading back), .igs/.iges (IGES 5.3 entity 128),
+ * or .obj/.ply/.off/.stl (a tessellation of @p samples by @p samples points).
+ * @param surface the surface to write.
+ * @param path output file name (UTF-8).
+ * @param samples points per parameter direction of a tessellation (≥ 2);
+ *        ignored for .bspline and IGES. */
+LINEA_API linea_status linea_bspline_write_file(linea_bspline surface, const char* path,
+                                                int32_t samples);
+
+/** Creates an independent deep copy of @p surface.
+ * @param surface the surface to copy.
+ * @param out receives the new handle; untouched on failure. */
+LINEA_API linea_status linea_bspline_clone(linea_bspline surface, linea_bspline* out);
+
+/** Releases a B-spline surface. NULL is a no-op.
+ * @param surface the surface. */
+LINEA_API void linea_bspline_release(linea_bspline surface);
+
+/** Degrees and control net size of the surface.
+ * @param surface the surface.
+ * @param degree_u receives the degree along u, or NULL.
+ * @param degree_v receives the degree along v, or NULL.
+ * @param count_u receives the control points along u, or NULL.
+ * @param count_v receives the control points along v, or NULL. */
+LINEA_API linea_status linea_bspline_get_counts(linea_bspline surface, int32_t* degree_u,
+                                                int32_t* degree_v, int32_t* count_u,
+                                                int32_t* count_v);
+
+/** Copies the control points (3 doubles each, point (i, j) at i * count_v + j).
+ * @param surface the surface.
+ * @param points receives the coordinates.
+ * @param capacity number of points @p points holds (≥ count_u * count_v). */
+LINEA_API linea_status linea_bspline_control_points(linea_bspline surface, double* points,
+                                                    size_t capacity);
+
+/** Evaluates the surface at (u, v) inside its parameter domain. Nothing is
+ * written on failure (e.g. ::LINEA_ERROR_OUT_OF_RANGE outside the domain, or
+ * ::LINEA_ERROR_INVALID_ARGUMENT where a normal is asked for but the tangent
+ * plane is degenerate).
+ * @param surface the surface.
+ * @param u, v the parameter.
+ * @param position 3 doubles, required.
+ * @param du, dv 3 doubles each, or NULL: first partial derivatives.
+ * @param normal 3 doubles or NULL: the unit normal du × dv / |du × dv|.
+ * @param gaussian NULL or receives the Gaussian curvature K.
+ * @param mean NULL or receives the mean curvature H (positive where the
+ *        surface bends towards the normal). */
+LINEA_API linea_status linea_bspline_evaluate(linea_bspline surface, double u, double v,
+                                              double* position, double* du, double* dv,
+                                              double* normal, double* gaussian, double* mean);
+
+/** How constraint points are spread along a line. */
+typedef enum linea_charline_law {
+  LINEA_CHARLINE_LAW_UNIFORM = 0,    /**< Uniform in the polyline's vertex parameter. */
+  LINEA_CHARLINE_LAW_ARC_LENGTH = 1, /**< Uniform in arc length (default). */
+  LINEA_CHARLINE_LAW_CURVATURE = 2   /**< Denser where the polyline turns more. */
+} linea_charline_law;
+
+/** Which lines also impose tangency. */
+typedef enum linea_charline_tangency {
+  LINEA_CHARLINE_TANGENCY_NONE = 0,     /**< Positions only (default). */
+  LINEA_CHARLINE_TANGENCY_TARGET = 1,   /**< The target line's tangent lies in the tangent plane. */
+  LINEA_CHARLINE_TANGENCY_LIMITING = 2, /**< The limiting line keeps the original tangent plane. */
+  LINEA_CHARLINE_TANGENCY_BOTH = 3      /**< Both of the above. */
+} linea_charline_tangency;
+
+/** Why the adaptive loop of a character line stopped. */
+typedef enum linea_charline_stop {
+  LINEA_CHARLINE_STOP_SUCCESS = 0,     /**< Every line within the adaptive epsilon. */
+  LINEA_CHARLINE_STOP_NO_PROGRESS = 1, /**< A step did not reduce the deviation, or could not be taken. */
+  LINEA_CHARLINE_STOP_MAX_STEPS = 2    /**< The step budget ran out first. */
+} linea_charline_stop;
+
+/** A character line; fill with linea_charline_params_init(). The arrays are
+ * borrowed for the duration of the call. */
+typedef struct linea_charline_params {
+  size_t struct_size;               /**< sizeof(linea_charline_params), set by init. */
+  const double* target;             /**< Target polyline (open): target_count by 3 coordinates. */
+  size_t target_count;              /**< Points of the target polyline (≥ 2). */
+  const double* initial;            /**< NULL (default: the target is projected onto the surface)
+                                         or the surface line moved onto the target, initial_count by 3. */
+  size_t initial_count;             /**< Points of the initial polyline (0 when NULL). */
+  const double* limiting;           /**< Limiting polyline: closed, i.e. its last point repeats
+                                         the first; limiting_count by 3 coordinates. */
+  size_t limiting_count;            /**< Points of the limiting polyline (≥ 4 with the repeat). */
+  linea_charline_law law;           /**< Distribution law of both lines (default arc length). */
+  int32_t target_points;            /**< Constraint points on the target (default 8, ≥ 2). */
+  int32_t limiting_points;          /**< Constraint points on the limiting line (default 30, ≥ 3). */
+  linea_charline_tangency tangency; /**< Default ::LINEA_CHARLINE_TANGENCY_NONE. */
+  double relaxation;                /**< No tangency on this fraction of the target's points at
+                                         each end, in [0, 0.5) (default 0). */
+  double adaptive_epsilon;          /**< Largest relative deviation the adaptive loop aims for;
+                                         0 turns the loop off (default 1e-4). */
+  int32_t max_steps;                /**< Adaptive insertion steps at most (default 20, ≥ 0). */
+  int32_t knots_auto;               /**< Non-zero (default): insert knots in the area when it has
+                                         too few control points. */
+} linea_charline_params;
+
+/** Fills @p params with defaults and sets struct_size.
+ * @param params the struct to fill. */
+LINEA_API linea_status linea_charline_params_init(linea_charline_params* params);
+
+/** The quality report of linea_bspline_apply_character_line(). */
+typedef struct linea_charline_report {
+  size_t struct_size;                   /**< sizeof(linea_charline_report): set it before the call. */
+  double target_relative_deviation;     /**< Largest distance of the target line to the surface,
+                                             relative to the control net's diagonal. */
+  double limiting_relative_deviation;   /**< The same for the limiting line. */
+  int32_t target_constraints;           /**< Constraints (positions and tangencies) of the target. */
+  int32_t limiting_constraints;         /**< Constraints of the limiting line. */
+  int32_t iterations;                   /**< Solver iterations over all solves. */
+  int32_t knots_added;                  /**< Knots inserted in the area. */
+  int32_t free_nodes;                   /**< Control points free to move. */
+  double gaussian_min;                  /**< Smallest Gaussian curvature over the area. */
+  double gaussian_max;                  /**< Largest Gaussian curvature over the area. */
+  double solve_ms;                      /**< Wall time of the whole call, in milliseconds. */
+  int32_t stop_reason;                  /**< A ::linea_charline_stop value. */
+} linea_charline_report;
+
+/** Deforms the surface so that it contains the target line while the area
+ * outside the limiting line stays as it is. On success the handle holds the
+ * deformed surface (with more control points when knots were inserted); on
+ * failure nothing changes.
+ * @param surface the surface to deform.
+ * @param params the character line, initialised by linea_charline_params_init().
+ * @param report NULL, or receives the report (set its struct_size first). */
+LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
+                                                          const linea_charline_params* params,
+                                                          linea_charline_report* report);
+/** @} */
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

@@ -14,6 +14,7 @@ const char* kind_name(HandleKind kind) {
     case HandleKind::surface: return "linea_surface";
     case HandleKind::diagnostics: return "linea_diagnostics";
     case HandleKind::edit: return "linea_edit";
+    case HandleKind::bspline: return "linea_bspline";
   }
   return "handle";
 }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/bspline/bspline_surface.h"
 #include "core/mesh/region_edit.h"
 #include "core/subdiv/surface.h"
 #include "core/sweep/diagnostic.h"
@@ -20,6 +21,10 @@
 // The structs behind the opaque handles of linea.h.
 struct linea_surface_t {
   linea::subdiv::Surface surface;
+};
+
+struct linea_bspline_t {
+  linea::bspline::BSplineSurface surface;
 };
 
 struct linea_diagnostics_t {
@@ -38,7 +43,7 @@ struct linea_edit_t {
 
 namespace linea::capi {
 
-enum class HandleKind { surface, diagnostics, edit };
+enum class HandleKind { surface, diagnostics, edit, bspline };
 
 // Live handles are registered so that a released, foreign or wrong-kind
 // pointer is answered with a status instead of being dereferenced.
@@ -49,6 +54,11 @@ void check_handle(const void* handle, HandleKind kind, const char* parameter);
 
 inline linea_surface_t& surface_of(linea_surface handle, const char* parameter = "surface") {
   check_handle(handle, HandleKind::surface, parameter);
+  return *handle;
+}
+
+inline linea_bspline_t& bspline_of(linea_bspline handle, const char* parameter = "surface") {
+  check_handle(handle, HandleKind::bspline, parameter);
   return *handle;
 }
 

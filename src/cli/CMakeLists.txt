@@ -6,6 +6,7 @@ add_executable(linea_cli
   command_render.cpp
   command_sweep.cpp
   command_demo.cpp
+  command_charline.cpp
   demo_models.cpp
   demo_steps.cpp
   enum_names.cpp

@@ -19,5 +19,7 @@ Command register_refine_command(CLI::App& parent);
 Command register_demo_command(CLI::App& parent);
 Command register_sweep_command(CLI::App& parent);
 Command register_render_command(CLI::App& parent);
+Command register_bspline_command(CLI::App& parent);
+Command register_charline_command(CLI::App& parent);
 
 }  // namespace linea_cli
