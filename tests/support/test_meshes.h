@@ -119,4 +119,27 @@ inline TestMesh mixed_polygons() {
   return m;
 }
 
+// A unit UV sphere: rings x segments, triangle fans at the poles, outward.
+inline TestMesh uv_sphere(int rings, int segments) {
+  TestMesh m;
+  const double pi = std::acos(-1.0);
+  m.add_vertex(0, 0, -1);
+  for (int r = 1; r < rings; ++r) {
+    const double phi = pi * r / rings - pi / 2;
+    for (int s = 0; s < segments; ++s) {
+      const double t = 2 * pi * s / segments;
+      m.add_vertex(std::cos(phi) * std::cos(t), std::cos(phi) * std::sin(t), std::sin(phi));
+    }
+  }
+  m.add_vertex(0, 0, 1);
+  const auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  const int top = 1 + (rings - 1) * segments;
+  for (int s = 0; s < segments; ++s) {
+    m.add_face({0, ring(1, s + 1), ring(1, s)});
+    m.add_face({top, ring(rings - 1, s), ring(rings - 1, s + 1)});
+    for (int r = 1; r + 1 < rings; ++r) m.add_face({ring(r, s), ring(r, s + 1), ring(r + 1, s + 1), ring(r + 1, s)});
+  }
+  return m;
+}
+
 }  // namespace linea::test

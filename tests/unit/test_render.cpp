@@ -33,36 +33,8 @@ void expect_error_naming(F f, const std::string& name) {
   }
 }
 
-// A unit UV sphere (push_back rather than insert({...}): GCC 12 warns falsely on the latter).
-mesh::MeshData uv_sphere(int rings, int segments) {
-  mesh::MeshData m;
-  const auto add = [&](double x, double y, double z) {
-    m.positions.push_back(x);
-    m.positions.push_back(y);
-    m.positions.push_back(z);
-  };
-  const auto face = [&](std::initializer_list<int> loop) {
-    m.face_sizes.push_back(static_cast<int32_t>(loop.size()));
-    for (int v : loop) m.face_vertices.push_back(v);
-  };
-  add(0, 0, -1);
-  for (int r = 1; r < rings; ++r) {
-    const double phi = pi * r / rings - pi / 2;
-    for (int s = 0; s < segments; ++s) {
-      const double t = 2 * pi * s / segments;
-      add(std::cos(phi) * std::cos(t), std::cos(phi) * std::sin(t), std::sin(phi));
-    }
-  }
-  add(0, 0, 1);
-  const auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-  const int top = 1 + (rings - 1) * segments;
-  for (int s = 0; s < segments; ++s) {
-    face({0, ring(1, s + 1), ring(1, s)});
-    face({top, ring(rings - 1, s), ring(rings - 1, s + 1)});
-    for (int r = 1; r + 1 < rings; ++r) face({ring(r, s), ring(r, s + 1), ring(r + 1, s + 1), ring(r + 1, s)});
-  }
-  return m;
-}
+// A unit UV sphere as core mesh data.
+mesh::MeshData uv_sphere(int rings, int segments) { return test::to_mesh_data(test::uv_sphere(rings, segments)); }
 
 // The flat 4 x 4 grid z = 0 seen from straight above, framed automatically.
 RenderOptions top_view(int width, int height) {
