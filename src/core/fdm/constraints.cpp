@@ -98,46 +98,22 @@ int ConstraintSet::add(Constraint c) {
   return k;
 }
 
+// Each add_* fills the fields its kind uses; add() checks them.
 int ConstraintSet::add_position(double u, double v, const Vec3& target, std::string name) {
-  Constraint c;
-  c.kind = ConstraintKind::position;
-  c.u = u;
-  c.v = v;
-  c.target = target;
-  c.name = std::move(name);
-  return add(std::move(c));
+  return add({ConstraintKind::position, u, v, target, {}, 0.0, std::move(name)});
 }
 
 int ConstraintSet::add_on_plane(double u, double v, const Plane& plane, std::string name) {
-  Constraint c;
-  c.kind = ConstraintKind::on_plane;
-  c.u = u;
-  c.v = v;
-  c.plane = plane;
-  c.name = std::move(name);
-  return add(std::move(c));
+  return add({ConstraintKind::on_plane, u, v, {}, plane, 0.0, std::move(name)});
 }
 
 int ConstraintSet::add_plane_distance(double u, double v, const Plane& plane, double distance,
                                       std::string name) {
-  Constraint c;
-  c.kind = ConstraintKind::plane_distance;
-  c.u = u;
-  c.v = v;
-  c.plane = plane;
-  c.distance = distance;
-  c.name = std::move(name);
-  return add(std::move(c));
+  return add({ConstraintKind::plane_distance, u, v, {}, plane, distance, std::move(name)});
 }
 
 int ConstraintSet::add_tangency(double u, double v, const Plane& plane, std::string name) {
-  Constraint c;
-  c.kind = ConstraintKind::tangency;
-  c.u = u;
-  c.v = v;
-  c.plane = plane;
-  c.name = std::move(name);
-  return add(std::move(c));
+  return add({ConstraintKind::tangency, u, v, {}, plane, 0.0, std::move(name)});
 }
 
 Linearisation ConstraintSet::linearise(const bspline::BSplineSurface& surface) const {
