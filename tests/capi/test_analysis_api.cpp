@@ -12,26 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "support/capi_surfaces.h"
 #include "support/test_meshes.h"
 
 namespace {
 
 using linea::test::TestMesh;
 
-linea_surface create(const TestMesh& m) {
-  linea_surface s = nullptr;
-  const linea_status status =
-      linea_surface_create(nullptr, m.positions.data(), m.vertex_count(), m.face_sizes.data(),
-                           m.face_sizes.size(), m.face_vertices.data(), m.face_vertices.size(), &s);
-  EXPECT_EQ(status, LINEA_OK) << linea_last_error_message();
-  return s;
-}
-
-// Owns a surface for the length of a test.
-struct SurfaceGuard {
-  linea_surface s;
-  ~SurfaceGuard() { linea_surface_release(s); }
-};
+using linea::test::create;
+using linea::test::SurfaceGuard;
 
 std::size_t vertex_count(linea_surface s, int32_t level) {
   size_t count = 0;

@@ -13,26 +13,15 @@
 #include <thread>
 #include <vector>
 
+#include "support/capi_surfaces.h"
 #include "support/test_meshes.h"
 
 namespace {
 
 using linea::test::TestMesh;
 
-linea_surface create(const TestMesh& m, const linea_surface_options* options = nullptr) {
-  linea_surface s = nullptr;
-  const linea_status status =
-      linea_surface_create(options, m.positions.data(), m.vertex_count(), m.face_sizes.data(),
-                           m.face_sizes.size(), m.face_vertices.data(), m.face_vertices.size(), &s);
-  EXPECT_EQ(status, LINEA_OK) << linea_last_error_message();
-  return s;
-}
-
-// Owns a surface for the length of a test.
-struct SurfaceGuard {
-  linea_surface s;
-  ~SurfaceGuard() { linea_surface_release(s); }
-};
+using linea::test::create;
+using linea::test::SurfaceGuard;
 
 // A digest of everything a caller can read from a surface, for "nothing changed" checks.
 std::string digest(linea_surface s) {
