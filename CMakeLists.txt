@@ -45,6 +45,8 @@ find_package(CLI11 REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(src)
+add_subdirectory(hosts)
+add_subdirectory(bindings)
 include(LineaAbi)
 
 include(LineaInstall)
