@@ -16,6 +16,8 @@ LINEA_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # docs (Doxygen without dot) and the ABI baseline check (abidw, abidiff)
   doxygen abigail-tools
+  # python bindings (tests with pytest; numpy arrays when numpy is installed)
+  python3-pytest python3-numpy
 )
 
 missing=()
