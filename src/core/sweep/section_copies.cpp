@@ -40,16 +40,22 @@ std::vector<DirectrixFrame> directrix_frames(const curves::Polyline& directrix,
   for (std::size_t i = 0; i < n; ++i) {
     DirectrixFrame& f = frames[i];
     f.origin = p[i];
-    f.normal = normalized(intrusion ? scale(normals[i], -1.0) : normals[i]);
+    // The width axis comes from the surface's own normal, so that S0 lands on
+    // the same side of d for an intrusion as for an extrusion: the side the
+    // remesh glues it to. Only the height direction flips.
+    const Vec3 surface_normal = normalized(normals[i]);
+    f.normal = intrusion ? scale(surface_normal, -1.0) : surface_normal;
     const bool has_in = directrix.closed || i > 0;
     const bool has_out = directrix.closed || i + 1 < n;
-    const Vec3 in = has_in ? tangential(sub(p[i], p[(i + n - 1) % n]), f.normal) : Vec3{0, 0, 0};
-    const Vec3 out = has_out ? tangential(sub(p[(i + 1) % n], p[i]), f.normal) : Vec3{0, 0, 0};
+    const Vec3 in =
+        has_in ? tangential(sub(p[i], p[(i + n - 1) % n]), surface_normal) : Vec3{0, 0, 0};
+    const Vec3 out =
+        has_out ? tangential(sub(p[(i + 1) % n], p[i]), surface_normal) : Vec3{0, 0, 0};
     Vec3 bisector = normalized(curves::add(in, out));
     if (norm(bisector) == 0.0) bisector = norm(out) > 0.0 ? out : in;  // a reversal or an end
-    if (norm(bisector) == 0.0) bisector = any_perpendicular(f.normal);
-    f.across = normalized(cross(bisector, f.normal));
-    f.along = cross(f.across, f.normal);
+    if (norm(bisector) == 0.0) bisector = any_perpendicular(surface_normal);
+    f.across = normalized(cross(bisector, surface_normal));
+    f.along = cross(f.across, surface_normal);
     f.turn = (norm(in) > 0.0 && norm(out) > 0.0) ? std::acos(std::clamp(dot(in, out), -1.0, 1.0)) : 0.0;
     const double half_cos = std::cos(0.5 * f.turn);
     f.mitre = half_cos > 1.0 / max_mitre ? 1.0 / half_cos : max_mitre;

@@ -12,9 +12,9 @@ namespace linea::sweep {
 // The frame of the surface at one directrix vertex: {v_i, T_i, N_i, T_i x N_i}.
 struct DirectrixFrame {
   Vec3 origin;   // v_i
-  Vec3 across;   // T_i = b_i x N_i, unit, in the tangent plane: the section's X'
+  Vec3 across;   // T_i = b_i x N_i (N_i the surface normal), unit, tangent: the section's X'
   Vec3 normal;   // N_i, unit (negated for intrusions): the section's Y'
-  Vec3 along;    // T_i x N_i: the section plane's normal Z'
+  Vec3 along;    // T_i x N_i (N_i the surface normal): the section plane's normal Z'
   double turn;   // phi_i: angle between the incoming and outgoing edges in the tangent plane
   double mitre;  // 1 / cos(phi_i / 2), capped: the stretch along X' that keeps the width
 };
