@@ -1,0 +1,118 @@
+"""BSpline: a B-spline surface handle, its evaluation, and character lines applied to it."""
+import collections
+import os
+from ctypes import byref, c_double, c_int32
+
+from . import _arrays, _capi, _records
+from ._handle import Handle
+from .enums import CharlineLaw, CharlineTangency
+from .errors import call, invalid_argument
+
+BSplineCounts = collections.namedtuple("BSplineCounts", "degree_u degree_v count_u count_v")
+BSplinePoint = collections.namedtuple("BSplinePoint", "position du dv normal gaussian mean")
+
+
+class CharacterLine:
+    """A character line: the `target` polyline the surface must carry, the closed
+    `limiting` polyline (last point repeats the first) around the area allowed to move,
+    and optionally the `initial` surface line moved onto the target. Other keywords are
+    fields of linea_charline_params; what is not given keeps Linea's default."""
+
+    _FIELDS = ("law", "target_points", "limiting_points", "tangency", "relaxation",
+               "adaptive_epsilon", "max_steps", "knots_auto")
+
+    def __init__(self, target, limiting, initial=None, **fields):
+        unknown = set(fields) - set(self._FIELDS)
+        if unknown:
+            raise invalid_argument(sorted(unknown)[0], "is not a character-line parameter")
+        self.target, self.limiting, self.initial, self.fields = target, limiting, initial, fields
+
+    def to_c(self):
+        """The linea_charline_params and the C arrays it borrows."""
+        params = _capi.linea_charline_params()
+        call("linea_charline_params_init", byref(params))
+        target, params.target_count = _arrays.doubles(self.target, 3, "target")
+        limiting, params.limiting_count = _arrays.doubles(self.limiting, 3, "limiting")
+        initial, params.initial_count = _arrays.doubles(self.initial, 3, "initial",
+                                                        allow_none=True)
+        params.target = _arrays.pointer(target, c_double)
+        params.limiting = _arrays.pointer(limiting, c_double)
+        params.initial = _arrays.pointer(initial, c_double)
+        for name, value in self.fields.items():
+            if name == "law":
+                value = int(CharlineLaw(value))
+            elif name == "tangency":
+                value = int(CharlineTangency(value))
+            elif name == "knots_auto":
+                value = int(bool(value))
+            setattr(params, name, value)
+        return params, (target, limiting, initial)
+
+
+class BSpline(Handle):
+    """A tensor-product (optionally rational) B-spline surface with clamped knots.
+    Control point (i, j), i along u, is row i * count_v + j of control_points()."""
+
+    _release = _capi.linea_bspline_release
+
+    @classmethod
+    def create(cls, degree_u, degree_v, count_u, count_v, control_points, knots_u=None,
+               knots_v=None, weights=None):
+        """A surface from its control net (count_u * count_v points, flat or nested);
+        knots None for clamped uniform knots on [0, 1]; weights None for polynomial."""
+        points, _ = _arrays.doubles(control_points, 3, "control_points")
+        ku, nku = _arrays.doubles(knots_u, 1, "knots_u", allow_none=True)
+        kv, nkv = _arrays.doubles(knots_v, 1, "knots_v", allow_none=True)
+        w, _ = _arrays.doubles(weights, 1, "weights", allow_none=True)
+        handle = _capi.linea_bspline()
+        call("linea_bspline_create", degree_u, degree_v, count_u, count_v, ku, nku, kv, nkv,
+             points, w, byref(handle))
+        return cls(handle)
+
+    @classmethod
+    def from_file(cls, path):
+        """A surface from a file in Linea's text format (docs/bspline-format.md)."""
+        handle = _capi.linea_bspline()
+        call("linea_bspline_create_from_file", os.fsencode(path), byref(handle))
+        return cls(handle)
+
+    def write(self, path, samples=32):
+        """Writes .bspline, .igs/.iges, or a samples x samples tessellation (.obj, ...)."""
+        call("linea_bspline_write_file", self, os.fsencode(path), samples)
+
+    def clone(self):
+        """An independent deep copy."""
+        handle = _capi.linea_bspline()
+        call("linea_bspline_clone", self, byref(handle))
+        return BSpline(handle)
+
+    @property
+    def counts(self):
+        """Degrees and control net size (a BSplineCounts)."""
+        values = [c_int32() for _ in range(4)]
+        call("linea_bspline_get_counts", self, *(byref(v) for v in values))
+        return BSplineCounts(*(v.value for v in values))
+
+    def control_points(self):
+        """The control points, count_u * count_v by 3."""
+        c = self.counts
+        n = c.count_u * c.count_v
+        buffer = _arrays.out_doubles(n, 3)
+        call("linea_bspline_control_points", self, buffer, n)
+        return _arrays.result(buffer, n, 3)
+
+    def evaluate(self, u, v):
+        """Position, first derivatives, unit normal, Gaussian and mean curvature at (u, v)."""
+        vectors = [(c_double * 3)() for _ in range(4)]
+        gaussian, mean = c_double(), c_double()
+        call("linea_bspline_evaluate", self, u, v, *vectors, byref(gaussian), byref(mean))
+        return BSplinePoint(*(_arrays.vector(b) for b in vectors), gaussian.value, mean.value)
+
+    def apply_character_line(self, line):
+        """Deforms the surface to carry a CharacterLine; returns its CharlineReport."""
+        if not isinstance(line, CharacterLine):
+            raise invalid_argument("line", "must be a CharacterLine")
+        params, keep = line.to_c()
+        report = _records.sized(_capi.linea_charline_report)
+        call("linea_bspline_apply_character_line", self, byref(params), byref(report))
+        return _records.from_struct(_records.CharlineReport, report)
