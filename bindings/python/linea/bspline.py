@@ -6,7 +6,7 @@ from ctypes import byref, c_double, c_int32
 from . import _arrays, _capi, _records
 from ._handle import Handle
 from .enums import CharlineLaw, CharlineTangency
-from .errors import call, invalid_argument
+from .errors import call, enum_argument, invalid_argument
 
 BSplineCounts = collections.namedtuple("BSplineCounts", "degree_u degree_v count_u count_v")
 BSplinePoint = collections.namedtuple("BSplinePoint", "position du dv normal gaussian mean")
@@ -40,9 +40,9 @@ class CharacterLine:
         params.initial = _arrays.pointer(initial, c_double)
         for name, value in self.fields.items():
             if name == "law":
-                value = int(CharlineLaw(value))
+                value = int(enum_argument(CharlineLaw, value, name))
             elif name == "tangency":
-                value = int(CharlineTangency(value))
+                value = int(enum_argument(CharlineTangency, value, name))
             elif name == "knots_auto":
                 value = int(bool(value))
             setattr(params, name, value)

@@ -108,3 +108,13 @@ def call(name, *args):
 def invalid_argument(parameter, sentence):
     """The error Linea itself would give for a bad parameter found on the Python side."""
     return InvalidArgumentError("%s: %s" % (parameter, sentence))
+
+
+def enum_argument(enum_class, value, parameter):
+    """`value` as a member of `enum_class`, or the InvalidArgumentError naming `parameter`."""
+    try:
+        return enum_class(value)
+    except ValueError:
+        names = ", ".join(member.name for member in enum_class)
+        raise invalid_argument(parameter, "%r is not a %s (one of %s)"
+                               % (value, enum_class.__name__, names)) from None

@@ -7,7 +7,7 @@ from ctypes import byref, c_double, c_size_t
 from . import _arrays, _capi, _records
 from ._handle import Handle
 from .enums import Boundary, Field, Scheme
-from .errors import call, invalid_argument
+from .errors import call, enum_argument, invalid_argument
 
 LevelCounts = collections.namedtuple("LevelCounts", "vertex_count face_count face_vertex_count")
 LimitPoint = collections.namedtuple("LimitPoint", "position du dv normal")
@@ -17,9 +17,9 @@ def _options(scheme, boundary):
     options = _capi.linea_surface_options()
     call("linea_surface_options_init", byref(options))
     if scheme is not None:
-        options.scheme = int(scheme)
+        options.scheme = int(enum_argument(Scheme, scheme, "scheme"))
     if boundary is not None:
-        options.boundary = int(boundary)
+        options.boundary = int(enum_argument(Boundary, boundary, "boundary"))
     return options
 
 
@@ -206,7 +206,7 @@ class Surface(Handle):
                 raise invalid_argument(name, "is not a render option (one of %s)"
                                        % ", ".join(sorted(names)))
             if name == "field":
-                value = int(Field(value))
+                value = int(enum_argument(Field, value, "field"))
             if isinstance(getattr(struct, name), ctypes.Array):
                 vector, count = _arrays.doubles(value, 3, name)
                 if count != 1:

@@ -5,7 +5,7 @@ from ctypes import byref, c_char_p, c_int32, c_size_t
 from . import _arrays, _capi, _records
 from ._handle import Handle
 from .enums import Behaviour, FeatureClass, PatternKind, PortionLaw, SectionKind
-from .errors import InvalidArgumentError, call, invalid_argument
+from .errors import InvalidArgumentError, call, enum_argument, invalid_argument
 from .errors import check as check_status
 
 Portion = collections.namedtuple("Portion", "start law k0 k1", defaults=(0.0,))
@@ -34,11 +34,13 @@ class Sweep:
         unknown = set(fields) - set(self._SCALARS) - set(self._FLAGS)
         if unknown:
             raise invalid_argument(sorted(unknown)[0], "is not a sweep parameter")
-        self.feature_class = FeatureClass(feature_class)
+        self.feature_class = enum_argument(FeatureClass, feature_class, "feature_class")
         self.section = section
         self.directrix = directrix
-        self.behaviour = Behaviour(behaviour) if behaviour is not None else None
-        self.section_kind = SectionKind(section_kind) if section_kind is not None else None
+        self.behaviour = enum_argument(Behaviour, behaviour, "behaviour") \
+            if behaviour is not None else None
+        self.section_kind = enum_argument(SectionKind, section_kind, "section_kind") \
+            if section_kind is not None else None
         self.portions = portions
         self.directrix_curve = directrix_curve
         self.fields = fields
@@ -70,8 +72,8 @@ class Sweep:
             portions = (_capi.linea_portion * max(1, len(self.portions)))()
             for index, portion in enumerate(self.portions):
                 portion = Portion(*portion)
-                portions[index] = _capi.linea_portion(int(portion.start),
-                                                      int(PortionLaw(portion.law)),
+                law = enum_argument(PortionLaw, portion.law, "portions[%d].law" % index)
+                portions[index] = _capi.linea_portion(int(portion.start), int(law),
                                                       float(portion.k0), float(portion.k1))
             params.portions = _arrays.pointer(portions, _capi.linea_portion)
             params.portion_count = len(self.portions)
