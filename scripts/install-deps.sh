@@ -16,6 +16,9 @@ LINEA_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # docs (Doxygen without dot) and the ABI baseline check (abidw, abidiff)
   doxygen abigail-tools
+  # MeshLab filter plug-in (hosts/meshlab): MeshLab, the Qt 5 and GLEW headers it was built
+  # with, Xvfb for the headless meshlabserver test, dpkg-dev to unpack its source package
+  meshlab qtbase5-dev libqt5opengl5-dev libqt5xmlpatterns5-dev libglew-dev xvfb xauth dpkg-dev
   # python bindings (tests with pytest; numpy arrays when numpy is installed)
   python3-pytest python3-numpy
 )
@@ -28,9 +31,15 @@ for package in "${LINEA_PACKAGES[@]}"; do
   fi
 done
 
+# MeshLab's headers come from its Debian source package, fetched once into a cache.
+fetch_meshlab_source() {
+  "$(dirname "${BASH_SOURCE[0]}")/fetch-meshlab-source.sh" "$@"
+}
+
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "install-deps: all ${#LINEA_PACKAGES[@]} packages are installed"
-  exit 0
+  fetch_meshlab_source "${1:-}"
+  exit $?
 fi
 echo "install-deps: missing: ${missing[*]}"
 if [[ "${1:-}" == "--check" ]]; then
@@ -50,3 +59,4 @@ fi
 "${as_root[@]}" DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
   "${missing[@]}"
 echo "install-deps: installed ${missing[*]}"
+fetch_meshlab_source
