@@ -62,19 +62,25 @@ TEST(SectionCopies, ScalesWidthAndHeightSeparately) {
   EXPECT_NEAR(copies[1][2][2], 2.4, 1e-15);
 }
 
-// At a 90-degree corner the mitre keeps the feature's edges at half the
-// width from both legs of the directrix.
-TEST(SectionCopies, MitreKeepsTheWidthThroughACorner) {
+// At a 90-degree corner between two unstretched ends the stretch s solves
+// (cos 45 + 4 s + cos 45) / 6 = 1: the limit, which averages the copies with
+// weights (1, 4, 1) / 6, keeps the half width (the plain mitre, sqrt 2,
+// would leave it 18 % wider). The corner copy's ends lie s cos 45 half
+// widths from both legs.
+TEST(SectionCopies, CornerStretchKeepsTheLimitWidth) {
   const auto d = path({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
   const std::vector<Vec3> up(3, Vec3{0, 0, 1});
   const auto frames = directrix_frames(d, up, false);
   EXPECT_NEAR(frames[1].turn, std::acos(-1.0) / 2, 1e-15);
-  EXPECT_NEAR(frames[1].mitre, std::sqrt(2.0), 1e-14);
+  const double s = (6.0 - std::sqrt(2.0)) / 4.0;
+  EXPECT_NEAR(frames[1].mitre, s, 1e-14);
+  EXPECT_EQ(frames[0].mitre, 1.0);
+  EXPECT_EQ(frames[2].mitre, 1.0);
   const auto copies = place_section_copies(tent(), frames, unit_scales(3));
   for (std::size_t end : {std::size_t{0}, std::size_t{3}}) {
     const Vec3& corner = copies[1][end];
-    EXPECT_NEAR(line_distance(corner, d.points[0], d.points[1]), 1.0, 1e-14);
-    EXPECT_NEAR(line_distance(corner, d.points[1], d.points[2]), 1.0, 1e-14);
+    EXPECT_NEAR(line_distance(corner, d.points[0], d.points[1]), s * std::sqrt(0.5), 1e-14);
+    EXPECT_NEAR(line_distance(corner, d.points[1], d.points[2]), s * std::sqrt(0.5), 1e-14);
   }
 }
 
@@ -95,19 +101,21 @@ TEST(SectionCopies, FramesAreOrthonormalOnACurvedSurface) {
     EXPECT_NEAR(subdiv::dot(f.along, f.across), 0.0, 1e-14);
     // Seen in the tilted tangent planes the circle turns less than in its own plane.
     EXPECT_GT(f.mitre, 1.0);
-    EXPECT_LT(f.mitre, 1.0 / std::cos(std::acos(-1.0) / n));
+    EXPECT_LT(f.mitre, 6.0 / (4.0 + 2.0 * std::cos(2 * std::acos(-1.0) / n)));
   }
-  // With normals along the circle's axis, the 12-gon turns 30 degrees at each vertex.
+  // With normals along the circle's axis, the 12-gon turns 30 degrees at each
+  // vertex and every copy is stretched alike: s (cos 30 + 4 + cos 30) = 6.
   const std::vector<Vec3> up(n, Vec3{0, 0, 1});
   for (const auto& f : directrix_frames(path(points, true), up, false))
-    EXPECT_NEAR(f.mitre, 1.0 / std::cos(std::acos(-1.0) / n), 1e-14);
+    EXPECT_NEAR(f.mitre, 6.0 / (4.0 + 2.0 * std::cos(2 * std::acos(-1.0) / n)), 1e-12);
 }
 
 TEST(SectionCopies, SharpReversalIsCapped) {
   const auto d = path({{0, 0, 0}, {1, 0, 0}, {0, 0.01, 0}});
   const std::vector<Vec3> up(3, Vec3{0, 0, 1});
   const auto frames = directrix_frames(d, up, false);
-  EXPECT_EQ(frames[1].mitre, max_mitre);
+  EXPECT_GT(frames[1].mitre, 1.0);
+  EXPECT_LE(frames[1].mitre, max_mitre);
   for (const auto& f : frames) EXPECT_TRUE(std::isfinite(f.across[0]));
 }
 

@@ -27,6 +27,31 @@ Vec3 any_perpendicular(const Vec3& n) {
   return normalized(cross(n, axis));
 }
 
+// The stretches s_i along X' that keep the limit surface's width through
+// corners (SPEC 2.5 step 5). Across a regular strip Catmull-Clark's limit
+// averages neighbouring copies along d with weights (1, 4, 1) / 6, so the
+// section end of copy i reaches, across d at v_i, h (s_{i-1} c_{i-1,i} +
+// 4 s_i + s_{i+1} c_{i,i+1}) / 6, with c the cosine between neighbouring
+// across axes and h the half width. Asking for h at every vertex gives a
+// diagonally dominant tridiagonal system (cyclic on a closed d), solved by
+// Gauss-Seidel; open ends keep s = 1 (they close onto the surface). The
+// plain mitre 1 / cos(phi / 2) keeps the control polygon's width instead,
+// and its limit is about 18 % too wide at a right angle.
+void solve_limit_stretches(std::vector<DirectrixFrame>& frames, bool closed) {
+  const std::size_t n = frames.size();
+  if (n < 3) return;
+  const std::size_t first = closed ? 0 : 1, last = closed ? n : n - 1;
+  for (int sweep = 0; sweep < 60; ++sweep) {
+    for (std::size_t i = first; i < last; ++i) {
+      const DirectrixFrame& before = frames[(i + n - 1) % n];
+      const DirectrixFrame& after = frames[(i + 1) % n];
+      const double pull = before.mitre * dot(before.across, frames[i].across) +
+                          after.mitre * dot(after.across, frames[i].across);
+      frames[i].mitre = std::clamp((6.0 - pull) / 4.0, 1.0 / max_mitre, max_mitre);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<DirectrixFrame> directrix_frames(const curves::Polyline& directrix,
@@ -57,9 +82,9 @@ std::vector<DirectrixFrame> directrix_frames(const curves::Polyline& directrix,
     f.across = normalized(cross(bisector, surface_normal));
     f.along = cross(f.across, surface_normal);
     f.turn = (norm(in) > 0.0 && norm(out) > 0.0) ? std::acos(std::clamp(dot(in, out), -1.0, 1.0)) : 0.0;
-    const double half_cos = std::cos(0.5 * f.turn);
-    f.mitre = half_cos > 1.0 / max_mitre ? 1.0 / half_cos : max_mitre;
+    f.mitre = 1.0;
   }
+  solve_limit_stretches(frames, directrix.closed);
   return frames;
 }
 

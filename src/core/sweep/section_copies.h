@@ -16,17 +16,22 @@ struct DirectrixFrame {
   Vec3 normal;   // N_i, unit (negated for intrusions): the section's Y'
   Vec3 along;    // T_i x N_i (N_i the surface normal): the section plane's normal Z'
   double turn;   // phi_i: angle between the incoming and outgoing edges in the tangent plane
-  double mitre;  // 1 / cos(phi_i / 2), capped: the stretch along X' that keeps the width
+  // The stretch along X' that keeps the limit surface's width through
+  // corners: 1 on a straight stretch and at open ends, about 1.146 at an
+  // isolated right angle (see directrix_frames), capped at max_mitre.
+  double mitre;
 };
 
-// The largest mitre stretch applied. Beyond a 120 degree turn the mitre
-// would leave the directrix's neighbourhood; the width there is kept at twice.
+// The largest stretch applied (and 1 / max_mitre the smallest), so that
+// sharp reversals keep the copies inside the directrix's neighbourhood.
 inline constexpr double max_mitre = 2.0;
 
 // Frames at every directrix vertex (the closing vertex of a closed d not
 // repeated). `normals` are the surface normals at those vertices; b_i is the
 // unit bisector of the incoming and outgoing edge directions projected on
-// the tangent plane (the single edge's direction at an open end).
+// the tangent plane (the single edge's direction at an open end). The
+// stretches s_i solve, along the whole of d, for the width of the limit
+// surface: each section end's limit lies half the width from d's limit.
 std::vector<DirectrixFrame> directrix_frames(const curves::Polyline& directrix,
                                              const std::vector<Vec3>& normals, bool intrusion);
 

@@ -1,0 +1,331 @@
+// Unit tests of inserted features on the limit surface: cross-sections cut at the directrix, measured after refinement.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/subdiv/surface.h"
+#include "core/subdiv/vec3.h"
+#include "core/sweep/insertion.h"
+#include "support/core_meshes.h"
+
+namespace linea::sweep {
+namespace {
+
+using test::to_mesh_data;
+using Point2 = std::array<double, 2>;  // (across, up) in a cutting plane
+
+constexpr int refinement_level = 4;
+
+// A tent of width 0.6 and height 0.4.
+std::vector<Vec3> tent() { return {{-0.3, 0, 0}, {-0.15, 0, 0.4}, {0.15, 0, 0.4}, {0.3, 0, 0}}; }
+
+std::vector<int32_t> grid_row(int row, int from, int to, int nx) {
+  std::vector<int32_t> path;
+  for (int i = from; i <= to; ++i) path.push_back(row * (nx + 1) + i);
+  return path;
+}
+
+FeatureParams feature(FeatureClass c, std::vector<int32_t> path, std::vector<Vec3> section = tent()) {
+  FeatureParams p;
+  p.feature_class = c;
+  p.section.points = std::move(section);
+  p.directrix.vertices = std::move(path);
+  return p;
+}
+
+InsertionResult insert(subdiv::Surface& surface, const FeatureParams& params) {
+  InsertionResult result = insert_feature(surface, params);
+  EXPECT_TRUE(result.diagnostics.empty()) << to_string(result.diagnostics.front());
+  return result;
+}
+
+// A plane cutting the surface: through `origin`, normal to the directrix,
+// with `across` (in the tangent plane) and `up` (the surface normal) spanning it.
+struct CuttingPlane {
+  Vec3 origin, normal, across, up;
+  double radius;  // only the part of the surface this close to the origin counts
+};
+
+Point2 in_plane(const CuttingPlane& plane, const Vec3& p) {
+  const Vec3 d = curves::sub(p, plane.origin);
+  return {subdiv::dot(d, plane.across), subdiv::dot(d, plane.up)};
+}
+
+// The limit surface, sampled at the limit points of every vertex of a refined level.
+struct LimitMesh {
+  std::vector<Vec3> points;
+  std::vector<int32_t> sizes, loops;
+};
+
+LimitMesh limit_mesh(subdiv::Surface& surface, int level) {
+  surface.refine(level);
+  LimitMesh out;
+  std::vector<double> flat(3 * surface.level_vertex_count(level));
+  surface.limit_points(level, flat.data(), nullptr);
+  for (std::size_t v = 0; v < flat.size() / 3; ++v) out.points.push_back({flat[3 * v], flat[3 * v + 1], flat[3 * v + 2]});
+  out.sizes.resize(surface.level_face_count(level));
+  out.loops.resize(surface.level_face_vertex_count(level));
+  surface.level_faces(level, out.sizes.data(), out.loops.data());
+  return out;
+}
+
+// The cross-section of the sampled limit surface: where its edges cross the
+// plane, sorted across. Limit points are exact; between them the edges are
+// chords a few thousandths of the section long.
+std::vector<Point2> cross_section(const LimitMesh& limit, const CuttingPlane& plane) {
+  std::vector<Point2> out;
+  std::set<std::pair<int32_t, int32_t>> seen;
+  std::size_t at = 0;
+  for (int32_t size : limit.sizes) {
+    for (int32_t k = 0; k < size; ++k) {
+      const int32_t a = limit.loops[at + k], b = limit.loops[at + (k + 1) % size];
+      if (!seen.insert({std::min(a, b), std::max(a, b)}).second) continue;
+      const Vec3& p = limit.points[a];
+      const Vec3& q = limit.points[b];
+      const double dp = subdiv::dot(curves::sub(p, plane.origin), plane.normal);
+      const double dq = subdiv::dot(curves::sub(q, plane.origin), plane.normal);
+      if ((dp > 0) == (dq > 0) || dp == dq) continue;
+      const double t = dp / (dp - dq);
+      const Vec3 x{p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2])};
+      if (curves::distance(x, plane.origin) <= plane.radius) out.push_back(in_plane(plane, x));
+    }
+    at += static_cast<std::size_t>(size);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The control vertices lying in the plane (within the radius), sorted across:
+// the control polygon Catmull-Clark refines into the cross-section.
+std::vector<Point2> control_polygon(const mesh::ControlMesh& mesh, const CuttingPlane& plane) {
+  std::vector<Point2> out;
+  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
+    const Vec3& p = mesh.position(v);
+    if (std::fabs(subdiv::dot(curves::sub(p, plane.origin), plane.normal)) > 1e-9) continue;
+    if (curves::distance(p, plane.origin) <= plane.radius) out.push_back(in_plane(plane, p));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The uniform cubic B-spline of a control polygon, densely sampled.
+std::vector<Point2> uniform_cubic_bspline(const std::vector<Point2>& control) {
+  std::vector<Point2> out;
+  for (std::size_t i = 0; i + 3 < control.size(); ++i) {
+    for (int s = 0; s <= 200; ++s) {
+      const double t = s / 200.0, u = 1 - t;
+      const double b[4] = {u * u * u / 6, (3 * t * t * t - 6 * t * t + 4) / 6,
+                           (-3 * t * t * t + 3 * t * t + 3 * t + 1) / 6, t * t * t / 6};
+      Point2 p{0, 0};
+      for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 2; ++c) p[c] += b[k] * control[i + k][c];
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+double distance_to_polyline(const std::vector<Point2>& line, const Point2& p) {
+  double best = INFINITY;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const double ex = line[i + 1][0] - line[i][0], ey = line[i + 1][1] - line[i][1];
+    const double len2 = ex * ex + ey * ey;
+    double t = len2 > 0 ? ((p[0] - line[i][0]) * ex + (p[1] - line[i][1]) * ey) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    best = std::min(best, std::hypot(p[0] - line[i][0] - t * ex, p[1] - line[i][1] - t * ey));
+  }
+  return best;
+}
+
+// Height above the base (the up coordinate's range) and width at half that height.
+struct Measure {
+  double height = 0.0;
+  double width = 0.0;
+};
+
+Measure measure(const std::vector<Point2>& section) {
+  Measure m;
+  double base = INFINITY, top = -INFINITY;
+  for (const auto& p : section) {
+    base = std::min(base, p[1]);
+    top = std::max(top, p[1]);
+  }
+  m.height = top - base;
+  const double half = base + m.height / 2;
+  // The outermost crossings of half height on each side.
+  double left = INFINITY, right = -INFINITY;
+  for (std::size_t i = 0; i + 1 < section.size(); ++i) {
+    const Point2 &a = section[i], &b = section[i + 1];
+    if ((a[1] - half) * (b[1] - half) > 0 || a[1] == b[1]) continue;
+    const double x = a[0] + (half - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+    left = std::min(left, x);
+    right = std::max(right, x);
+  }
+  m.width = right - left;
+  return m;
+}
+
+// The plane x = x0 of a grid in z = 0 cutting a feature that runs along +x.
+CuttingPlane across_grid_row(double x0, double y0, double radius = 2.5) {
+  return {{x0, y0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, radius};
+}
+
+// Every limit point of the cross-section lies within `tolerance` of the
+// B-spline of the control polygon, and the height and width agree too.
+void expect_matches_bspline(const std::vector<Point2>& limit, const std::vector<Point2>& control,
+                            double tolerance) {
+  const std::vector<Point2> expected = uniform_cubic_bspline(control);
+  ASSERT_GT(limit.size(), 20u);
+  ASSERT_GT(expected.size(), 20u);
+  double worst = 0.0;
+  for (const auto& p : limit)
+    if (p[0] >= expected.front()[0] && p[0] <= expected.back()[0]) worst = std::max(worst, distance_to_polyline(expected, p));
+  EXPECT_LT(worst, tolerance);
+  const Measure got = measure(limit), want = measure(expected);
+  EXPECT_NEAR(got.height, want.height, tolerance);
+  EXPECT_NEAR(got.width, want.width, tolerance);
+}
+
+TEST(SweepLimit, ConstantRibCrossSectionIsTheBSplineOfItsPoints) {
+  const int nx = 12, ny = 8;
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  insert(surface, feature(FeatureClass::rib, grid_row(4, 2, 10, nx)));
+  const CuttingPlane plane = across_grid_row(6, 4);
+  const std::vector<Point2> control = control_polygon(surface.control_mesh(), plane);
+  ASSERT_EQ(control.size(), 4u + 4);  // 2 plane vertices each side, the 4 section points
+  const std::vector<Point2> limit = cross_section(limit_mesh(surface, refinement_level), plane);
+  const double section_size = 0.6;
+  expect_matches_bspline(limit, control, 0.02 * section_size);
+  // What the tent promises: 46/48 of its height, and about its width at half height.
+  const Measure m = measure(limit);
+  EXPECT_NEAR(m.height, 0.4 * 46.0 / 48.0, 0.02 * 0.4);
+  EXPECT_GT(m.width, 0.3);
+  EXPECT_LT(m.width, 0.6);
+}
+
+TEST(SweepLimit, BSplineSectionGrooveCrossSectionIsTheBSplineOfItsControlPolygon) {
+  const int nx = 12, ny = 8;
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  FeatureParams groove = feature(FeatureClass::groove, grid_row(4, 2, 10, nx),
+                                 {{-0.35, 0, 0}, {-0.25, 0, 0.3}, {0, 0, 0.45}, {0.25, 0, 0.3}, {0.35, 0, 0}});
+  groove.section.kind = SectionKind::cubic_bspline;
+  insert(surface, groove);
+  const CuttingPlane plane = across_grid_row(6, 4);
+  const std::vector<Point2> control = control_polygon(surface.control_mesh(), plane);
+  ASSERT_EQ(control.size(), 5u + 4);
+  const std::vector<Point2> limit = cross_section(limit_mesh(surface, refinement_level), plane);
+  expect_matches_bspline(limit, control, 0.02 * 0.7);
+  // Into the surface: everything at or below the plane.
+  for (const auto& p : limit) EXPECT_LE(p[1], 1e-12);
+}
+
+// Width measured across the directrix: the half-height width in planes
+// normal to each leg and, at the corner, in the bisector plane (by symmetry
+// normal to the rounded limit of the directrix there).
+TEST(SweepLimit, ConstantRibKeepsItsWidthThroughARightAngle) {
+  const int nx = 14, ny = 14;
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  std::vector<int32_t> path = grid_row(4, 2, 8, nx);  // along +x to (8, 4) ...
+  for (int j = 5; j <= 11; ++j) path.push_back(j * (nx + 1) + 8);  // ... then along +y
+  insert(surface, feature(FeatureClass::rib, path));
+  const LimitMesh limit = limit_mesh(surface, refinement_level);
+  const double straight = measure(cross_section(limit, across_grid_row(4, 4, 1.5))).width;
+  const double s = std::sqrt(0.5);
+  const CuttingPlane corner{{8, 4, 0}, {s, s, 0}, {-s, s, 0}, {0, 0, 1}, 1.5};
+  const double at_corner = measure(cross_section(limit, corner)).width;
+  const CuttingPlane second_leg{{8, 9, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 1.5};
+  const double after = measure(cross_section(limit, second_leg)).width;
+  const CuttingPlane before_corner = across_grid_row(7, 4, 1.5);
+  const CuttingPlane after_corner{{8, 5, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, 1}, 1.5};
+  const double near_before = measure(cross_section(limit, before_corner)).width;
+  const double near_after = measure(cross_section(limit, after_corner)).width;
+  EXPECT_GT(straight, 0.3);
+  EXPECT_NEAR(after, straight, 1e-9);  // the two legs are the same rib
+  for (double w : {at_corner, near_before, near_after}) EXPECT_NEAR(w, straight, 0.05 * straight);
+}
+
+// The rib's limit height along the directrix at each vertex column: the
+// B-spline of 46/48 of the copies' heights, which on a linear stretch of sf
+// is 46/48 of the section's height times sf by arc length.
+std::vector<double> heights_along_row(subdiv::Surface& surface, int row, int from, int to) {
+  const LimitMesh limit = limit_mesh(surface, refinement_level);
+  std::vector<double> out;
+  for (int x = from; x <= to; ++x) out.push_back(measure(cross_section(limit, across_grid_row(x, row, 1.5))).height);
+  return out;
+}
+
+TEST(SweepLimit, MonotoneAndMixedHeightsFollowArcLength) {
+  const int nx = 14, ny = 8;
+  const double tent_top = 0.4 * 46.0 / 48.0;
+  subdiv::Surface monotone_surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  FeatureParams monotone = feature(FeatureClass::rib, grid_row(4, 2, 12, nx));  // 10 unit edges
+  monotone.scaling.behaviour = Behaviour::monotone;
+  monotone.scaling.k0 = 0.5;
+  monotone.scaling.k1 = 1.5;
+  monotone.scaling.scale_width = false;
+  insert(monotone_surface, monotone);
+  const std::vector<double> rising = heights_along_row(monotone_surface, 4, 4, 10);
+  for (std::size_t i = 0; i < rising.size(); ++i) {
+    const double sf = 0.5 + (2.0 + i) / 10.0;
+    EXPECT_NEAR(rising[i], tent_top * sf, 0.02 * 0.4) << "column " << 4 + i;
+  }
+
+  // A handle recess: 0.5 -> 1 over 5 units, then back to 0.5 over 5 (the same
+  // law by arc length on both sides, though the second half has more vertices).
+  subdiv::Surface mixed_surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+  FeatureParams mixed = feature(FeatureClass::groove, grid_row(4, 2, 12, nx));
+  mixed.scaling.behaviour = Behaviour::mixed;
+  mixed.scaling.portions = {{0, PortionLaw::monotone, 0.5, 1.0}, {5, PortionLaw::monotone, 1.0, 0.5}};
+  mixed.scaling.scale_width = false;
+  insert(mixed_surface, mixed);
+  const std::vector<double> depth = heights_along_row(mixed_surface, 4, 4, 10);
+  auto sf = [](double l) { return l <= 5 ? 0.5 + 0.1 * l : 1.0 - 0.1 * (l - 5); };
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    const double l = 2.0 + i;  // arc length of column 4 + i from the directrix start (x = 2)
+    // The B-spline of the copies' heights: sf itself on the linear stretches, rounded at the peak.
+    const double smoothed = (sf(l - 1) + 4 * sf(l) + sf(l + 1)) / 6;
+    EXPECT_NEAR(depth[i], tent_top * smoothed, 0.02 * 0.4) << "column " << 4 + i;
+    if (std::fabs(l - 5) >= 1) EXPECT_NEAR(depth[i], tent_top * sf(l), 0.02 * 0.4) << "column " << 4 + i;
+  }
+  // Symmetric about the peak by arc length.
+  EXPECT_NEAR(depth[0], depth[6], 1e-9);
+  EXPECT_NEAR(depth[2], depth[4], 1e-9);
+}
+
+TEST(SweepLimit, BumpAndCavityVanishAtTheirEnds) {
+  const int nx = 14, ny = 8;
+  for (FeatureClass c : {FeatureClass::bump, FeatureClass::cavity}) {
+    subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
+    const std::vector<int32_t> path = grid_row(4, 3, 11, nx);
+    const InsertionResult done = insert(surface, feature(c, path));
+    const double sign = c == FeatureClass::bump ? 1.0 : -1.0;
+    std::vector<double> heights(nx + 1);
+    const LimitMesh limit = limit_mesh(surface, refinement_level);
+    for (int x = 1; x < nx; ++x) {
+      const std::vector<Point2> section = cross_section(limit, across_grid_row(x, 4, 1.5));
+      double extreme = 0.0;
+      for (const auto& p : section) extreme = sign > 0 ? std::max(extreme, p[1]) : std::min(extreme, p[1]);
+      heights[x] = sign * extreme;
+    }
+    const double full = heights[7];
+    EXPECT_NEAR(full, 0.4 * 46.0 / 48.0, 0.02 * 0.4);
+    // Beyond the ends nothing rises; at the end vertices the feature has
+    // shrunk to a small fraction of its height, and it grows towards the middle.
+    for (int x : {1, 13}) EXPECT_NEAR(heights[x], 0.0, 1e-12) << x;
+    for (int x : {3, 11}) EXPECT_LT(heights[x], 0.3 * full) << x;
+    EXPECT_LT(heights[3], heights[4]);
+    EXPECT_LT(heights[11], heights[10]);
+    // The end vertices themselves stay in the plane (the limit passes near them).
+    for (int32_t end : {path.front(), path.back()}) {
+      int32_t now = end;
+      for (const auto& [from, to] : done.edit.moved_vertices)
+        if (from == end) now = to;
+      EXPECT_EQ(surface.control_mesh().position(now)[2], 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace linea::sweep
