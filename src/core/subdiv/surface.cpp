@@ -47,6 +47,8 @@ Surface::Surface(const Surface& other) : options_(other.options_), control_(othe
   if (other.refined_) refine(other.refined_->level());
 }
 
+Surface::Surface(Surface&& other) noexcept = default;
+Surface& Surface::operator=(Surface&& other) noexcept = default;
 Surface::~Surface() = default;
 
 void Surface::invalidate() { limit_.reset(); }

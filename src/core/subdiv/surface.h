@@ -32,6 +32,9 @@ class Surface {
   Surface(const mesh::MeshData& data, const SurfaceOptions& options);
   Surface(const Surface& other);
   Surface& operator=(const Surface& other) = delete;
+  // Moves let a feature model replace a surface by its regenerated state in one step.
+  Surface(Surface&& other) noexcept;
+  Surface& operator=(Surface&& other) noexcept;
   ~Surface();
 
   const SurfaceOptions& options() const { return options_; }

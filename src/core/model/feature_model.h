@@ -1,0 +1,102 @@
+// The feature model of a surface: base mesh, ordered history, regeneration, undo and redo.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/model/history_entry.h"
+#include "core/subdiv/surface.h"
+#include "core/sweep/insertion.h"
+
+namespace linea::model {
+
+// The surface an owner holds is the base mesh with every active entry of
+// the history applied in order. The model starts recording at the first
+// feature or control-point edit (the surface as it is then becomes the
+// base), so a surface nobody edits costs nothing. Appending an entry applies
+// it to the current surface; changing an earlier one regenerates: every
+// entry is re-applied to the base, and one that no longer fits is marked
+// failed with its diagnostics instead of stopping the others. Every
+// operation builds the new state completely before it commits, so a refused
+// one changes nothing. Undo steps keep the entries they changed, never
+// meshes: O(size of the change) each.
+class FeatureModel {
+ public:
+  bool recording() const { return base_ != nullptr; }
+  std::size_t size() const { return entries_.size(); }
+  // Throw Error(out_of_range) naming `index`.
+  const Entry& entry(std::size_t index) const;
+  const Applied& applied(std::size_t index) const;
+  const subdiv::Surface* base() const { return base_.get(); }
+  int32_t next_id() const { return next_id_; }
+
+  // Appending; `current` is the surface this model describes.
+  sweep::InsertionResult insert_sweep(subdiv::Surface& current, const sweep::FeatureParams& params);
+  // Makes `current` the base if nothing is recorded yet (before an edit the
+  // model records afterwards, such as a pattern).
+  void start_recording(const subdiv::Surface& current);
+  // Records members already inserted by sweep::insert_pattern (in its order),
+  // after start_recording() on the surface before the pattern.
+  void record_pattern(const subdiv::Surface& current, const sweep::FeatureParams& params,
+                      const std::vector<sweep::DirectrixParams>& selections,
+                      const std::vector<sweep::InsertionResult>& insertions);
+  void move_vertex(subdiv::Surface& current, int32_t vertex, const mesh::Point3& position);
+  void set_edge_crease(subdiv::Surface& current, int32_t v0, int32_t v1, double sharpness);
+  void set_vertex_crease(subdiv::Surface& current, int32_t vertex, double sharpness);
+
+  // Editing the history. set_params takes the directrix as indices of the
+  // control mesh just before entry `index`; when the edited feature itself
+  // does not fit, nothing changes and its diagnostics come back.
+  std::vector<sweep::Diagnostic> set_params(subdiv::Surface& current, std::size_t index,
+                                            const sweep::FeatureParams& params);
+  void set_suppressed(subdiv::Surface& current, std::size_t index, bool suppressed);
+  void remove(subdiv::Surface& current, std::size_t index);
+  // Refused (Error(invalid_argument) naming `to`) when an entry that is
+  // active now would fail after the move.
+  void reorder(subdiv::Surface& current, std::size_t from, std::size_t to);
+
+  // Throw Error(out_of_range) naming `surface` when there is nothing to undo/redo.
+  void undo(subdiv::Surface& current);
+  void redo(subdiv::Surface& current);
+  std::size_t undo_count() const { return undo_.size(); }
+  std::size_t redo_count() const { return redo_.size(); }
+
+  // A model from its stored parts (a model file): regenerates `entries` on
+  // `base` and returns the surface they make. Ids must be unique and below next_id.
+  static FeatureModel rebuild(std::shared_ptr<const subdiv::Surface> base, std::vector<Entry> entries,
+                              int32_t next_id, std::unique_ptr<subdiv::Surface>& surface);
+
+ private:
+  struct Step {
+    enum class Kind { insert, replace, remove, reorder } kind = Kind::insert;
+    std::size_t index = 0, to = 0;
+    Entry before, after;
+  };
+  struct PendingDirectrix {
+    std::size_t index = 0;
+    std::vector<int32_t> vertices;
+  };
+  struct Regenerated {
+    std::unique_ptr<subdiv::Surface> surface;
+    VertexIds ids;
+    std::vector<Entry> entries;
+    std::vector<Applied> applied;
+  };
+
+  std::vector<VertexId> ids_of(const std::vector<int32_t>& vertices) const;
+  void append(Entry entry, Applied applied);
+  Regenerated regenerate(std::vector<Entry> entries, const PendingDirectrix* pending = nullptr) const;
+  void commit(subdiv::Surface& current, Regenerated regenerated);
+  void check_index(std::size_t index, const char* parameter) const;
+  std::vector<Entry> stepped(const Step& step, bool forward) const;
+
+  std::shared_ptr<const subdiv::Surface> base_;  // shared by copies: never changed
+  std::vector<Entry> entries_;
+  std::vector<Applied> applied_;
+  VertexIds ids_;  // of the current surface
+  int32_t next_id_ = 1;
+  std::vector<Step> undo_, redo_;
+};
+
+}  // namespace linea::model

@@ -1,0 +1,48 @@
+// One step of a surface's feature history: what the user defined, and what applying it gave.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/control_mesh.h"
+#include "core/model/vertex_ids.h"
+#include "core/sweep/diagnostic.h"
+#include "core/sweep/feature_params.h"
+
+namespace linea::model {
+
+// The numeric values are those of the C enum linea_history_kind.
+enum class EntryKind : int { sweep = 0, vertex_move = 1, crease = 2 };
+
+// The numeric values are those of the C enum linea_feature_state.
+enum class EntryState : int {
+  active = 0,      // applied
+  suppressed = 1,  // switched off by the user; kept in the history
+  failed = 2,      // does not fit the surface any more; skipped, with diagnostics
+};
+
+// The defining data of an entry: everything a model file stores. Host
+// selections are kept as persistent vertex ids, so that an earlier edit that
+// renumbers the control mesh does not move them.
+struct Entry {
+  int32_t id = 0;  // stable and unique in its model; owner of the vertices it adds
+  EntryKind kind = EntryKind::sweep;
+  bool suppressed = false;
+  // sweep: every parameter except directrix.vertices (kept in `vertices`).
+  sweep::FeatureParams params;
+  // sweep: the directrix path; vertex_move: the vertex; crease: the edge's
+  // two vertices, or one vertex for a corner.
+  std::vector<VertexId> vertices;
+  mesh::Point3 position{};  // vertex_move: where the vertex goes
+  double sharpness = 0.0;   // crease: the sharpness set
+};
+
+// What applying an entry gave on the surface as it stood before it.
+struct Applied {
+  EntryState state = EntryState::active;
+  std::vector<sweep::Diagnostic> diagnostics;  // why it failed (empty otherwise)
+  mesh::TopologyEdit edit;                     // what it changed in the control mesh
+  std::vector<int32_t> vertices;               // `vertices` as indices before it (-1: gone)
+};
+
+}  // namespace linea::model

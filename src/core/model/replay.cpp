@@ -1,0 +1,100 @@
+// Applying one history entry to a surface: resolving its vertex ids, building it, or failing it cleanly.
+#include "core/model/replay.h"
+
+#include <string>
+
+#include "core/error.h"
+#include "core/model/vertex_move.h"
+
+namespace linea::model {
+namespace {
+
+const char* selection_name(EntryKind kind) {
+  switch (kind) {
+    case EntryKind::sweep:
+      return "directrix";
+    case EntryKind::vertex_move:
+      return "vertex";
+    case EntryKind::crease:
+      return "crease";
+  }
+  return "vertices";
+}
+
+// The entry's vertices as current indices; a diagnostic for each one gone.
+std::vector<int32_t> resolve(const Entry& entry, const VertexIds& ids, std::vector<sweep::Diagnostic>& missing) {
+  std::vector<int32_t> indices;
+  for (std::size_t k = 0; k < entry.vertices.size(); ++k) {
+    const int32_t index = ids.index(entry.vertices[k]);
+    if (index < 0)
+      missing.push_back({sweep::DiagnosticCode::feature_not_buildable,
+                         std::string(selection_name(entry.kind)) + "[" + std::to_string(k) + "]",
+                         "the " + describe(entry.vertices[k]) +
+                             " it was given on no longer exists (an earlier feature replaced it)"});
+    indices.push_back(index);
+  }
+  return indices;
+}
+
+// A core error as a diagnostic: "parameter: sentence" split at the first colon.
+sweep::Diagnostic as_diagnostic(const Error& error) {
+  const std::string text = error.what();
+  const auto colon = text.find(": ");
+  if (colon == std::string::npos) return {sweep::DiagnosticCode::feature_not_buildable, "entry", text};
+  return {sweep::DiagnosticCode::feature_not_buildable, text.substr(0, colon), text.substr(colon + 2)};
+}
+
+}  // namespace
+
+sweep::FeatureParams resolved_params(const Entry& entry, const std::vector<int32_t>& directrix) {
+  sweep::FeatureParams params = entry.params;
+  params.directrix.vertices = directrix;
+  return params;
+}
+
+Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry) {
+  Applied applied;
+  applied.vertices = resolve(entry, ids, applied.diagnostics);
+  if (entry.suppressed) {
+    applied.state = EntryState::suppressed;
+    applied.diagnostics.clear();
+    return applied;
+  }
+  if (!applied.diagnostics.empty()) {
+    applied.state = EntryState::failed;
+    return applied;
+  }
+  try {
+    switch (entry.kind) {
+      case EntryKind::sweep: {
+        sweep::InsertionResult result = sweep::insert_feature(surface, resolved_params(entry, applied.vertices));
+        if (!result.diagnostics.empty()) {
+          applied.state = EntryState::failed;
+          applied.diagnostics = std::move(result.diagnostics);
+          return applied;
+        }
+        applied.edit = std::move(result.edit);
+        break;
+      }
+      case EntryKind::vertex_move:
+        applied.edit = move_control_vertex(surface, applied.vertices.at(0), entry.position);
+        break;
+      case EntryKind::crease:
+        if (applied.vertices.size() == 1)
+          surface.set_vertex_sharpness(applied.vertices[0], entry.sharpness);
+        else
+          surface.set_edge_sharpness(applied.vertices.at(0), applied.vertices.at(1), entry.sharpness);
+        break;
+    }
+  } catch (const Error& error) {
+    applied.state = EntryState::failed;
+    applied.diagnostics.push_back(as_diagnostic(error));
+    return applied;
+  }
+  // Only a sweep renumbers: a control-point move and a crease keep every
+  // index, and a moved vertex keeps its identity.
+  if (entry.kind == EntryKind::sweep) ids.apply(applied.edit, entry.id);
+  return applied;
+}
+
+}  // namespace linea::model

@@ -1,0 +1,18 @@
+// Applying one history entry to a surface: resolving its vertex ids, building it, or failing it cleanly.
+#pragma once
+
+#include "core/model/history_entry.h"
+#include "core/subdiv/surface.h"
+#include "core/sweep/insertion.h"
+
+namespace linea::model {
+
+// Applies `entry` to `surface` and updates `ids`. An entry that does not fit
+// (a vertex it names is gone, a check fails) changes nothing and comes back
+// failed with its diagnostics; a suppressed one comes back suppressed.
+Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry);
+
+// The sweep parameters of `entry` with its directrix as current indices.
+sweep::FeatureParams resolved_params(const Entry& entry, const std::vector<int32_t>& directrix);
+
+}  // namespace linea::model

@@ -1,0 +1,17 @@
+// A direct control-point edit done as an index-preserving local edit of the control mesh.
+#pragma once
+
+#include <cstdint>
+
+#include "core/mesh/control_mesh.h"
+#include "core/subdiv/surface.h"
+
+namespace linea::model {
+
+// Moves control vertex `vertex` to `position`. Every index (vertices and
+// faces) stays where it was and the cost is O(valence): the vertex and its
+// faces are replaced by copies that take back the same slots. Throws
+// Error(out_of_range / invalid_argument) naming `vertex` or `position`.
+mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position);
+
+}  // namespace linea::model

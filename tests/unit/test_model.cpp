@@ -1,0 +1,282 @@
+// Unit tests of the feature model: regeneration equals a fresh build, undo/redo bit-identity, ids, random edits.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "core/error.h"
+#include "core/model/feature_model.h"
+#include "core/model/vertex_move.h"
+#include "core/subdiv/surface.h"
+#include "support/core_meshes.h"
+
+namespace linea::model {
+namespace {
+
+constexpr int nx = 12, ny = 10;
+
+subdiv::Surface bumpy_surface() {
+  return subdiv::Surface(test::to_mesh_data(test::grid(nx, ny, test::bumpy_height)), {});
+}
+
+int32_t grid_vertex(int i, int j) { return j * (nx + 1) + i; }
+
+sweep::FeatureParams rib(int row, int from, int to, double k = 1.0) {
+  sweep::FeatureParams p;
+  p.section.points = {{-0.2, 0, 0}, {-0.1, 0, 0.3}, {0.1, 0, 0.3}, {0.2, 0, 0}};
+  for (int i = from; i <= to; ++i) p.directrix.vertices.push_back(grid_vertex(i, row));
+  p.scaling.k = k;
+  return p;
+}
+
+// The control mesh as exact bytes: positions and face loops.
+struct Snapshot {
+  std::vector<double> positions;
+  std::vector<int32_t> sizes, loops;
+  std::vector<mesh::CreaseEdge> creases;
+};
+
+Snapshot snapshot(const subdiv::Surface& s) {
+  Snapshot out;
+  s.control_mesh().copy_positions(out.positions);
+  s.control_mesh().copy_faces(out.sizes, out.loops);
+  return out;
+}
+
+void expect_identical(const Snapshot& a, const Snapshot& b) {
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(double)));
+  EXPECT_EQ(a.sizes, b.sizes);
+  EXPECT_EQ(a.loops, b.loops);
+}
+
+void expect_close(const Snapshot& a, const Snapshot& b, double tolerance) {
+  EXPECT_EQ(a.sizes, b.sizes);
+  EXPECT_EQ(a.loops, b.loops);
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  for (std::size_t i = 0; i < a.positions.size(); ++i)
+    ASSERT_NEAR(a.positions[i], b.positions[i], tolerance) << "coordinate " << i;
+}
+
+// Three ribs on separate rows, inserted through the model.
+struct Modelled {
+  subdiv::Surface surface = bumpy_surface();
+  FeatureModel model;
+  Modelled() {
+    for (int row : {2, 5, 8}) EXPECT_TRUE(model.insert_sweep(surface, rib(row, 2, 8)).diagnostics.empty());
+  }
+};
+
+TEST(FeatureModel, RecordsEveryInsertionWithItsEditAndPersistentDirectrix) {
+  Modelled m;
+  ASSERT_EQ(m.model.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(m.model.entry(i).kind, EntryKind::sweep);
+    EXPECT_EQ(m.model.applied(i).state, EntryState::active);
+    EXPECT_EQ(m.model.entry(i).vertices.size(), 7u);
+    EXPECT_EQ(m.model.entry(i).vertices[0], (VertexId{0, grid_vertex(2, 2 + 3 * static_cast<int>(i))}));
+    EXPECT_EQ(m.model.applied(i).edit.removed_vertices.size(), 7u);
+  }
+  EXPECT_EQ(m.model.undo_count(), 3u);
+  EXPECT_THROW(m.model.entry(3), Error);
+}
+
+TEST(FeatureModel, EditingAScaleEqualsBuildingTheEditedHistoryFromScratch) {
+  Modelled m;
+  sweep::FeatureParams edited = rib(2, 2, 8, 1.7);
+  EXPECT_TRUE(m.model.set_params(m.surface, 0, edited).empty());
+  subdiv::Surface scratch = bumpy_surface();
+  ASSERT_TRUE(sweep::insert_feature(scratch, edited).diagnostics.empty());
+  ASSERT_TRUE(sweep::insert_feature(scratch, rib(5, 2, 8)).diagnostics.empty());
+  ASSERT_TRUE(sweep::insert_feature(scratch, rib(8, 2, 8)).diagnostics.empty());
+  expect_close(snapshot(m.surface), snapshot(scratch), 1e-12);
+}
+
+TEST(FeatureModel, EditingTheDirectrixEqualsBuildingFromScratch) {
+  Modelled m;
+  // Start the middle rib one edge later; the directrix is read in the mesh before it.
+  sweep::FeatureParams later = rib(5, 3, 8);
+  EXPECT_TRUE(m.model.set_params(m.surface, 1, later).empty());
+  subdiv::Surface scratch = bumpy_surface();
+  ASSERT_TRUE(sweep::insert_feature(scratch, rib(2, 2, 8)).diagnostics.empty());
+  ASSERT_TRUE(sweep::insert_feature(scratch, later).diagnostics.empty());
+  ASSERT_TRUE(sweep::insert_feature(scratch, rib(8, 2, 8)).diagnostics.empty());
+  expect_close(snapshot(m.surface), snapshot(scratch), 1e-12);
+  EXPECT_EQ(m.model.applied(1).vertices.front(), grid_vertex(3, 5));
+}
+
+TEST(FeatureModel, AnEditThatDoesNotFitChangesNothingAndReportsWhy) {
+  Modelled m;
+  const Snapshot before = snapshot(m.surface);
+  const auto found = m.model.set_params(m.surface, 0, rib(2, 2, 8, -1.0));
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(found.front().code, sweep::DiagnosticCode::negative_scale);
+  expect_identical(before, snapshot(m.surface));
+  EXPECT_EQ(m.model.undo_count(), 3u);
+  EXPECT_THROW(m.model.set_params(m.surface, 0, rib(2, 2, 500)), Error);  // vertex beyond the mesh
+  expect_identical(before, snapshot(m.surface));
+}
+
+TEST(FeatureModel, SuppressingEqualsTheHistoryWithoutTheFeature) {
+  Modelled m;
+  m.model.set_suppressed(m.surface, 1, true);
+  EXPECT_EQ(m.model.applied(1).state, EntryState::suppressed);
+  subdiv::Surface scratch = bumpy_surface();
+  ASSERT_TRUE(sweep::insert_feature(scratch, rib(2, 2, 8)).diagnostics.empty());
+  ASSERT_TRUE(sweep::insert_feature(scratch, rib(8, 2, 8)).diagnostics.empty());
+  expect_close(snapshot(m.surface), snapshot(scratch), 1e-12);
+  m.model.set_suppressed(m.surface, 1, false);
+  EXPECT_EQ(m.model.applied(1).state, EntryState::active);
+}
+
+TEST(FeatureModel, UndoRestoresBitIdenticallyAndRedoReapplies) {
+  Modelled m;
+  std::vector<Snapshot> states{snapshot(m.surface)};
+  EXPECT_TRUE(m.model.set_params(m.surface, 0, rib(2, 2, 8, 0.6)).empty());
+  states.push_back(snapshot(m.surface));
+  m.model.set_suppressed(m.surface, 2, true);
+  states.push_back(snapshot(m.surface));
+  m.model.remove(m.surface, 1);
+  states.push_back(snapshot(m.surface));
+  m.model.move_vertex(m.surface, grid_vertex(1, 1), {1.0, 1.0, 0.75});
+  states.push_back(snapshot(m.surface));
+  m.model.reorder(m.surface, 0, 2);
+  states.push_back(snapshot(m.surface));
+  for (std::size_t back = states.size() - 1; back > 0; --back) {
+    m.model.undo(m.surface);
+    expect_identical(states[back - 1], snapshot(m.surface));
+  }
+  for (std::size_t forward = 1; forward < states.size(); ++forward) {
+    m.model.redo(m.surface);
+    expect_identical(states[forward], snapshot(m.surface));
+  }
+  EXPECT_THROW(m.model.redo(m.surface), Error);
+}
+
+TEST(FeatureModel, UndoingEveryInsertionGivesBackTheBaseMesh) {
+  Modelled m;
+  const Snapshot base = snapshot(bumpy_surface());
+  for (int i = 0; i < 3; ++i) m.model.undo(m.surface);
+  expect_identical(base, snapshot(m.surface));
+  EXPECT_EQ(m.model.size(), 0u);
+  EXPECT_THROW(m.model.undo(m.surface), Error);
+}
+
+TEST(FeatureModel, AControlPointMoveKeepsEveryIndexAndItsVertexIdentity) {
+  Modelled m;
+  const Snapshot before = snapshot(m.surface);
+  const int32_t v = grid_vertex(10, 9);
+  m.model.move_vertex(m.surface, v, {10.0, 9.0, 2.0});
+  const Snapshot after = snapshot(m.surface);
+  EXPECT_EQ(before.loops, after.loops);
+  for (std::size_t i = 0; i < before.positions.size(); ++i)
+    if (i / 3 != static_cast<std::size_t>(v)) EXPECT_EQ(before.positions[i], after.positions[i]);
+  EXPECT_EQ(m.surface.control_mesh().position(v)[2], 2.0);
+  EXPECT_EQ(m.model.entry(3).vertices.front(), (VertexId{0, v}));
+  EXPECT_THROW(m.model.move_vertex(m.surface, -1, {0, 0, 0}), Error);
+  EXPECT_THROW(m.model.move_vertex(m.surface, v, {0, std::nan(""), 0}), Error);
+  EXPECT_EQ(m.model.size(), 4u);
+}
+
+TEST(FeatureModel, AFeatureWhoseVerticesAreGoneFailsWithDiagnosticsInsteadOfCorrupting) {
+  subdiv::Surface surface = bumpy_surface();
+  FeatureModel model;
+  ASSERT_TRUE(model.insert_sweep(surface, rib(5, 2, 8)).diagnostics.empty());
+  // Move a vertex the rib added, then delete the rib: the move has nothing to stand on.
+  const int32_t added = model.applied(0).edit.added_vertices.at(1);
+  model.move_vertex(surface, added, {3.0, 5.0, 1.0});
+  EXPECT_EQ(model.entry(1).vertices.front().owner, model.entry(0).id);
+  const Snapshot with_both = snapshot(surface);
+  model.remove(surface, 0);
+  ASSERT_EQ(model.size(), 1u);
+  EXPECT_EQ(model.applied(0).state, EntryState::failed);
+  ASSERT_EQ(model.applied(0).diagnostics.size(), 1u);
+  EXPECT_EQ(model.applied(0).diagnostics[0].parameter, "vertex[0]");
+  expect_identical(snapshot(bumpy_surface()), snapshot(surface));
+  model.undo(surface);
+  EXPECT_EQ(model.applied(1).state, EntryState::active);
+  expect_identical(with_both, snapshot(surface));
+}
+
+TEST(FeatureModel, AReorderThatWouldBreakAFeatureIsRefused) {
+  subdiv::Surface surface = bumpy_surface();
+  FeatureModel model;
+  ASSERT_TRUE(model.insert_sweep(surface, rib(5, 2, 8)).diagnostics.empty());
+  model.move_vertex(surface, model.applied(0).edit.added_vertices.at(1), {3.0, 5.0, 1.0});
+  const Snapshot before = snapshot(surface);
+  EXPECT_THROW(model.reorder(surface, 1, 0), Error);
+  expect_identical(before, snapshot(surface));
+  EXPECT_EQ(model.undo_count(), 2u);
+}
+
+TEST(FeatureModel, CreasesAfterTheFirstFeatureAreHistoryEntries) {
+  Modelled m;
+  const int32_t a = grid_vertex(10, 1), b = grid_vertex(11, 1);
+  m.model.set_edge_crease(m.surface, a, b, 2.5);
+  ASSERT_EQ(m.model.size(), 4u);
+  EXPECT_EQ(m.model.entry(3).kind, EntryKind::crease);
+  m.model.set_suppressed(m.surface, 0, true);  // regenerates: the crease is applied again
+  EXPECT_EQ(m.surface.edge_sharpness(a, b), 2.5);
+  m.model.undo(m.surface);
+  m.model.undo(m.surface);
+  EXPECT_EQ(m.surface.edge_sharpness(a, b), 0.0);
+}
+
+// 200 random operations: the surface stays a valid 2-manifold with the
+// grid's Euler characteristic, and undoing them all gives back the base.
+TEST(FeatureModel, TwoHundredRandomOperationsKeepTheSurfaceValid) {
+  subdiv::Surface surface = bumpy_surface();
+  FeatureModel model;
+  std::mt19937 random(7);
+  const auto pick = [&](int n) { return static_cast<int>(random() % static_cast<unsigned>(n)); };
+  std::size_t done = 0;
+  for (int step = 0; step < 200; ++step) {
+    const std::size_t n = model.size();
+    try {
+      switch (pick(7)) {
+        case 0:
+        case 1: {
+          const int row = 1 + pick(ny - 1), from = 1 + pick(5);
+          if (model.insert_sweep(surface, rib(row, from, from + 2 + pick(4), 0.5 + 0.1 * pick(10))).diagnostics.empty())
+            ++done;
+          break;
+        }
+        case 2:
+          if (n == 0) break;
+          if (model.set_params(surface, static_cast<std::size_t>(pick(int(n))), rib(1 + pick(ny - 1), 2, 6, 0.8)).empty())
+            ++done;
+          break;
+        case 3:
+          if (n == 0) break;
+          model.set_suppressed(surface, static_cast<std::size_t>(pick(int(n))), pick(2) == 0);
+          ++done;
+          break;
+        case 4:
+          if (n == 0) break;
+          model.remove(surface, static_cast<std::size_t>(pick(int(n))));
+          ++done;
+          break;
+        case 5:
+          if (model.undo_count() > 0) model.undo(surface);
+          break;
+        case 6:
+          model.move_vertex(surface, pick(int(surface.control_mesh().vertex_count())),
+                            {double(pick(12)), double(pick(10)), 0.1 * pick(5)});
+          ++done;
+          break;
+      }
+    } catch (const Error& error) {
+      // Refused operations (a directrix vertex beyond the mesh before that entry, ...) change nothing.
+      EXPECT_NE(error.status(), Status::internal_error) << error.what();
+    }
+    ASSERT_NO_THROW(mesh::ControlMesh(surface.control_mesh().to_mesh_data())) << "step " << step;
+    EXPECT_EQ(surface.control_mesh().summary(mesh::Scheme::catmull_clark).euler_characteristic, 1) << step;
+    ASSERT_EQ(surface.control_mesh().summary(mesh::Scheme::catmull_clark).components, 1u) << step;
+  }
+  EXPECT_GT(done, 50u);
+  while (model.undo_count() > 0) model.undo(surface);
+  expect_identical(snapshot(bumpy_surface()), snapshot(surface));
+}
+
+}  // namespace
+}  // namespace linea::model
