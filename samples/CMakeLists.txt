@@ -1,4 +1,5 @@
-# Linea samples: one C file, one main() each, built against an installed Linea package.
+# Linea samples: numbered tutorials, one C file and one main() each (07 is Python), built
+# against an installed Linea package.
 #   cmake -S samples -B build-samples -DCMAKE_PREFIX_PATH=<linea prefix>
 cmake_minimum_required(VERSION 3.16)
 project(LineaSamples C)
@@ -14,6 +15,9 @@ foreach(sample_source ${LINEA_SAMPLE_SOURCES})
   get_filename_component(sample_name ${sample_source} NAME_WE)
   add_executable(${sample_name} ${sample_source})
   target_link_libraries(${sample_name} PRIVATE Linea::linea)
+  if(UNIX)
+    target_link_libraries(${sample_name} PRIVATE m) # cos, sin, hypot
+  endif()
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${sample_name} PRIVATE -Wall -Wextra -pedantic)
   endif()

@@ -7,12 +7,24 @@
 find_program(LINEA_PYTHON3 NAMES python3 PATHS /usr/bin /bin NO_DEFAULT_PATH)
 find_program(LINEA_PYTHON3 NAMES python3)
 
-set(LINEA_INSTALL_PYTHONDIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"
+# Debian's python3 looks in <prefix>/lib/python3.X/dist-packages for prefix /usr/local (the
+# default); other prefixes go on PYTHONPATH (docs/python.md).
+set(_linea_python_dir "lib/python3/dist-packages")
+if(LINEA_PYTHON3)
+  execute_process(COMMAND "${LINEA_PYTHON3}" -c
+                          "import sys; print('python%d.%d' % sys.version_info[:2])"
+    OUTPUT_VARIABLE _linea_python_version OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _linea_rc)
+  if(_linea_rc EQUAL 0)
+    set(_linea_python_dir "lib/${_linea_python_version}/dist-packages")
+  endif()
+endif()
+set(LINEA_INSTALL_PYTHONDIR "${_linea_python_dir}"
     CACHE STRING "Where the linea Python package is installed, relative to the prefix")
 
 # The library's path seen from the installed package directory, e.g. ../../../liblinea.so.0.
 file(RELATIVE_PATH _linea_package_to_lib "/prefix/${LINEA_INSTALL_PYTHONDIR}/linea"
      "/prefix/${CMAKE_INSTALL_LIBDIR}")
+string(REGEX REPLACE "/$" "" _linea_package_to_lib "${_linea_package_to_lib}")
 set(_linea_layout "${CMAKE_CURRENT_BINARY_DIR}/_install_layout.py")
 file(WRITE "${_linea_layout}"
   "\"\"\"Where liblinea.so is in the installed layout, relative to this package (written by CMake).\"\"\"\n"
@@ -47,6 +59,10 @@ set(_linea_python_env
   "LINEA_HEADER=${PROJECT_SOURCE_DIR}/include/linea/linea.h"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "PYTHONDONTWRITEBYTECODE=1")
+if(LINEA_SANITIZE)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_preload.cmake")
+  list(APPEND _linea_python_env "LD_PRELOAD=${LINEA_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
+endif()
 set(_linea_pytest "${LINEA_PYTHON3}" -m pytest -q -p no:cacheprovider
     "${CMAKE_CURRENT_SOURCE_DIR}/tests")
 

@@ -22,8 +22,16 @@ add_test(NAME install.consume_package
           "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/test-install"
           "${CMAKE_COMMAND}" "${CMAKE_C_COMPILER}" "${LINEA_ABI_MAJOR}" "${_linea_expect_cli}"
           ${_linea_install_flags})
+# Sample 07 runs on the Python of the bindings (bindings/python); an instrumented library
+# needs the sanitizer runtimes preloaded into it.
+set(_linea_install_env "LINEA_PYTHON3=${LINEA_PYTHON3}")
+if(LINEA_SANITIZE)
+  include("${PROJECT_SOURCE_DIR}/bindings/python/sanitizer_preload.cmake")
+  list(APPEND _linea_install_env "LINEA_PYTHON_PRELOAD=${LINEA_SANITIZER_PRELOAD}")
+endif()
 # Two runs at once would install over each other.
 set_tests_properties(install.consume_package PROPERTIES
+  ENVIRONMENT "${_linea_install_env}"
   RESOURCE_LOCK linea_test_install
   TIMEOUT 300
   LABELS "install")

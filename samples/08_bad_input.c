@@ -1,4 +1,4 @@
-/* Sample: how Linea reports errors — every bad call returns a status and explains itself. */
+/* Sample 08: how Linea reports errors — every bad call returns a status and explains itself. */
 #include <linea/linea.h>
 
 #include <stdio.h>
