@@ -142,4 +142,29 @@ inline TestMesh uv_sphere(int rings, int segments) {
   return m;
 }
 
+// A vase of revolution about the z axis: a pole at the origin closing the
+// bottom with a fan of `segments` triangles (an extraordinary vertex of
+// valence `segments`, its neighbours of valence 5), then `rings` rings of
+// quads up to an open rim. Ring r (1..rings) lies at z = 0.5 r with radius
+// 1 + 0.35 sin(0.9 r); vertex s of ring r has index 1 + (r - 1) segments + s.
+// Outward-oriented.
+inline TestMesh vase_of_revolution(int rings, int segments) {
+  TestMesh m;
+  const double pi = std::acos(-1.0);
+  m.add_vertex(0, 0, 0);
+  for (int r = 1; r <= rings; ++r) {
+    const double radius = 1.0 + 0.35 * std::sin(0.9 * r);
+    for (int s = 0; s < segments; ++s) {
+      const double t = 2 * pi * s / segments;
+      m.add_vertex(radius * std::cos(t), radius * std::sin(t), 0.5 * r);
+    }
+  }
+  const auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) {
+    m.add_face({0, ring(1, s + 1), ring(1, s)});
+    for (int r = 1; r < rings; ++r) m.add_face({ring(r, s), ring(r, s + 1), ring(r + 1, s + 1), ring(r + 1, s)});
+  }
+  return m;
+}
+
 }  // namespace linea::test

@@ -139,32 +139,43 @@ double distance_to_polyline(const std::vector<Point2>& line, const Point2& p) {
   return best;
 }
 
-// Height above the base (the up coordinate's range) and width at half that height.
+// Up coordinate of a cross-section (sorted across) at `across`, linearly
+// between its points; 0 for an empty one (a plane through the base).
+double up_at(const std::vector<Point2>& section, double across) {
+  if (section.empty()) return 0.0;
+  const auto it = std::lower_bound(section.begin(), section.end(), Point2{across, -INFINITY});
+  if (it == section.begin()) return it->at(1);
+  if (it == section.end()) return section.back()[1];
+  const Point2 &a = *(it - 1), &b = *it;
+  return b[0] == a[0] ? a[1] : a[1] + (across - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+}
+
+// The feature's height: the largest distance of the cross-section from the
+// surface without it (`base`, the same plane's cut before the insertion;
+// empty: the plane up = 0), either side, so grooves count too; its width:
+// how far across that distance stays at half the height or more.
 struct Measure {
   double height = 0.0;
   double width = 0.0;
 };
 
-Measure measure(const std::vector<Point2>& section) {
-  Measure m;
-  double base = INFINITY, top = -INFINITY;
-  for (const auto& p : section) {
-    base = std::min(base, p[1]);
-    top = std::max(top, p[1]);
-  }
-  m.height = top - base;
-  const double half = base + m.height / 2;
+Measure measure(const std::vector<Point2>& section, const std::vector<Point2>& base = {}) {
+  std::vector<Point2> rise;
+  for (const auto& p : section) rise.push_back({p[0], p[1] - up_at(base, p[0])});
+  double extreme = 0.0;
+  for (const auto& p : rise)
+    if (std::fabs(p[1]) > std::fabs(extreme)) extreme = p[1];
+  const double half = extreme / 2;
   // The outermost crossings of half height on each side.
   double left = INFINITY, right = -INFINITY;
-  for (std::size_t i = 0; i + 1 < section.size(); ++i) {
-    const Point2 &a = section[i], &b = section[i + 1];
+  for (std::size_t i = 0; i + 1 < rise.size(); ++i) {
+    const Point2 &a = rise[i], &b = rise[i + 1];
     if ((a[1] - half) * (b[1] - half) > 0 || a[1] == b[1]) continue;
     const double x = a[0] + (half - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
     left = std::min(left, x);
     right = std::max(right, x);
   }
-  m.width = right - left;
-  return m;
+  return {std::fabs(extreme), right - left};
 }
 
 // The plane x = x0 of a grid in z = 0 cutting a feature that runs along +x.
@@ -175,7 +186,7 @@ CuttingPlane across_grid_row(double x0, double y0, double radius = 2.5) {
 // Every limit point of the cross-section lies within `tolerance` of the
 // B-spline of the control polygon, and the height and width agree too.
 void expect_matches_bspline(const std::vector<Point2>& limit, const std::vector<Point2>& control,
-                            double tolerance) {
+                            double tolerance, const std::vector<Point2>& base = {}) {
   const std::vector<Point2> expected = uniform_cubic_bspline(control);
   ASSERT_GT(limit.size(), 20u);
   ASSERT_GT(expected.size(), 20u);
@@ -183,7 +194,7 @@ void expect_matches_bspline(const std::vector<Point2>& limit, const std::vector<
   for (const auto& p : limit)
     if (p[0] >= expected.front()[0] && p[0] <= expected.back()[0]) worst = std::max(worst, distance_to_polyline(expected, p));
   EXPECT_LT(worst, tolerance);
-  const Measure got = measure(limit), want = measure(expected);
+  const Measure got = measure(limit, base), want = measure(expected, base);
   EXPECT_NEAR(got.height, want.height, tolerance);
   EXPECT_NEAR(got.width, want.width, tolerance);
 }
@@ -325,6 +336,134 @@ TEST(SweepLimit, BumpAndCavityVanishAtTheirEnds) {
       EXPECT_EQ(surface.control_mesh().position(now)[2], 0.0);
     }
   }
+}
+
+// Index after an edit of a vertex that existed before it.
+int32_t after_edit(const mesh::TopologyEdit& edit, int32_t v) {
+  for (const auto& [from, to] : edit.moved_vertices)
+    if (from == v) return to;
+  return v;
+}
+
+std::array<double, 3> limit_point_of(const subdiv::Surface& surface, int32_t v) {
+  std::vector<double> all(3 * surface.control_mesh().vertex_count());
+  surface.limit_points(0, all.data(), nullptr);
+  return {all[3 * v], all[3 * v + 1], all[3 * v + 2]};
+}
+
+// The limit height of the section at each directrix vertex, in the plane
+// through the vertex normal to the directrix (the meridian-like plane of a
+// surface of revolution): `plane_at(i)` gives it.
+template <typename PlaneAt>
+std::vector<Measure> measures_around(const LimitMesh& limit, std::size_t n, PlaneAt plane_at,
+                                     const std::vector<Point2>& base) {
+  std::vector<Measure> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(measure(cross_section(limit, plane_at(i)), base));
+  return out;
+}
+
+// A closed rib round a torus: every copy is a rotated twin, so the limit
+// cross-section is the same at every directrix vertex, d(0) (the seam) included.
+TEST(SweepLimit, ClosedRibRoundATorusHasNoSeam) {
+  const int nu = 12, nv = 8;
+  subdiv::Surface surface(to_mesh_data(test::torus(nu, nv)), {});
+  FeatureParams rib = feature(FeatureClass::rib, {}, {{-0.2, 0, 0}, {-0.1, 0, 0.15}, {0.1, 0, 0.15}, {0.2, 0, 0}});
+  for (int i = 0; i < nu; ++i) rib.directrix.vertices.push_back(i);  // the outer equator
+  rib.directrix.closed = true;
+  const double pi = std::acos(-1.0);
+  const auto plane_at = [&](std::size_t i) {
+    const double a = 2 * pi * static_cast<double>(i) / nu;
+    const Vec3 out{std::cos(a), std::sin(a), 0};
+    return CuttingPlane{curves::scale(out, 4.0), {-std::sin(a), std::cos(a), 0}, {0, 0, 1}, out, 0.9};
+  };
+  subdiv::Surface plain(surface);
+  const std::vector<Point2> base = cross_section(limit_mesh(plain, refinement_level), plane_at(0));
+  insert(surface, rib);
+  const std::vector<Measure> around = measures_around(limit_mesh(surface, refinement_level), nu, plane_at, base);
+  for (const Measure& m : around) {
+    EXPECT_NEAR(m.height, around[0].height, 1e-9);
+    EXPECT_NEAR(m.width, around[0].width, 1e-4);  // the base is sampled in one plane
+  }
+  EXPECT_GT(around[0].height, 0.1);
+  EXPECT_GT(around[0].width, 0.15);
+}
+
+// A rib round a vase of revolution whose bottom pole is an extraordinary
+// vertex: in a meridian plane through a directrix vertex the limit is the
+// B-spline of the meridian's control polygon, its radii shrunk by the
+// periodic B-spline's factor (4 + 2 cos(2 pi / segments)) / 6 round the axis.
+TEST(SweepLimit, RibRoundAVaseMatchesTheMeridianBSplineAndLeavesThePoleAlone) {
+  const int rings = 9, segments = 16;
+  subdiv::Surface surface(to_mesh_data(test::vase_of_revolution(rings, segments)), {});
+  const std::array<double, 3> pole_before = limit_point_of(surface, 0);
+  subdiv::Surface plain(surface);
+  const double section_size = 0.3;
+  FeatureParams rib = feature(FeatureClass::rib, {}, {{-0.15, 0, 0}, {-0.07, 0, 0.15}, {0.07, 0, 0.15}, {0.15, 0, 0}});
+  const int ring = 5;
+  for (int s = 0; s < segments; ++s) rib.directrix.vertices.push_back(1 + (ring - 1) * segments + s);
+  rib.directrix.closed = true;
+  const InsertionResult done = insert(surface, rib);
+  // The pole and its fan are outside the area: same index, same position, same limit point.
+  EXPECT_EQ(after_edit(done.edit, 0), 0);
+  EXPECT_EQ(surface.control_mesh().position(0)[2], 0.0);
+  EXPECT_EQ(surface.control_mesh().valence(0), static_cast<std::size_t>(segments));
+  const std::array<double, 3> pole_after = limit_point_of(surface, 0);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(pole_after[c], pole_before[c], 1e-14);
+
+  // The meridian plane y = 0 (x > 0), through directrix vertex 0; across is
+  // the meridian's tangent there, up its outward normal.
+  const double z0 = 0.5 * ring, r0 = 1.0 + 0.35 * std::sin(0.9 * ring);
+  const double slope = 0.35 * 0.9 * std::cos(0.9 * ring) / 0.5;  // about dr/dz of the control profile
+  const Vec3 tangent = subdiv::normalized({slope, 0, 1});
+  const Vec3 normal{tangent[2], 0, -tangent[0]};
+  const CuttingPlane meridian{{r0, 0, z0}, {0, 1, 0}, tangent, normal, 1.3};
+  const std::vector<Point2> limit = cross_section(limit_mesh(surface, refinement_level), meridian);
+  const double shrink = (4 + 2 * std::cos(2 * std::acos(-1.0) / segments)) / 6;
+  std::vector<Point2> control;
+  const mesh::ControlMesh& mesh = surface.control_mesh();
+  for (int32_t w = 0; w < static_cast<int32_t>(mesh.vertex_count()); ++w) {
+    const Vec3& p = mesh.position(w);
+    if (std::fabs(p[1]) > 1e-9 || p[0] <= 0 || curves::distance(p, meridian.origin) > meridian.radius) continue;
+    control.push_back(in_plane(meridian, {shrink * p[0], 0, p[2]}));
+  }
+  std::sort(control.begin(), control.end());
+  ASSERT_EQ(control.size(), 4u + 4);  // two rings below and above, the 4 section points
+  const std::vector<Point2> base = cross_section(limit_mesh(plain, refinement_level), meridian);
+  expect_matches_bspline(limit, control, 0.02 * section_size, base);
+  // And the seam: the same height in every meridian through a directrix vertex.
+  const double pi = std::acos(-1.0);
+  const auto plane_at = [&](std::size_t i) {
+    const double a = 2 * pi * static_cast<double>(i) / segments, c = std::cos(a), s = std::sin(a);
+    return CuttingPlane{{c * r0, s * r0, z0}, {-s, c, 0}, {c * tangent[0], s * tangent[0], tangent[2]},
+                        {c * normal[0], s * normal[0], normal[2]}, 1.3};
+  };
+  const std::vector<Measure> around = measures_around(limit_mesh(surface, refinement_level), segments, plane_at, base);
+  for (const Measure& m : around) EXPECT_NEAR(m.height, around[0].height, 1e-9);
+  EXPECT_GT(around[0].height, 0.5 * 0.15);  // the rib stands out all round
+}
+
+// A ridge of infinitely sharp crease along row 1, far from a rib on row 5:
+// after refinement the limit still runs along the ridge's crest (a smooth
+// ridge would sag to 2/3 of it), and the rib's cross-section is unchanged.
+TEST(SweepLimit, CreasesOutsideTheAreaSurviveRefinement) {
+  const int nx = 12, ny = 9;
+  mesh::MeshData data = to_mesh_data(test::grid(nx, ny, [](int, int j) { return j == 1 ? 0.5 : 0.0; }));
+  for (int i = 0; i < nx; ++i) data.creases.push_back({1 * (nx + 1) + i, 1 * (nx + 1) + i + 1, 10.0});
+  subdiv::Surface surface(data, {});
+  const int32_t crest = 1 * (nx + 1) + 6;
+  const std::array<double, 3> crest_before = limit_point_of(surface, crest);
+  ASSERT_NEAR(crest_before[2], 0.5, 1e-12);
+  const InsertionResult done = insert(surface, feature(FeatureClass::rib, grid_row(5, 2, 10, nx)));
+  const std::array<double, 3> crest_after = limit_point_of(surface, after_edit(done.edit, crest));
+  EXPECT_NEAR(crest_after[2], 0.5, 1e-12);
+  // At the finest level the crease edges are still infinitely sharp.
+  const LimitMesh limit = limit_mesh(surface, refinement_level);
+  std::vector<mesh::CreaseEdge> creases;
+  surface.level_creases(refinement_level, creases);
+  EXPECT_EQ(creases.size(), static_cast<std::size_t>(nx) << refinement_level);
+  for (const auto& c : creases) EXPECT_EQ(c.sharpness, 10.0);  // infinitely sharp stays so
+  const CuttingPlane plane = across_grid_row(6, 5);
+  expect_matches_bspline(cross_section(limit, plane), control_polygon(surface.control_mesh(), plane), 0.02 * 0.6);
 }
 
 }  // namespace
