@@ -96,10 +96,11 @@ void FilterLineaPlugin::initParameterSet(QAction* action, MeshDocument& document
 }
 
 bool FilterLineaPlugin::fail(const QString& headline, const QStringList& lines) {
-  errorMessage = headline;
+  // MeshLab's window shows the message as rich text after its own headline: one line per problem.
+  errorMessage = headline.toHtmlEscaped();
   Log(GLLogStream::WARNING, qUtf8Printable("Linea: " + headline));
   for (const QString& line : lines) {
-    errorMessage += "\n" + line;
+    errorMessage += "<br>" + line.toHtmlEscaped();
     Log(GLLogStream::WARNING, qUtf8Printable("Linea: " + line));
   }
   return false;

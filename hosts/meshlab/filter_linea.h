@@ -28,7 +28,7 @@ class FilterLineaPlugin : public QObject, public MeshFilterInterface {
                    vcg::CallBackPos* progress) override;
 
  private:
-  // Sets the filter's error message (shown by MeshLab) and logs every line
-  // (meshlabserver prints the log, not the message); returns false.
+  // Sets the filter's error message (MeshLab's window shows it) and logs
+  // every line (meshlabserver prints the log, not the message); returns false.
   bool fail(const QString& headline, const QStringList& lines);
 };
