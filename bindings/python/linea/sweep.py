@@ -21,8 +21,8 @@ class Sweep:
 
     section: the section's points (n by 3) anywhere in space; directrix: control-mesh
     vertex indices, or directrix_curve: a polyline near the surface snapped onto edges.
-    Every other keyword is a field of linea_sweep_params; what is not given keeps
-    Linea's default (linea_sweep_params_init)."""
+    Every other keyword is a field of linea_sweep_params, kept as an attribute of the
+    same name (sweep.k = 1.5); what is None keeps Linea's default (linea_sweep_params_init)."""
 
     _SCALARS = ("k", "k0", "k1", "alpha", "insertion_level", "crease_sharpness",
                 "snap_tolerance")
@@ -43,9 +43,38 @@ class Sweep:
             if section_kind is not None else None
         self.portions = portions
         self.directrix_curve = directrix_curve
-        self.fields = fields
+        # Scalars and flags not given stay None: Linea's defaults then apply.
+        for name in self._SCALARS + self._FLAGS:
+            setattr(self, name, fields.get(name))
 
-    def to_c(self, directrix_required=True):
+    def __repr__(self):
+        given = ", ".join("%s=%r" % (name, getattr(self, name))
+                          for name in ("section", "directrix", "behaviour", "section_kind",
+                                       "portions", "directrix_curve") + self._SCALARS +
+                          self._FLAGS if getattr(self, name) is not None)
+        return "Sweep(%s, %s)" % (self.feature_class.name, given)
+
+    @classmethod
+    def from_c(cls, params):
+        """The Sweep of a filled linea_sweep_params (its arrays are copied)."""
+        def points(pointer, count):
+            values = pointer[:3 * count] if count else []
+            return [list(values[i:i + 3]) for i in range(0, len(values), 3)]
+        fields = {name: getattr(params, name) for name in cls._SCALARS}
+        fields.update({name: bool(getattr(params, name)) for name in cls._FLAGS})
+        return cls(params.feature_class,
+                   section=points(params.section_points, params.section_point_count),
+                   directrix=list(params.directrix[:params.directrix_count])
+                   if params.directrix_count else None,
+                   behaviour=params.behaviour, section_kind=params.section_kind,
+                   portions=[Portion(p.start, PortionLaw(p.law), p.k0, p.k1)
+                             for p in params.portions[:params.portion_count]]
+                   if params.portion_count else None,
+                   directrix_curve=points(params.directrix_curve, params.directrix_curve_count)
+                   if params.directrix_curve_count else None,
+                   **fields)
+
+    def to_c(self):
         """The linea_sweep_params of this feature, and the C arrays it borrows (keep both
         alive for the call)."""
         params = _capi.linea_sweep_params()
@@ -78,8 +107,10 @@ class Sweep:
             params.portions = _arrays.pointer(portions, _capi.linea_portion)
             params.portion_count = len(self.portions)
             keep.append(portions)
-        for name, value in self.fields.items():
-            setattr(params, name, int(bool(value)) if name in self._FLAGS else value)
+        for name in self._SCALARS + self._FLAGS:
+            value = getattr(self, name)
+            if value is not None:
+                setattr(params, name, int(bool(value)) if name in self._FLAGS else value)
         return params, keep
 
 
