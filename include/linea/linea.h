@@ -775,6 +775,164 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
                                                           linea_charline_report* report);
 /** @} */
 
+/* ------------------------------------------------------------------------ */
+/** @name Feature model
+ * A surface keeps the ordered history of what was done to it: sweep
+ * features (linea_surface_insert_sweep() and the pattern calls record one
+ * entry per member), direct control-point moves (linea_surface_move_vertex())
+ * and crease edits made after the first of those. Entries are numbered
+ * from 0 in history order. Any entry can be edited, suppressed, deleted or
+ * moved; the surface then regenerates from its base mesh, re-validating
+ * every entry: one that no longer fits is marked ::LINEA_ENTRY_FAILED with
+ * its diagnostics and skipped, never half applied. Regeneration drops the
+ * refined levels (call linea_surface_refine() again). Every change can be
+ * undone and redone without limit. Selections are kept as persistent
+ * vertex ids, so an earlier edit that renumbers the control mesh does not
+ * move them. docs/feature-model.md describes the semantics and the model
+ * file. @{ */
+
+/** What a history entry is. */
+typedef enum linea_history_kind {
+  LINEA_HISTORY_SWEEP = 0,       /**< A sweep-like feature (rib, groove, ...). */
+  LINEA_HISTORY_VERTEX_MOVE = 1, /**< A control point moved by hand. */
+  LINEA_HISTORY_CREASE = 2       /**< An edge or corner sharpness set. */
+} linea_history_kind;
+
+/** The state of a history entry after the last regeneration. */
+typedef enum linea_entry_state {
+  LINEA_ENTRY_ACTIVE = 0,     /**< Applied. */
+  LINEA_ENTRY_SUPPRESSED = 1, /**< Switched off by the user; kept in the history. */
+  LINEA_ENTRY_FAILED = 2      /**< Does not fit the surface any more; skipped, see its diagnostics. */
+} linea_entry_state;
+
+/** One history entry; set struct_size before the call. */
+typedef struct linea_feature_info {
+  size_t struct_size;                /**< sizeof(linea_feature_info): set it before the call. */
+  int32_t id;                        /**< Stable id of the entry (unique in its surface, kept in model files). */
+  linea_history_kind kind;           /**< Sweep, control-point move or crease. */
+  linea_feature_class feature_class; /**< The class of a sweep (::LINEA_FEATURE_RIB otherwise). */
+  linea_entry_state state;           /**< Active, suppressed or failed. */
+  size_t diagnostic_count;           /**< Why a failed entry failed (0 otherwise). */
+  size_t vertex_count;               /**< Vertices the entry names (directrix, moved vertex, crease ends). */
+  size_t added_vertex_count;         /**< Control vertices its edit added. */
+  size_t removed_vertex_count;       /**< Control vertices its edit removed. */
+  size_t added_face_count;           /**< Faces its edit added. */
+  size_t removed_face_count;         /**< Faces its edit removed. */
+  double position[3];                /**< A control-point move: where the vertex goes. */
+  double sharpness;                  /**< A crease: the sharpness set. */
+} linea_feature_info;
+
+/** Number of entries in the history of @p surface.
+ * @param surface the surface.
+ * @param count receives the number (0 for a surface nobody edited). */
+LINEA_API linea_status linea_surface_feature_count(linea_surface surface, size_t* count);
+
+/** Describes history entry @p index.
+ * @param surface the surface.
+ * @param index 0 to count − 1.
+ * @param info receives the description (set its struct_size first). */
+LINEA_API linea_status linea_surface_feature_info(linea_surface surface, size_t index,
+                                                  linea_feature_info* info);
+
+/** The vertices entry @p index names, as control-vertex indices of the mesh
+ * just before the entry (-1 for a vertex that no longer exists): a sweep's
+ * directrix, a moved vertex, a crease's one or two vertices.
+ * @param surface the surface.
+ * @param index 0 to count − 1.
+ * @param vertices receives vertex_count indices (see linea_feature_info).
+ * @param capacity number of indices @p vertices holds. */
+LINEA_API linea_status linea_surface_feature_vertices(linea_surface surface, size_t index,
+                                                      int32_t* vertices, size_t capacity);
+
+/** The parameters of sweep entry @p index, ready to change and pass to
+ * linea_surface_feature_set_params(). Its arrays point into storage owned
+ * by the surface, valid until the next call with this surface; the directrix
+ * is given as indices of the mesh just before the entry (-1 for a vertex
+ * that no longer exists).
+ * @param surface the surface.
+ * @param index a sweep entry.
+ * @param params receives the parameters (need not be initialised). */
+LINEA_API linea_status linea_surface_feature_params(linea_surface surface, size_t index,
+                                                    linea_sweep_params* params);
+
+/** The diagnostics of entry @p index (empty unless it failed).
+ * @param surface the surface.
+ * @param index 0 to count − 1.
+ * @param diagnostics receives a new list. */
+LINEA_API linea_status linea_surface_feature_diagnostics(linea_surface surface, size_t index,
+                                                         linea_diagnostics* diagnostics);
+
+/** Replaces the parameters of sweep entry @p index and regenerates. The
+ * directrix is read as indices of the mesh just before the entry. When the
+ * edited feature itself does not fit, the call returns
+ * ::LINEA_ERROR_INVALID_ARGUMENT and changes nothing; later entries that no
+ * longer fit are marked failed.
+ * @param surface the surface.
+ * @param index a sweep entry.
+ * @param params the new parameters.
+ * @param diagnostics NULL, or receives the edited feature's failures (empty on success). */
+LINEA_API linea_status linea_surface_feature_set_params(linea_surface surface, size_t index,
+                                                        const linea_sweep_params* params,
+                                                        linea_diagnostics* diagnostics);
+
+/** Suppresses (non-zero) or restores (0) entry @p index and regenerates.
+ * @param surface the surface.
+ * @param index 0 to count − 1.
+ * @param suppressed non-zero to suppress. */
+LINEA_API linea_status linea_surface_feature_suppress(linea_surface surface, size_t index,
+                                                      int32_t suppressed);
+
+/** Deletes entry @p index from the history and regenerates.
+ * @param surface the surface.
+ * @param index 0 to count − 1. */
+LINEA_API linea_status linea_surface_feature_delete(linea_surface surface, size_t index);
+
+/** Moves entry @p from to position @p to of the history and regenerates.
+ * Refused (::LINEA_ERROR_INVALID_ARGUMENT, nothing changed) when an entry
+ * that is active now would fail.
+ * @param surface the surface.
+ * @param from the entry's position now.
+ * @param to its position afterwards. */
+LINEA_API linea_status linea_surface_feature_move(linea_surface surface, size_t from, size_t to);
+
+/** Moves control vertex @p vertex to @p position, recorded in the history.
+ * Indices do not change; the refined levels are dropped.
+ * @param surface the surface.
+ * @param vertex a control-vertex index.
+ * @param position 3 finite coordinates. */
+LINEA_API linea_status linea_surface_move_vertex(linea_surface surface, int32_t vertex,
+                                                 const double* position);
+
+/** Undoes the last history change (insert, edit, suppress, delete, move,
+ * control-point move, crease). ::LINEA_ERROR_OUT_OF_RANGE when there is none.
+ * @param surface the surface. */
+LINEA_API linea_status linea_surface_undo(linea_surface surface);
+
+/** Redoes the last undone change. ::LINEA_ERROR_OUT_OF_RANGE when there is none.
+ * @param surface the surface. */
+LINEA_API linea_status linea_surface_redo(linea_surface surface);
+
+/** How many changes can be undone and redone.
+ * @param surface the surface.
+ * @param undo_count receives the undo depth, or NULL.
+ * @param redo_count receives the redo depth, or NULL. */
+LINEA_API linea_status linea_surface_undo_count(linea_surface surface, size_t* undo_count,
+                                                size_t* redo_count);
+
+/** Writes the model file of @p surface: its base mesh and history as JSON
+ * (docs/feature-model.md). The undo history is not saved.
+ * @param surface the surface.
+ * @param path output file name (UTF-8). */
+LINEA_API linea_status linea_surface_save_model(linea_surface surface, const char* path);
+
+/** Creates a surface from a model file, regenerating its history. A
+ * malformed field gives ::LINEA_ERROR_PARSE naming it, another format
+ * version ::LINEA_ERROR_UNSUPPORTED; on failure nothing is created.
+ * @param path model file name (UTF-8).
+ * @param out receives the new handle; untouched on failure. */
+LINEA_API linea_status linea_surface_create_from_model(const char* path, linea_surface* out);
+/** @} */
+
 #ifdef __cplusplus
 } /* extern "C" */
 #endif

@@ -15,12 +15,24 @@
 #include "core/error.h"
 #include "core/bspline/bspline_surface.h"
 #include "core/mesh/region_edit.h"
+#include "core/model/feature_model.h"
 #include "core/subdiv/surface.h"
 #include "core/sweep/diagnostic.h"
 
 // The structs behind the opaque handles of linea.h.
+// The arrays linea_surface_feature_params() hands out, owned by the surface.
+struct linea_params_storage {
+  std::vector<double> section_points, directrix_curve;
+  std::vector<int32_t> directrix;
+  std::vector<linea_portion> portions;
+};
+
+// `model` is the history that made `surface` (empty until the first
+// feature or control-point edit); calls that edit the surface go through it.
 struct linea_surface_t {
   linea::subdiv::Surface surface;
+  linea::model::FeatureModel model{};
+  linea_params_storage params_storage{};
 };
 
 struct linea_bspline_t {

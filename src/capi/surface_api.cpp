@@ -131,7 +131,7 @@ LINEA_API linea_status linea_surface_clone(linea_surface surface, linea_surface*
   return guarded([&] {
     const auto& source = surface_of(surface);
     require(out, "out");
-    publish(std::unique_ptr<linea_surface_t>(new linea_surface_t{subdiv::Surface(source.surface)}),
+    publish(std::unique_ptr<linea_surface_t>(new linea_surface_t{subdiv::Surface(source.surface), source.model, {}}),
             out);
   });
 }
@@ -206,9 +206,9 @@ LINEA_API linea_status linea_surface_get_info(linea_surface surface, linea_surfa
 LINEA_API linea_status linea_surface_set_edge_sharpness(linea_surface surface, int32_t v0,
                                                         int32_t v1, double sharpness) {
   return guarded([&] {
-    auto& s = surface_of(surface).surface;
+    auto& handle = surface_of(surface);
     require_finite(sharpness, "sharpness");
-    s.set_edge_sharpness(v0, v1, sharpness);
+    handle.model.set_edge_crease(handle.surface, v0, v1, sharpness);  // recorded in the history
   });
 }
 
@@ -224,9 +224,9 @@ LINEA_API linea_status linea_surface_get_edge_sharpness(linea_surface surface, i
 LINEA_API linea_status linea_surface_set_vertex_sharpness(linea_surface surface, int32_t v,
                                                           double sharpness) {
   return guarded([&] {
-    auto& s = surface_of(surface).surface;
+    auto& handle = surface_of(surface);
     require_finite(sharpness, "sharpness");
-    s.set_vertex_sharpness(v, sharpness);
+    handle.model.set_vertex_crease(handle.surface, v, sharpness);  // recorded in the history
   });
 }
 

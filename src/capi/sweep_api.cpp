@@ -51,15 +51,18 @@ std::string failure_message(const std::vector<sweep::Diagnostic>& items) {
 }
 
 // Inserts a pattern; publishes one edit per member, or every failure.
-void insert_and_publish_pattern(linea::subdiv::Surface& s, const sweep::FeatureParams& feature,
+void insert_and_publish_pattern(linea_surface_t& handle, const sweep::FeatureParams& feature,
                                 const std::vector<sweep::DirectrixParams>& selections, linea_edit* edits,
                                 linea_diagnostics* diagnostics) {
+  linea::subdiv::Surface& s = handle.surface;
+  handle.model.start_recording(s);  // the base is the surface before the pattern
   sweep::PatternResult result = sweep::insert_pattern(s, feature, selections);
   if (!result.diagnostics.empty()) {
     const std::string message = failure_message(result.diagnostics);
     if (diagnostics) publish_diagnostics(std::move(result.diagnostics), diagnostics);
     throw Error(Status::invalid_argument, message);
   }
+  handle.model.record_pattern(s, feature, selections, result.insertions);  // one history entry per member
   if (edits) {
     for (std::size_t k = 0; k < selections.size(); ++k)
       linea::capi::publish(make_edit(s, std::move(result.insertions[k])), HandleKind::edit, &edits[k]);
@@ -101,10 +104,11 @@ LINEA_API linea_status linea_surface_insert_sweep(linea_surface surface,
                                                   const linea_sweep_params* params,
                                                   linea_edit* edit, linea_diagnostics* diagnostics) {
   return guarded([&] {
-    auto& s = surface_of(surface).surface;
+    auto& handle = surface_of(surface);
+    auto& s = handle.surface;
     const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
     auto result_list = diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr;
-    sweep::InsertionResult result = sweep::insert_feature(s, feature);
+    sweep::InsertionResult result = handle.model.insert_sweep(s, feature);  // recorded in the history
     if (!result.diagnostics.empty()) {
       const std::string message = failure_message(result.diagnostics);
       if (result_list) {
@@ -123,7 +127,7 @@ LINEA_API linea_status linea_surface_insert_sweep_pattern(
     const size_t* directrix_counts, const int32_t* directrix_closed, size_t selection_count,
     linea_edit* edits, linea_diagnostics* diagnostics) {
   return guarded([&] {
-    auto& s = surface_of(surface).surface;
+    surface_of(surface);
     const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
     if (selection_count == 0 || selection_count > (std::size_t{1} << 20))
       throw Error(Status::invalid_argument, "selection_count: must be between 1 and 1048576");
@@ -138,7 +142,7 @@ LINEA_API linea_status linea_surface_insert_sweep_pattern(
       selections[k].closed = directrix_closed != nullptr && directrix_closed[k] != 0;
       offset += directrix_counts[k];
     }
-    insert_and_publish_pattern(s, feature, selections, edits, diagnostics);
+    insert_and_publish_pattern(surface_of(surface), feature, selections, edits, diagnostics);
   });
 }
 
@@ -192,7 +196,7 @@ LINEA_API linea_status linea_surface_insert_sweep_generated_pattern(
       if (diagnostics) publish_diagnostics(std::move(found), diagnostics);
       throw Error(Status::invalid_argument, message);
     }
-    insert_and_publish_pattern(s, feature, selections, edits, diagnostics);
+    insert_and_publish_pattern(surface_of(surface), feature, selections, edits, diagnostics);
   });
 }
 
