@@ -77,6 +77,9 @@ TEST_F(MayaSession, UndoRestoresTheMeshBitForBitAndRedoReappliesIt) {
   ASSERT_TRUE(maya.executeCommand("lineaSweep -type groove"));
   const HostMesh after = plane();
   EXPECT_NE(after.points.size(), before.points.size());
+  double bottom = 0.0;  // a groove goes into the surface
+  for (const MPoint& p : after.points) bottom = std::min(bottom, p.z);
+  EXPECT_NEAR(bottom, -0.4, 1e-9);
   EXPECT_EQ(maya.undoQueueLength(), 1u);
 
   ASSERT_TRUE(maya.undo());

@@ -48,7 +48,7 @@ std::string count_words(std::size_t n) {
 }  // namespace
 
 MArgDatabase::MArgDatabase(const MSyntax& syntax, const MArgList& argList, MStatus* ReturnStatus)
-    : syntax_(&syntax) {
+    : syntax_(syntax) {
   const MStatus status = parse(argList);
   if (!status) {
     uses_.clear();
@@ -58,7 +58,7 @@ MArgDatabase::MArgDatabase(const MSyntax& syntax, const MArgList& argList, MStat
 }
 
 MStatus MArgDatabase::parse(const MArgList& argList) {
-  const MSyntax& syntax = *syntax_;
+  const MSyntax& syntax = syntax_;
   auto fail = [](std::string message) { return MStatus(MS::kInvalidParameter, std::move(message)); };
   std::vector<std::string> objectNames;
   for (unsigned int w = 0; w < argList.length();) {
@@ -99,7 +99,7 @@ MStatus MArgDatabase::parse(const MArgList& argList) {
 }
 
 const MSyntax::Flag* MArgDatabase::flagOf(const char* name) const {
-  return syntax_ ? syntax_->findFlag(name) : nullptr;
+  return syntax_.findFlag(name);
 }
 
 const std::vector<MArgList>* MArgDatabase::usesOf(const char* name) const {
@@ -170,7 +170,7 @@ MStatus MArgDatabase::getFlagArgument(const char* flag, unsigned int index, MStr
 }
 
 MStatus MArgDatabase::getObjects(MSelectionList& result) const {
-  if (!objectsGiven_ && syntax_ && syntax_->usesSelectionAsDefault())
+  if (!objectsGiven_ && syntax_.usesSelectionAsDefault())
     return MGlobal::getActiveSelectionList(result);
   result = objects_;
   return MS::kSuccess;

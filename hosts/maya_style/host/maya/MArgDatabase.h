@@ -36,7 +36,7 @@ class MArgDatabase {
   const MSyntax::Flag* flagOf(const char* name) const;
   const std::vector<MArgList>* usesOf(const char* name) const;
 
-  const MSyntax* syntax_ = nullptr;
+  MSyntax syntax_;  // a copy: callers pass the temporary MPxCommand::syntax() returns
   std::map<std::string, std::vector<MArgList>> uses_;  // by long name
   MSelectionList objects_;
   bool objectsGiven_ = false;
