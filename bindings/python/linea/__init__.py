@@ -10,22 +10,25 @@ from ._arrays import HAVE_NUMPY
 from ._records import CharlineReport, EditSummary, SurfaceInfo
 from .bspline import BSpline, BSplineCounts, BSplinePoint, CharacterLine
 from .enums import (Behaviour, Boundary, CharlineLaw, CharlineStop, CharlineTangency,
-                    FeatureClass, Field, PatternKind, PortionLaw, Scheme, SectionKind, Status)
+                    EntryState, FeatureClass, Field, HistoryKind, PatternKind, PortionLaw, Scheme,
+                    SectionKind, Status)
 from .errors import (BufferTooSmallError, CancelledError, FileError, InternalError,
                      InvalidArgumentError, InvalidHandleError, InvalidMeshError, LineaError,
                      OutOfMemoryError, OutOfRangeError, ParseError, UnsupportedError)
+from .model import FeatureInfo, History, UndoCounts
 from .surface import LevelCounts, LimitPoint, Surface
 from .sweep import Diagnostic, Diagnostics, Edit, Portion, Rotation, Sweep, Translation
 
 __all__ = [
     "BSpline", "BSplineCounts", "BSplinePoint", "Behaviour", "Boundary", "BufferTooSmallError",
     "CancelledError", "CharacterLine", "CharlineLaw", "CharlineReport", "CharlineStop",
-    "CharlineTangency", "Diagnostic", "Diagnostics", "Edit", "EditSummary", "FeatureClass",
-    "Field", "FileError", "HAVE_NUMPY", "InternalError", "InvalidArgumentError",
-    "InvalidHandleError", "InvalidMeshError", "LevelCounts", "LimitPoint", "LineaError",
-    "OutOfMemoryError", "OutOfRangeError", "ParseError", "PatternKind", "Portion",
-    "PortionLaw", "Rotation", "Scheme", "SectionKind", "Status", "Surface", "SurfaceInfo",
-    "Sweep", "Translation", "UnsupportedError", "library_path", "status_name", "version",
+    "CharlineTangency", "Diagnostic", "Diagnostics", "Edit", "EditSummary", "EntryState",
+    "FeatureClass", "FeatureInfo", "Field", "FileError", "HAVE_NUMPY", "History",
+    "HistoryKind", "InternalError", "InvalidArgumentError", "InvalidHandleError",
+    "InvalidMeshError", "LevelCounts", "LimitPoint", "LineaError", "OutOfMemoryError",
+    "OutOfRangeError", "ParseError", "PatternKind", "Portion", "PortionLaw", "Rotation",
+    "Scheme", "SectionKind", "Status", "Surface", "SurfaceInfo", "Sweep", "Translation",
+    "UndoCounts", "UnsupportedError", "library_path", "status_name", "version",
     "version_number",
 ]
 

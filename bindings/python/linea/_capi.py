@@ -21,6 +21,8 @@ linea_pattern_kind = c_int
 linea_field = c_int
 linea_charline_law = c_int
 linea_charline_tangency = c_int
+linea_history_kind = c_int
+linea_entry_state = c_int
 
 
 class _Opaque(Structure):
@@ -208,6 +210,25 @@ class linea_charline_report(Structure):
     ]
 
 
+# ---------------------------------------------------------------- Feature model
+class linea_feature_info(Structure):
+    _fields_ = [
+        ("struct_size", c_size_t),
+        ("id", c_int32),
+        ("kind", linea_history_kind),
+        ("feature_class", linea_feature_class),
+        ("state", linea_entry_state),
+        ("diagnostic_count", c_size_t),
+        ("vertex_count", c_size_t),
+        ("added_vertex_count", c_size_t),
+        ("removed_vertex_count", c_size_t),
+        ("added_face_count", c_size_t),
+        ("removed_face_count", c_size_t),
+        ("position", c_double * 3),
+        ("sharpness", c_double),
+    ]
+
+
 # ---------------------------------------------------------------- Functions
 # name: (result type, [argument types]), in the header's order.
 FUNCTIONS = {
@@ -303,13 +324,35 @@ FUNCTIONS = {
     "linea_bspline_apply_character_line": (linea_status, [linea_bspline,
                                                           POINTER(linea_charline_params),
                                                           POINTER(linea_charline_report)]),
+    # Feature model
+    "linea_surface_feature_count": (linea_status, [linea_surface, c_size_t_p]),
+    "linea_surface_feature_info": (linea_status, [linea_surface, c_size_t,
+                                                  POINTER(linea_feature_info)]),
+    "linea_surface_feature_vertices": (linea_status, [linea_surface, c_size_t, c_int32_p,
+                                                      c_size_t]),
+    "linea_surface_feature_params": (linea_status, [linea_surface, c_size_t,
+                                                    POINTER(linea_sweep_params)]),
+    "linea_surface_feature_diagnostics": (linea_status, [linea_surface, c_size_t,
+                                                         POINTER(linea_diagnostics)]),
+    "linea_surface_feature_set_params": (linea_status, [linea_surface, c_size_t,
+                                                        POINTER(linea_sweep_params),
+                                                        POINTER(linea_diagnostics)]),
+    "linea_surface_feature_suppress": (linea_status, [linea_surface, c_size_t, c_int32]),
+    "linea_surface_feature_delete": (linea_status, [linea_surface, c_size_t]),
+    "linea_surface_feature_move": (linea_status, [linea_surface, c_size_t, c_size_t]),
+    "linea_surface_move_vertex": (linea_status, [linea_surface, c_int32, c_double_p]),
+    "linea_surface_undo": (linea_status, [linea_surface]),
+    "linea_surface_redo": (linea_status, [linea_surface]),
+    "linea_surface_undo_count": (linea_status, [linea_surface, c_size_t_p, c_size_t_p]),
+    "linea_surface_save_model": (linea_status, [linea_surface, c_char_p]),
+    "linea_surface_create_from_model": (linea_status, [c_char_p, POINTER(linea_surface)]),
 }
 
 # Every struct of the header, by its C name (checked against the header by the tests).
 STRUCTS = {cls.__name__: cls for cls in (
     linea_surface_options, linea_surface_info, linea_portion, linea_sweep_params,
     linea_edit_summary, linea_pattern_transform, linea_render_options, linea_charline_params,
-    linea_charline_report)}
+    linea_charline_report, linea_feature_info)}
 
 
 def _declare():

@@ -98,6 +98,20 @@ class CharlineStop(enum.IntEnum):
     MAX_STEPS = 2
 
 
+class HistoryKind(enum.IntEnum):
+    """linea_history_kind: what a history entry of the feature model is."""
+    SWEEP = 0
+    VERTEX_MOVE = 1
+    CREASE = 2
+
+
+class EntryState(enum.IntEnum):
+    """linea_entry_state: a history entry after the last regeneration."""
+    ACTIVE = 0
+    SUPPRESSED = 1
+    FAILED = 2
+
+
 # C prefix of each enum's constants, for the declaration test.
 C_PREFIXES = {
     Status: "LINEA_", Scheme: "LINEA_SCHEME_", Boundary: "LINEA_BOUNDARY_",
@@ -105,4 +119,5 @@ C_PREFIXES = {
     SectionKind: "LINEA_SECTION_", PortionLaw: "LINEA_PORTION_",
     PatternKind: "LINEA_PATTERN_", Field: "LINEA_FIELD_", CharlineLaw: "LINEA_CHARLINE_LAW_",
     CharlineTangency: "LINEA_CHARLINE_TANGENCY_", CharlineStop: "LINEA_CHARLINE_STOP_",
+    HistoryKind: "LINEA_HISTORY_", EntryState: "LINEA_ENTRY_",
 }

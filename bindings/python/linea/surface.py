@@ -5,6 +5,8 @@ import os
 from ctypes import byref, c_double, c_size_t
 
 from . import _arrays, _capi, _records
+from . import model as _model
+from . import sweep as _sweep
 from ._handle import Handle
 from .enums import Boundary, Field, Scheme
 from .errors import call, enum_argument, invalid_argument
@@ -70,6 +72,14 @@ class Surface(Handle):
         handle = _capi.linea_surface()
         call("linea_surface_create_from_file", _path(path), byref(_options(scheme, boundary)),
              byref(handle))
+        return cls(handle)
+
+    @classmethod
+    def from_model(cls, path):
+        """A surface from a model file (base mesh and history, docs/feature-model.md),
+        its history regenerated."""
+        handle = _capi.linea_surface()
+        call("linea_surface_create_from_model", _path(path), byref(handle))
         return cls(handle)
 
     def clone(self):
@@ -221,23 +231,46 @@ class Surface(Handle):
     def check_sweep(self, feature):
         """Checks a Sweep against the surface without changing it: a Diagnostics list
         (empty when the feature is valid)."""
-        from . import sweep
-        return sweep.check(self, feature)
+        return _sweep.check(self, feature)
 
     def insert_sweep(self, feature):
         """Inserts a Sweep into the control mesh; returns its Edit. A refused feature
         raises InvalidArgumentError carrying every failure in `.diagnostics`."""
-        from . import sweep
-        return sweep.insert(self, feature)
+        return _sweep.insert(self, feature)
 
     def insert_pattern(self, feature, directrices, closed=None):
         """Inserts one Sweep at several directrices (lists of vertex indices), all or
         none; returns one Edit per member."""
-        from . import sweep
-        return sweep.insert_pattern(self, feature, directrices, closed)
+        return _sweep.insert_pattern(self, feature, directrices, closed)
 
     def insert_generated_pattern(self, feature, count, transform):
         """Inserts `count` copies of a Sweep, each moved by a Translation or Rotation from
         the one before; returns one Edit per member."""
-        from . import sweep
-        return sweep.insert_generated_pattern(self, feature, count, transform)
+        return _sweep.insert_generated_pattern(self, feature, count, transform)
+
+    # The feature model (see model.py)
+    @property
+    def history(self):
+        """The History of features, control-point moves and creases, oldest first."""
+        return _model.History(self)
+
+    def move_vertex(self, vertex, position):
+        """Moves a control vertex to `position`, recorded in the history."""
+        _model.move_vertex(self, vertex, position)
+
+    def undo(self):
+        """Undoes the last history change; OutOfRangeError when there is none."""
+        call("linea_surface_undo", self)
+
+    def redo(self):
+        """Redoes the last undone change; OutOfRangeError when there is none."""
+        call("linea_surface_redo", self)
+
+    @property
+    def undo_count(self):
+        """How many changes can be undone and redone (an UndoCounts)."""
+        return _model.undo_count(self)
+
+    def save_model(self, path):
+        """Writes the model file: the base mesh and the history as JSON (not the undo)."""
+        call("linea_surface_save_model", self, _path(path))
