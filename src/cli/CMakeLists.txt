@@ -7,6 +7,10 @@ add_executable(linea_cli
   command_sweep.cpp
   command_demo.cpp
   command_charline.cpp
+  command_apply.cpp
+  command_edit.cpp
+  command_history.cpp
+  model_files.cpp
   demo_models.cpp
   demo_steps.cpp
   enum_names.cpp

@@ -21,5 +21,8 @@ Command register_sweep_command(CLI::App& parent);
 Command register_render_command(CLI::App& parent);
 Command register_bspline_command(CLI::App& parent);
 Command register_charline_command(CLI::App& parent);
+Command register_apply_command(CLI::App& parent);
+Command register_edit_command(CLI::App& parent);
+Command register_history_command(CLI::App& parent);
 
 }  // namespace linea_cli

@@ -12,6 +12,7 @@
 
 #include "command.h"
 #include "json_file.h"
+#include "model_files.h"
 #include "option_checks.h"
 #include "stopwatch.h"
 #include "surface_handle.h"
@@ -33,6 +34,7 @@ struct SweepOptions {
   std::string input;
   std::string output;
   std::string report;
+  std::string model_out;
   std::string feature_class = "rib";
   std::string directrix;
   std::string directrix_curve;
@@ -172,7 +174,7 @@ void record_edit(nlohmann::ordered_json& report, const SweepOutcome& outcome) {
 // Everything but the report file; returns the exit status, throws on runtime failures.
 int insert_and_write(const SweepOptions& o, nlohmann::ordered_json& report) {
   const SweepSpec spec = make_spec(o);
-  const SurfaceHandle surface = SurfaceHandle::from_file(o.input, nullptr);
+  const SurfaceHandle surface = open_surface(o.input);  // a mesh, or a model to extend
   const LevelCounts before = level_counts(surface.get(), 0);
   report["vertices_before"] = report["vertices_after"] = before.vertices;
   report["faces_before"] = report["faces_after"] = before.faces;
@@ -206,6 +208,10 @@ int insert_and_write(const SweepOptions& o, nlohmann::ordered_json& report) {
               << " faces (" << watch.elapsed_ms() << " ms)\n";
   check(linea_surface_write_file(surface.get(), o.output.c_str(), o.refine), o.output);
   std::cout << "wrote " << o.output << '\n';
+  if (!o.model_out.empty()) {
+    save_model(surface.get(), o.model_out);
+    std::cout << "wrote " << o.model_out << '\n';
+  }
   report["status"] = "ok";
   return 0;
 }
@@ -237,7 +243,8 @@ Command register_sweep_command(CLI::App& parent) {
   auto given = std::make_shared<GivenOptions>();
   CLI::App* app = parent.add_subcommand(
       "sweep", "Insert a rib, groove, bump or cavity along a path of control-mesh vertices");
-  app->add_option("-i,--input", o->input, "Input mesh (.obj .ply .off)")->required();
+  app->add_option("-i,--input", o->input, "Input mesh (.obj .ply .off), or a model file (.json) to extend")
+      ->required();
   app->add_option("-o,--output", o->output, "Output mesh: .obj .ply .off or .stl")->required();
   app->add_option("--class", o->feature_class, "Feature class")
       ->required()
@@ -294,6 +301,11 @@ Command register_sweep_command(CLI::App& parent) {
                   "Crease sharpness of the feature's boundary edges (0 = smooth)")
       ->capture_default_str();
   app->add_option("--report", o->report, "Write a JSON report (also when the feature is refused)");
+  app->add_option("--model-out", o->model_out,
+                  "Also write the model file (.json): the input's base mesh and history with this feature")
+      ->check([](const std::string& path) -> std::string {
+        return is_model_path(path) ? std::string() : "a model file ends in .json";
+      });
   app->callback([o, given] { resolve_behaviour(*o, *given); });
   return Command{app, [o] { return run_sweep(*o); }};
 }

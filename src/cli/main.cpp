@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
         linea_cli::register_info_command(app), linea_cli::register_refine_command(app),
         linea_cli::register_sweep_command(app), linea_cli::register_render_command(app),
         linea_cli::register_demo_command(app),
-        linea_cli::register_bspline_command(app), linea_cli::register_charline_command(app)};
+        linea_cli::register_bspline_command(app), linea_cli::register_charline_command(app),
+        linea_cli::register_apply_command(app), linea_cli::register_edit_command(app),
+        linea_cli::register_history_command(app)};
     // Set after the subcommands are added: CLI11 copies a parent's footer into new children.
     app.footer("Run 'linea COMMAND --help' for the options of one command.");
     try {
