@@ -1,4 +1,4 @@
-"""meshlabserver inserts a translated pattern of two bumps: the second is the first moved by the step, the rest untouched."""
+"""meshlabserver inserts patterns of two bumps, translated and turned: the second is the first moved, the rest untouched."""
 
 import os
 
@@ -31,3 +31,17 @@ kept = [p for i, p in enumerate(mc.grid_positions()) if i not in moved]
 mc.check(all(any(mc.near(p, v, 1e-6) for v in vertices) for p in kept),
          "every other grid vertex keeps its position (the bumps' ends included)")
 mc.check(mc.euler_characteristic(vertices, faces) == 1, "the result is still one disk (Euler characteristic 1)")
+
+# A half turn about the vertical axis through the grid's centre (5, 3): the copy lands on columns 7 to 9.
+script = os.path.join(args.work, "turned.mlx")
+mc.write_script(script, mc.PATTERN, mc.pattern_params(FeatureClass=2, PatternKind=1, Count=2,
+                                                      AxisPoint=(5, 3, 0), AxisDirection=(0, 0, 1), Angle=180))
+output = os.path.join(args.work, "turned.obj")
+status, log = mc.run(args, [section, grid], script, output)
+mc.check(status == 0, "rotation: meshlabserver exits with 0")
+vertices, faces = mc.read_obj(output)
+raised = sorted(v for v in vertices if v[2] > 1e-6)
+turned = sorted((10 - v[0], 6 - v[1], v[2]) for v in raised if v[0] < 5)
+mc.check(len(vertices) == 83 and len(raised) == 4, f"rotation: two bumps, 83 vertices, got {len(vertices)}")
+mc.check(all(mc.near(a, b) for a, b in zip(turned, [v for v in raised if v[0] > 5])),
+         "rotation: the second bump is the first turned by half a turn about (5, 3)")
