@@ -64,9 +64,12 @@ sweep::FeatureParams to_feature_params(const linea_sweep_params* params) {
   out.scaling.scale_width = params->scale_width != 0;
   out.scaling.scale_height = params->scale_height != 0;
   require_array(params->directrix_curve, params->directrix_curve_count, "directrix_curve");
+  // Boss and pocket are swept along the curve itself; the other classes snap it onto edges.
+  std::vector<sweep::Vec3>& curve =
+      sweep::sweeps_region(out.feature_class) ? out.directrix.curve : out.directrix.snap_curve;
   for (std::size_t i = 0; i < params->directrix_curve_count; ++i) {
     const double* p = params->directrix_curve + 3 * i;
-    out.directrix.snap_curve.push_back({p[0], p[1], p[2]});
+    curve.push_back({p[0], p[1], p[2]});
   }
   out.directrix.snap_tolerance = params->snap_tolerance;
   out.insertion_level = params->insertion_level;

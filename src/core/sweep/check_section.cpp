@@ -1,5 +1,5 @@
-// The section's checks: finite points, enough distinct points, planarity, open or closed as the
-// class needs.
+// The section's checks: finite points, enough distinct points, planarity (open sections), open or
+// closed as the class needs.
 #include <cmath>
 #include <string>
 
@@ -56,7 +56,9 @@ void check_section(const FeatureParams& params, const CheckTolerances& tolerance
                        " needs an open section from one side to the other"});
   }
 
-  if (distinct >= 3) {
+  // A boss or pocket outline lies on the surface, which is rarely flat: only
+  // profiles (the open sections) have to be planar.
+  if (distinct >= 3 && !sweeps_region(params.feature_class)) {
     const curves::PlaneFit fit = curves::fit_plane(points);
     const double allowed = tolerances.planarity * size;
     if (fit.max_distance > allowed) {

@@ -10,6 +10,7 @@
 #include "core/sweep/directrix_path.h"
 #include "core/sweep/directrix_split.h"
 #include "core/sweep/end_snapping.h"
+#include "core/sweep/region_sweep.h"
 #include "core/sweep/scaling.h"
 #include "core/sweep/section_copies.h"
 #include "core/sweep/section_frame.h"
@@ -75,10 +76,8 @@ std::vector<std::vector<int32_t>> split_if_concave(const std::vector<int32_t>& l
 FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParams& params,
                                const std::vector<Vec3>& normals) {
   if (sweeps_region(params.feature_class)) {
-    throw FeatureBuildError(DiagnosticCode::feature_not_buildable, "class",
-                            std::string(class_name(params.feature_class)) +
-                                " features (swept along a curve in space) are not built yet; rib, "
-                                "groove, bump and cavity are");
+    SectionRegion region;
+    return build_region_sweep_edit(mesh, params, region);
   }
   const DirectrixPath path = normalise_directrix(params.directrix);
   const curves::Polyline polyline = directrix_polyline(path, mesh);

@@ -31,8 +31,9 @@ class FeatureBuildError : public Error {
   Diagnostic diagnostic_;
 };
 
-// Builds the edit for a rib, groove, bump or cavity whose parameters passed
-// check_feature. `normals` are the surface normals at the directrix vertices
+// Builds the edit for a feature whose parameters passed check_feature (boss
+// and pocket: build_region_sweep_edit, region_sweep.h). For a rib, groove,
+// bump or cavity: `normals` are the surface normals at the directrix vertices
 // (in the order of the normalised path). The m x n feature mesh replaces the
 // directrix: each directrix vertex is split into the snapped section ends
 // (the left and right sides of its fan take one each), the section copies

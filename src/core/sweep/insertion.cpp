@@ -9,6 +9,7 @@
 #include "core/sweep/curve_snapping.h"
 #include "core/sweep/directrix_path.h"
 #include "core/sweep/feature_builder.h"
+#include "core/sweep/region_sweep.h"
 
 namespace linea::sweep {
 
@@ -39,10 +40,16 @@ InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& gi
   }
   if (!result.diagnostics.empty()) return result;
   try {
-    const DirectrixPath path = normalise_directrix(params.directrix);
-    const FeatureEdit feature =
-        build_feature_edit(surface.control_mesh(), params, surface.vertex_limit_normals(path.vertices));
-    result.directrix = path.vertices;
+    FeatureEdit feature;
+    if (sweeps_region(params.feature_class)) {
+      SectionRegion region;
+      feature = build_region_sweep_edit(surface.control_mesh(), params, region);
+      result.section_loop = region.loop;
+    } else {
+      const DirectrixPath path = normalise_directrix(params.directrix);
+      feature = build_feature_edit(surface.control_mesh(), params, surface.vertex_limit_normals(path.vertices));
+      result.directrix = path.vertices;
+    }
     result.edit = surface.replace_region(feature.edit);
     result.influence_faces = feature.influence_faces;
   } catch (const FeatureBuildError& error) {

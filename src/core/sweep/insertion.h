@@ -16,12 +16,17 @@ struct InsertionResult {
   std::size_t influence_faces = 0;      // faces of the directrix 1-ring replaced
   double insert_ms = 0.0;               // the construction and the edit, nothing else
   std::vector<int32_t> directrix;       // the vertex path the feature was inserted along
+  // Boss, pocket: the edge loop the closed section snapped onto, in indices
+  // before the edit (the directrix above stays empty for them).
+  std::vector<int32_t> section_loop;
 };
 
 // Checks every parameter (all failures at once), builds the feature and
 // applies it as one local edit of the control mesh. On any diagnostic the
 // surface is left exactly as it was. The feature goes into the control
 // mesh (insertion level 0); other levels are reported as not buildable yet.
+// A boss or pocket's closed section is snapped onto an edge loop and the
+// region inside it swept along the directrix curve (region_sweep.h).
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
 // an edge path first; result.directrix holds the path used.
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
