@@ -9,6 +9,7 @@
 
 #include <vcg/complex/algorithms/update/bounding.h>
 #include <vcg/complex/algorithms/update/normal.h>
+#include <vcg/complex/algorithms/update/selection.h>
 #include <vcg/complex/algorithms/update/topology.h>
 #include <vcg/complex/allocate.h>
 
@@ -35,13 +36,38 @@ struct Handles {
   }
 };
 
-// Normals, bounding box and the adjacency MeshLab keeps, after the layer changed.
+// Normals, bounding box, selection counts and the adjacency MeshLab keeps, after the layer changed.
 void refresh_layer(MeshModel& layer) {
   vcg::tri::Allocator<CMeshO>::CompactEveryVector(layer.cm);
+  layer.cm.svn = int(vcg::tri::UpdateSelection<CMeshO>::VertexCount(layer.cm));
+  layer.cm.sfn = int(vcg::tri::UpdateSelection<CMeshO>::FaceCount(layer.cm));
   if (layer.hasDataMask(MeshModel::MM_FACEFACETOPO)) vcg::tri::UpdateTopology<CMeshO>::FaceFace(layer.cm);
   if (layer.hasDataMask(MeshModel::MM_VERTFACETOPO)) vcg::tri::UpdateTopology<CMeshO>::VertexFace(layer.cm);
   vcg::tri::UpdateNormal<CMeshO>::PerVertexNormalizedPerFaceNormalized(layer.cm);
   vcg::tri::UpdateBounding<CMeshO>::Box(layer.cm);
+}
+
+// Adds a layer holding level `level` of the surface, named after the current
+// layer, and makes it current; `description` says what it holds. False
+// (nothing added) when Linea fails.
+bool add_refined_layer(MeshDocument& document, linea_surface surface, int level, QString* description) {
+  size_t vertex_count = 0, face_count = 0, face_vertex_count = 0;
+  if (linea_surface_refine(surface, level) != LINEA_OK ||
+      linea_surface_level_counts(surface, level, &vertex_count, &face_count, &face_vertex_count) != LINEA_OK)
+    return false;
+  std::vector<double> positions(3 * vertex_count);
+  std::vector<int32_t> sizes(face_count), loops(face_vertex_count);
+  if (linea_surface_level_positions(surface, level, positions.data(), vertex_count) != LINEA_OK ||
+      linea_surface_level_faces(surface, level, sizes.data(), face_count, loops.data(), face_vertex_count) !=
+          LINEA_OK)
+    return false;
+  const QString label = QString("%1 level %2").arg(document.mm()->label()).arg(level);
+  MeshModel* refined = document.addNewMesh("", label, true);
+  fill_layer(refined->cm, positions, sizes, loops);
+  refresh_layer(*refined);
+  *description = QString("'%1' (Catmull-Clark level %2: %3 vertices, %4 quads)")
+                     .arg(label).arg(level).arg(vertex_count).arg(face_count);
+  return true;
 }
 
 }  // namespace
@@ -186,36 +212,19 @@ bool FilterLineaPlugin::applyFilter(QAction* action, MeshDocument& document, con
   linea_edit_get_summary(handles.edits.front(), &first);
   linea_edit_get_summary(handles.edits.back(), &last);
   Log("Linea: inserted %s into '%s': %d -> %d vertices, %d -> %d polygons",
-      qUtf8Printable(pattern ? QString("%1 %2s").arg(count).arg(feature) : "a " + feature),
+      qUtf8Printable(pattern ? QString("%1 %2").arg(count).arg(class_word(request.params.feature_class, true))
+                             : "a " + feature),
       qUtf8Printable(layer->label()), int(first.vertices_before), int(last.vertices_after),
       int(first.faces_before), int(last.faces_after));
 
   if (request.refine_levels > 0) {
     report(progress, 80, "Linea: refining the result");
-    const int level = request.refine_levels;
-    size_t vertex_count = 0, face_count = 0, face_vertex_count = 0;
-    std::vector<double> positions;
-    std::vector<int32_t> sizes, loops;
-    bool ok = linea_surface_refine(handles.surface, level) == LINEA_OK &&
-              linea_surface_level_counts(handles.surface, level, &vertex_count, &face_count, &face_vertex_count) ==
-                  LINEA_OK;
-    if (ok) {
-      positions.resize(3 * vertex_count);
-      sizes.resize(face_count);
-      loops.resize(face_vertex_count);
-      ok = linea_surface_level_positions(handles.surface, level, positions.data(), vertex_count) == LINEA_OK &&
-           linea_surface_level_faces(handles.surface, level, sizes.data(), face_count, loops.data(),
-                                     face_vertex_count) == LINEA_OK;
-    }
-    if (!ok) {
+    QString refined;
+    if (!add_refined_layer(document, handles.surface, request.refine_levels, &refined)) {
       return fail(QString("the %1 is in layer '%2', but refining it failed:").arg(feature).arg(layer->label()),
                   {linea_last_error_message()});
     }
-    MeshModel* refined = document.addNewMesh("", QString("%1 level %2").arg(layer->label()).arg(level), true);
-    fill_layer(refined->cm, positions, sizes, loops);
-    refresh_layer(*refined);
-    Log("Linea: added layer '%s' (Catmull-Clark level %d: %d vertices, %d quads)",
-        qUtf8Printable(refined->label()), level, int(vertex_count), int(face_count));
+    Log("Linea: added layer %s", qUtf8Printable(refined));
   }
   report(progress, 100, "Linea: done");
   return true;

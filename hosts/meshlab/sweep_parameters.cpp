@@ -156,13 +156,13 @@ linea_pattern_transform read_pattern_parameters(const RichParameterList& list, i
   return t;
 }
 
-QString class_word(linea_feature_class feature_class) {
+QString class_word(linea_feature_class feature_class, bool plural) {
   switch (feature_class) {
-    case LINEA_FEATURE_RIB: return "rib";
-    case LINEA_FEATURE_GROOVE: return "groove";
-    case LINEA_FEATURE_BUMP: return "bump";
-    case LINEA_FEATURE_CAVITY: return "cavity";
-    default: return "feature";
+    case LINEA_FEATURE_RIB: return plural ? "ribs" : "rib";
+    case LINEA_FEATURE_GROOVE: return plural ? "grooves" : "groove";
+    case LINEA_FEATURE_BUMP: return plural ? "bumps" : "bump";
+    case LINEA_FEATURE_CAVITY: return plural ? "cavities" : "cavity";
+    default: return plural ? "features" : "feature";
   }
 }
 

@@ -35,8 +35,8 @@ bool read_sweep_parameters(const RichParameterList& list, SweepRequest* request,
 // Reads the pattern's parameters (the angle from degrees to radians).
 linea_pattern_transform read_pattern_parameters(const RichParameterList& list, int* count);
 
-// The feature class as a word ("rib", "groove", ...), for messages.
-QString class_word(linea_feature_class feature_class);
+// The feature class as a word ("rib", "groove", ...; "ribs", ... when plural), for messages.
+QString class_word(linea_feature_class feature_class, bool plural = false);
 
 // Every entry of a diagnostics list as "parameter: sentence [code]".
 QStringList diagnostic_lines(linea_diagnostics diagnostics);
