@@ -64,7 +64,10 @@ if [[ -z "${uri:-}" || -z "${suite:-}" ]]; then
   echo "fetch-meshlab-source: no Debian 'deb' entry found in /etc/apt to take the archive from" >&2
   exit 1
 fi
-key="${key:-/usr/share/keyrings/debian-archive-keyring.gpg}"
+# A keyring file is reused; a key written inline in the entry is not, Debian's own keyring is.
+if [[ "${key:-}" != /* ]]; then
+  key=/usr/share/keyrings/debian-archive-keyring.gpg
+fi
 
 mkdir -p "${apt_dir}/sources.list.d" "${apt_dir}/lists/partial" "${apt_dir}/cache/archives/partial"
 : > "${apt_dir}/sources.list"
