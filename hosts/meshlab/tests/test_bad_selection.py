@@ -33,6 +33,8 @@ refused("branching", {mc.vertex(c, 3) for c in range(2, 7)} | {mc.vertex(4, 4)},
         ["Linea: selected vertex 37 has 3 neighbours in the path (36, 38, 48): the path branches there"])
 refused("two_pieces", {mc.vertex(2, 3), mc.vertex(3, 3), mc.vertex(6, 3), mc.vertex(7, 3)},
         ["Linea: the path falls into 2 separate pieces (starting at selected vertices 35, 39)"])
+refused("section_is_the_surface", {mc.vertex(c, 3) for c in range(2, 7)},
+        ["Linea: Section: the section must be another layer than the current one"], Section=1)
 # A valid path refused by Linea's checks: both failures listed, with their codes.
 refused("linea_checks", {mc.vertex(c, 3) for c in range(2, 7)},
         ["rib was not inserted (2 problems)", "Linea: k: the scale factor k is -1", "[negative_scale]",
