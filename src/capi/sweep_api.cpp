@@ -55,15 +55,18 @@ void insert_and_publish_pattern(linea_surface_t& handle, const sweep::FeaturePar
                                 const std::vector<sweep::DirectrixParams>& selections, linea_edit* edits,
                                 linea_diagnostics* diagnostics) {
   linea::subdiv::Surface& s = handle.surface;
-  handle.model.start_recording(s);  // the base is the surface before the pattern
+  // The history entries are made on the surface before the pattern.
+  linea::model::FeatureModel::PreparedPattern prepared = handle.model.prepare_pattern(s, feature, selections);
   sweep::PatternResult result = sweep::insert_pattern(s, feature, selections);
   if (!result.diagnostics.empty()) {
     const std::string message = failure_message(result.diagnostics);
     if (diagnostics) publish_diagnostics(std::move(result.diagnostics), diagnostics);
     throw Error(Status::invalid_argument, message);
   }
-  handle.model.record_pattern(s, feature, selections, result.insertions);  // one history entry per member
+  handle.model.commit_pattern(std::move(prepared), result.insertions);  // one entry per member, with its edit
   if (edits) {
+    const std::size_t first = handle.model.size() - selections.size();
+    for (std::size_t k = 0; k < selections.size(); ++k) result.insertions[k].edit = handle.model.applied(first + k).edit;
     for (std::size_t k = 0; k < selections.size(); ++k)
       linea::capi::publish(make_edit(s, std::move(result.insertions[k])), HandleKind::edit, &edits[k]);
   }
@@ -117,7 +120,10 @@ LINEA_API linea_status linea_surface_insert_sweep(linea_surface surface,
       }
       throw Error(Status::invalid_argument, message);
     }
-    if (edit) linea::capi::publish(make_edit(s, std::move(result)), HandleKind::edit, edit);
+    if (edit) {
+      result.edit = handle.model.applied(handle.model.size() - 1).edit;  // the history keeps the edit
+      linea::capi::publish(make_edit(s, std::move(result)), HandleKind::edit, edit);
+    }
     if (result_list) linea::capi::publish(std::move(result_list), HandleKind::diagnostics, diagnostics);
   });
 }

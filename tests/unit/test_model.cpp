@@ -85,11 +85,47 @@ TEST(FeatureModel, EditingAScaleEqualsBuildingTheEditedHistoryFromScratch) {
   Modelled m;
   sweep::FeatureParams edited = rib(2, 2, 8, 1.7);
   EXPECT_TRUE(m.model.set_params(m.surface, 0, edited).empty());
+  EXPECT_TRUE(m.model.last_edit_local());  // no later rib reads the first one's vertices
   subdiv::Surface scratch = bumpy_surface();
   ASSERT_TRUE(sweep::insert_feature(scratch, edited).diagnostics.empty());
   ASSERT_TRUE(sweep::insert_feature(scratch, rib(5, 2, 8)).diagnostics.empty());
   ASSERT_TRUE(sweep::insert_feature(scratch, rib(8, 2, 8)).diagnostics.empty());
   expect_close(snapshot(m.surface), snapshot(scratch), 1e-12);
+}
+
+TEST(FeatureModel, AnEditOfAFeatureALaterEntryReadsRegeneratesAndStillEqualsScratch) {
+  Modelled m;
+  const int32_t added = m.model.applied(0).edit.added_vertices.at(1);
+  const mesh::Point3 moved{3.0, 2.0, 0.9};
+  m.model.move_vertex(m.surface, added, moved);
+  sweep::FeatureParams edited = rib(2, 2, 8, 1.3);
+  EXPECT_TRUE(m.model.set_params(m.surface, 0, edited).empty());
+  EXPECT_FALSE(m.model.last_edit_local());
+  subdiv::Surface scratch = bumpy_surface();
+  const sweep::InsertionResult first = sweep::insert_feature(scratch, edited);
+  ASSERT_TRUE(first.diagnostics.empty());
+  ASSERT_TRUE(sweep::insert_feature(scratch, rib(5, 2, 8)).diagnostics.empty());
+  ASSERT_TRUE(sweep::insert_feature(scratch, rib(8, 2, 8)).diagnostics.empty());
+  move_control_vertex(scratch, first.edit.added_vertices.at(1), moved);
+  expect_close(snapshot(m.surface), snapshot(scratch), 1e-12);
+}
+
+TEST(FeatureModel, ALocalEditMatchesAFullRegeneration) {
+  Modelled local, full;
+  EXPECT_TRUE(local.model.set_params(local.surface, 1, rib(5, 2, 8, 0.4)).empty());
+  EXPECT_TRUE(local.model.last_edit_local());
+  // A section of another shape changes the topology: regenerated.
+  sweep::FeatureParams other = rib(5, 2, 8, 0.4);
+  other.section.points.insert(other.section.points.begin() + 2, {0.0, 0, 0.35});
+  EXPECT_TRUE(local.model.set_params(local.surface, 1, other).empty());
+  EXPECT_FALSE(local.model.last_edit_local());
+  local.model.undo(local.surface);  // back to the local result, by a full regeneration
+  full.model.set_suppressed(full.surface, 1, true);
+  full.model.remove(full.surface, 1);
+  ASSERT_TRUE(full.model.insert_sweep(full.surface, rib(5, 2, 8, 0.4)).diagnostics.empty());
+  full.model.reorder(full.surface, 2, 1);
+  EXPECT_EQ(snapshot(local.surface).positions.size(), snapshot(full.surface).positions.size());
+  expect_close(snapshot(local.surface), snapshot(full.surface), 1e-12);
 }
 
 TEST(FeatureModel, EditingTheDirectrixEqualsBuildingFromScratch) {

@@ -62,12 +62,27 @@ std::vector<VertexId> FeatureModel::ids_of(const std::vector<int32_t>& vertices)
   return ids;
 }
 
-void FeatureModel::append(Entry entry, Applied applied) {
-  if (entry.kind == EntryKind::sweep) ids_.apply(applied.edit, entry.id);  // as apply_entry does
+void FeatureModel::reserve_append(std::size_t count) {
+  entries_.reserve(entries_.size() + count);
+  applied_.reserve(applied_.size() + count);
+  undo_.reserve(undo_.size() + count);
+}
+
+// Runs after the surface changed, so it must not fail: the vectors were
+// reserved, the moves do not allocate, and the id table, whose update does
+// allocate, is marked stale on failure and rebuilt when next needed.
+void FeatureModel::append(Entry entry, Applied applied, Entry undo_copy) noexcept {
+  if (entry.kind == EntryKind::sweep) {
+    try {
+      ids_.apply(applied.edit, entry.id);  // as apply_entry does
+    } catch (...) {
+      ids_stale_ = true;
+    }
+  }
   Step step;
   step.kind = Step::Kind::insert;
   step.index = entries_.size();
-  step.after = entry;
+  step.after = std::move(undo_copy);
   entries_.push_back(std::move(entry));
   applied_.push_back(std::move(applied));
   undo_.push_back(std::move(step));
@@ -75,11 +90,43 @@ void FeatureModel::append(Entry entry, Applied applied) {
   ++next_id_;
 }
 
+// The id table replayed from the base and every applied edit: only after
+// an allocation failed in the middle of an update.
+void FeatureModel::refresh_ids() {
+  if (!ids_stale_) return;
+  VertexIds ids = VertexIds::identity(base_->control_mesh().vertex_count());
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (entries_[i].kind == EntryKind::sweep && applied_[i].state == EntryState::active)
+      ids.apply(applied_[i].edit, entries_[i].id);
+  ids_ = std::move(ids);
+  ids_stale_ = false;
+}
+
 sweep::InsertionResult FeatureModel::insert_sweep(subdiv::Surface& current, const sweep::FeatureParams& params) {
   const bool was_recording = recording();
-  if (!was_recording) start_recording(current);
   sweep::InsertionResult result;
+  Entry entry, undo_copy;
+  Applied applied;
   try {
+    start_recording(current);
+    refresh_ids();
+    entry.id = next_id_;
+    entry.kind = EntryKind::sweep;
+    entry.params = params;
+    // A curve directrix is kept as the curve (snapped again at regeneration);
+    // a vertex path as persistent ids of the mesh before the insertion. A
+    // vertex beyond the mesh is left to the checks, which refuse it.
+    bool in_range = true;
+    for (int32_t v : params.directrix.vertices)
+      in_range = in_range && v >= 0 && static_cast<std::size_t>(v) < ids_.size();
+    if (in_range && !params.directrix.vertices.empty()) {
+      entry.vertices = ids_of(params.directrix.vertices);
+      applied.vertices = params.directrix.vertices;
+      applied.patch = capture_patch(current, ids_, params.directrix.vertices);
+    }
+    entry.params.directrix.vertices.clear();
+    undo_copy = entry;
+    reserve_append(1);
     result = sweep::insert_feature(current, params);
   } catch (...) {
     if (!was_recording) *this = FeatureModel();
@@ -89,90 +136,99 @@ sweep::InsertionResult FeatureModel::insert_sweep(subdiv::Surface& current, cons
     if (!was_recording) *this = FeatureModel();  // nothing recorded: stay as before
     return result;
   }
-  Entry entry;
-  entry.id = next_id_;
-  entry.kind = EntryKind::sweep;
-  entry.params = params;
-  // A curve directrix is kept as the curve (snapped again at regeneration);
-  // a vertex path as persistent ids of the mesh before the insertion.
-  const bool by_curve = params.directrix.vertices.empty();
-  Applied applied;
-  if (!by_curve) {
-    entry.vertices = ids_of(params.directrix.vertices);
-    applied.vertices = params.directrix.vertices;
-  }
-  entry.params.directrix.vertices.clear();
-  applied.edit = result.edit;
-  append(std::move(entry), std::move(applied));
+  applied.edit = std::move(result.edit);  // the caller reads it back with applied()
+  append(std::move(entry), std::move(applied), std::move(undo_copy));
   return result;
 }
 
-void FeatureModel::record_pattern(const subdiv::Surface& current, const sweep::FeatureParams& params,
-                                  const std::vector<sweep::DirectrixParams>& selections,
-                                  const std::vector<sweep::InsertionResult>& insertions) {
-  start_recording(current);  // a no-op when called before the pattern, as it should be
-  std::vector<sweep::DirectrixParams> pending = selections;  // followed as insert_pattern does
-  for (std::size_t k = 0; k < insertions.size() && k < pending.size(); ++k) {
+FeatureModel::PreparedPattern FeatureModel::prepare_pattern(const subdiv::Surface& current,
+                                                           const sweep::FeatureParams& params,
+                                                           const std::vector<sweep::DirectrixParams>& selections) {
+  start_recording(current);
+  refresh_ids();
+  PreparedPattern prepared;
+  for (const sweep::DirectrixParams& selection : selections) {
+    for (int32_t v : selection.vertices)
+      if (v < 0 || static_cast<std::size_t>(v) >= ids_.size()) return PreparedPattern{};  // refused by the checks
     Entry entry;
-    entry.id = next_id_;
     entry.params = params;
-    entry.params.directrix = pending[k];
-    entry.vertices = ids_of(pending[k].vertices);
-    Applied applied;
-    applied.vertices = pending[k].vertices;
+    entry.params.directrix = selection;
     entry.params.directrix.vertices.clear();
-    applied.edit = insertions[k].edit;
-    std::unordered_map<int32_t, int32_t> moved(applied.edit.moved_vertices.begin(), applied.edit.moved_vertices.end());
-    for (std::size_t later = k + 1; later < pending.size() && !moved.empty(); ++later)
-      for (int32_t& v : pending[later].vertices)
-        if (moved.count(v)) v = moved[v];
-    append(std::move(entry), std::move(applied));
+    // A moved vertex keeps its id, so the ids taken here hold for every member.
+    entry.vertices = ids_of(selection.vertices);
+    Applied applied;
+    applied.vertices = selection.vertices;
+    applied.patch = capture_patch(current, ids_, selection.vertices);
+    prepared.entries.push_back(std::move(entry));
+    prepared.applied.push_back(std::move(applied));
+  }
+  prepared.undo_copies = prepared.entries;
+  reserve_append(prepared.entries.size());
+  return prepared;
+}
+
+void FeatureModel::commit_pattern(PreparedPattern prepared, std::vector<sweep::InsertionResult>& insertions) noexcept {
+  if (prepared.entries.size() != insertions.size()) return;  // nothing was inserted
+  for (std::size_t k = 0; k < insertions.size(); ++k) {
+    prepared.entries[k].id = prepared.undo_copies[k].id = next_id_;
+    prepared.applied[k].edit = std::move(insertions[k].edit);
+    append(std::move(prepared.entries[k]), std::move(prepared.applied[k]), std::move(prepared.undo_copies[k]));
   }
 }
 
 void FeatureModel::move_vertex(subdiv::Surface& current, int32_t vertex, const mesh::Point3& position) {
   const bool was_recording = recording();
-  if (!was_recording) start_recording(current);
+  Entry entry, undo_copy;
   Applied applied;
   try {
-    applied.edit = move_control_vertex(current, vertex, position);
+    start_recording(current);
+    refresh_ids();
+    if (vertex >= 0 && static_cast<std::size_t>(vertex) < ids_.size()) {
+      entry.id = next_id_;
+      entry.kind = EntryKind::vertex_move;
+      entry.vertices = {ids_.id(vertex)};
+      entry.position = position;
+      applied.vertices = {vertex};
+      undo_copy = entry;
+      reserve_append(1);
+    }
+    applied.edit = move_control_vertex(current, vertex, position);  // throws for a bad vertex or position
   } catch (...) {
     if (!was_recording) *this = FeatureModel();
     throw;
   }
+  append(std::move(entry), std::move(applied), std::move(undo_copy));
+}
+
+void FeatureModel::set_crease(subdiv::Surface& current, const std::vector<int32_t>& vertices, double sharpness) {
+  if (!recording()) {  // part of the base to come
+    if (vertices.size() == 2) return current.set_edge_sharpness(vertices[0], vertices[1], sharpness);
+    return current.set_vertex_sharpness(vertices[0], sharpness);
+  }
+  refresh_ids();
   Entry entry;
   entry.id = next_id_;
-  entry.kind = EntryKind::vertex_move;
-  entry.vertices = {ids_.id(vertex)};
-  entry.position = position;
-  applied.vertices = {vertex};
-  append(std::move(entry), std::move(applied));
+  entry.kind = EntryKind::crease;
+  for (int32_t v : vertices)
+    if (v >= 0 && static_cast<std::size_t>(v) < ids_.size()) entry.vertices.push_back(ids_.id(v));
+  entry.sharpness = sharpness;
+  Applied applied;
+  applied.vertices = vertices;
+  Entry undo_copy = entry;
+  reserve_append(1);
+  if (vertices.size() == 2)
+    current.set_edge_sharpness(vertices[0], vertices[1], sharpness);  // throws for a bad edge
+  else
+    current.set_vertex_sharpness(vertices[0], sharpness);
+  append(std::move(entry), std::move(applied), std::move(undo_copy));
 }
 
 void FeatureModel::set_edge_crease(subdiv::Surface& current, int32_t v0, int32_t v1, double sharpness) {
-  if (!recording()) return current.set_edge_sharpness(v0, v1, sharpness);  // part of the base to come
-  current.set_edge_sharpness(v0, v1, sharpness);
-  Entry entry;
-  entry.id = next_id_;
-  entry.kind = EntryKind::crease;
-  entry.vertices = ids_of({v0, v1});
-  entry.sharpness = sharpness;
-  Applied applied;
-  applied.vertices = {v0, v1};
-  append(std::move(entry), std::move(applied));
+  set_crease(current, {v0, v1}, sharpness);
 }
 
 void FeatureModel::set_vertex_crease(subdiv::Surface& current, int32_t vertex, double sharpness) {
-  if (!recording()) return current.set_vertex_sharpness(vertex, sharpness);
-  current.set_vertex_sharpness(vertex, sharpness);
-  Entry entry;
-  entry.id = next_id_;
-  entry.kind = EntryKind::crease;
-  entry.vertices = ids_of({vertex});
-  entry.sharpness = sharpness;
-  Applied applied;
-  applied.vertices = {vertex};
-  append(std::move(entry), std::move(applied));
+  set_crease(current, {vertex}, sharpness);
 }
 
 FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, const PendingDirectrix* pending) const {
@@ -214,6 +270,10 @@ std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current
   if (entries_[index].kind != EntryKind::sweep)
     throw Error(Status::invalid_argument, "index: entry " + std::to_string(index) + " is " +
                                               kind_name(entries_[index].kind) + ", not a sweep feature");
+  if (try_local_edit(current, index, params)) {
+    last_edit_local_ = true;
+    return {};
+  }
   std::vector<Entry> entries = entries_;
   entries[index].params = params;
   entries[index].params.directrix.vertices.clear();
@@ -226,10 +286,58 @@ std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current
   step.index = index;
   step.before = entries_[index];
   step.after = regenerated.entries[index];
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
   commit(current, std::move(regenerated));
   undo_.push_back(std::move(step));
   redo_.clear();
+  last_edit_local_ = false;
   return {};
+}
+
+// The local path of set_params: the same directrix, the same shape of edit,
+// and no later entry that reads a vertex this feature added (or any failed
+// one, which might fit again). Otherwise the caller regenerates.
+bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, const sweep::FeatureParams& params) {
+  refresh_ids();
+  const Entry& entry = entries_[index];
+  const Applied& applied = applied_[index];
+  if (entry.suppressed || applied.state != EntryState::active || !applied.patch) return false;
+  if (params.directrix.vertices != applied.vertices || !params.directrix.snap_curve.empty()) return false;
+  for (std::size_t j = index + 1; j < entries_.size(); ++j) {
+    if (applied_[j].state == EntryState::failed) return false;
+    if (applied_[j].state != EntryState::active) continue;
+    const std::vector<VertexId>& read =
+        entries_[j].kind == EntryKind::sweep ? (applied_[j].patch ? applied_[j].patch->read : entries_[j].vertices)
+                                             : entries_[j].vertices;
+    if (entries_[j].kind == EntryKind::sweep && !applied_[j].patch) return false;
+    for (VertexId id : read)
+      if (id.owner == entry.id) return false;
+  }
+  const std::optional<PatchBuild> before = build_on_patch(*applied.patch, resolved_params(entry, applied.vertices));
+  const std::optional<PatchBuild> after = build_on_patch(*applied.patch, params);
+  if (!before || !after || before->shape != after->shape) return false;
+  std::vector<int32_t> vertices;
+  for (std::size_t t = 0; t < after->positions.size(); ++t) {
+    const int32_t v = ids_.index({entry.id, static_cast<int32_t>(t)});
+    if (v < 0) return false;
+    vertices.push_back(v);
+  }
+  for (int32_t v : vertices)
+    if (current.control_mesh().vertex_sharpness(v) > 0.0) return false;  // a corner edit: regenerate
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entry;
+  step.after = entry;
+  step.after.params = params;
+  step.after.params.directrix.vertices.clear();
+  Entry edited = step.after;
+  undo_.reserve(undo_.size() + 1);  // nothing below may fail once the surface changed
+  move_control_vertices(current, vertices, after->positions);
+  entries_[index] = std::move(edited);
+  undo_.push_back(std::move(step));
+  redo_.clear();
+  return true;
 }
 
 void FeatureModel::set_suppressed(subdiv::Surface& current, std::size_t index, bool suppressed) {
@@ -241,7 +349,9 @@ void FeatureModel::set_suppressed(subdiv::Surface& current, std::size_t index, b
   step.before = entries_[index];
   step.after = entries_[index];
   step.after.suppressed = suppressed;
-  commit(current, regenerate(stepped(step, true)));
+  Regenerated regenerated = regenerate(stepped(step, true));
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
+  commit(current, std::move(regenerated));
   undo_.push_back(std::move(step));
   redo_.clear();
 }
@@ -252,7 +362,9 @@ void FeatureModel::remove(subdiv::Surface& current, std::size_t index) {
   step.kind = Step::Kind::remove;
   step.index = index;
   step.before = entries_[index];
-  commit(current, regenerate(stepped(step, true)));
+  Regenerated regenerated = regenerate(stepped(step, true));
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
+  commit(current, std::move(regenerated));
   undo_.push_back(std::move(step));
   redo_.clear();
 }
@@ -276,6 +388,7 @@ void FeatureModel::reorder(subdiv::Surface& current, std::size_t from, std::size
                                                 std::to_string(i) + " fail (" +
                                                 first_diagnostic(regenerated.applied[i]) + ")");
   }
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
   commit(current, std::move(regenerated));
   undo_.push_back(std::move(step));
   redo_.clear();
@@ -314,14 +427,18 @@ std::vector<Entry> FeatureModel::stepped(const Step& step, bool forward) const {
 
 void FeatureModel::undo(subdiv::Surface& current) {
   if (undo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to undo");
-  commit(current, regenerate(stepped(undo_.back(), false)));
+  Regenerated regenerated = regenerate(stepped(undo_.back(), false));
+  redo_.reserve(redo_.size() + 1);
+  commit(current, std::move(regenerated));
   redo_.push_back(std::move(undo_.back()));
   undo_.pop_back();
 }
 
 void FeatureModel::redo(subdiv::Surface& current) {
   if (redo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to redo");
-  commit(current, regenerate(stepped(redo_.back(), true)));
+  Regenerated regenerated = regenerate(stepped(redo_.back(), true));
+  undo_.reserve(undo_.size() + 1);
+  commit(current, std::move(regenerated));
   undo_.push_back(std::move(redo_.back()));
   redo_.pop_back();
 }

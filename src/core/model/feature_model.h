@@ -31,23 +31,32 @@ class FeatureModel {
   const subdiv::Surface* base() const { return base_.get(); }
   int32_t next_id() const { return next_id_; }
 
-  // Appending; `current` is the surface this model describes.
+  // Appending; `current` is the surface this model describes. The edit of
+  // the insertion is moved into the history (read it with applied()).
   sweep::InsertionResult insert_sweep(subdiv::Surface& current, const sweep::FeatureParams& params);
   // Makes `current` the base if nothing is recorded yet (before an edit the
   // model records afterwards, such as a pattern).
   void start_recording(const subdiv::Surface& current);
-  // Records members already inserted by sweep::insert_pattern (in its order),
-  // after start_recording() on the surface before the pattern.
-  void record_pattern(const subdiv::Surface& current, const sweep::FeatureParams& params,
-                      const std::vector<sweep::DirectrixParams>& selections,
-                      const std::vector<sweep::InsertionResult>& insertions);
+  // A pattern is recorded in two steps around sweep::insert_pattern: the
+  // entries are made on the surface before it, and committed (without
+  // failing) with the members' edits, which are moved into the history.
+  struct PreparedPattern {
+    std::vector<Entry> entries, undo_copies;
+    std::vector<Applied> applied;
+  };
+  PreparedPattern prepare_pattern(const subdiv::Surface& current, const sweep::FeatureParams& params,
+                                  const std::vector<sweep::DirectrixParams>& selections);
+  void commit_pattern(PreparedPattern prepared, std::vector<sweep::InsertionResult>& insertions) noexcept;
   void move_vertex(subdiv::Surface& current, int32_t vertex, const mesh::Point3& position);
   void set_edge_crease(subdiv::Surface& current, int32_t v0, int32_t v1, double sharpness);
   void set_vertex_crease(subdiv::Surface& current, int32_t vertex, double sharpness);
 
   // Editing the history. set_params takes the directrix as indices of the
   // control mesh just before entry `index`; when the edited feature itself
-  // does not fit, nothing changes and its diagnostics come back.
+  // does not fit, nothing changes and its diagnostics come back. An edit
+  // that keeps the feature's topology (its scale, its section's shape) and
+  // whose feature no later entry reads is rebuilt locally, in O(size of the
+  // feature): only the positions of the vertices it added change.
   std::vector<sweep::Diagnostic> set_params(subdiv::Surface& current, std::size_t index,
                                             const sweep::FeatureParams& params);
   void set_suppressed(subdiv::Surface& current, std::size_t index, bool suppressed);
@@ -61,6 +70,8 @@ class FeatureModel {
   void redo(subdiv::Surface& current);
   std::size_t undo_count() const { return undo_.size(); }
   std::size_t redo_count() const { return redo_.size(); }
+  // Whether the last successful set_params was rebuilt locally (else: regenerated).
+  bool last_edit_local() const { return last_edit_local_; }
 
   // A model from its stored parts (a model file): regenerates `entries` on
   // `base` and returns the surface they make. Ids must be unique and below next_id.
@@ -85,10 +96,14 @@ class FeatureModel {
   };
 
   std::vector<VertexId> ids_of(const std::vector<int32_t>& vertices) const;
-  void append(Entry entry, Applied applied);
+  void reserve_append(std::size_t count);
+  void append(Entry entry, Applied applied, Entry undo_copy) noexcept;
+  void refresh_ids();
+  void set_crease(subdiv::Surface& current, const std::vector<int32_t>& vertices, double sharpness);
   Regenerated regenerate(std::vector<Entry> entries, const PendingDirectrix* pending = nullptr) const;
   void commit(subdiv::Surface& current, Regenerated regenerated);
   void check_index(std::size_t index, const char* parameter) const;
+  bool try_local_edit(subdiv::Surface& current, std::size_t index, const sweep::FeatureParams& params);
   std::vector<Entry> stepped(const Step& step, bool forward) const;
 
   std::shared_ptr<const subdiv::Surface> base_;  // shared by copies: never changed
@@ -97,6 +112,8 @@ class FeatureModel {
   VertexIds ids_;  // of the current surface
   int32_t next_id_ = 1;
   std::vector<Step> undo_, redo_;
+  bool last_edit_local_ = false;
+  bool ids_stale_ = false;  // an update of ids_ ran out of memory: rebuilt before next use
 };
 
 }  // namespace linea::model

@@ -4,7 +4,10 @@
 #include <cstdint>
 #include <vector>
 
+#include <memory>
+
 #include "core/mesh/control_mesh.h"
+#include "core/model/local_patch.h"
 #include "core/model/vertex_ids.h"
 #include "core/sweep/diagnostic.h"
 #include "core/sweep/feature_params.h"
@@ -43,6 +46,7 @@ struct Applied {
   std::vector<sweep::Diagnostic> diagnostics;  // why it failed (empty otherwise)
   mesh::TopologyEdit edit;                     // what it changed in the control mesh
   std::vector<int32_t> vertices;               // `vertices` as indices before it (-1: gone)
+  std::shared_ptr<const LocalPatch> patch;     // a sweep along a vertex path: what it read
 };
 
 }  // namespace linea::model

@@ -67,6 +67,7 @@ Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry
   try {
     switch (entry.kind) {
       case EntryKind::sweep: {
+        if (!applied.vertices.empty()) applied.patch = capture_patch(surface, ids, applied.vertices);
         sweep::InsertionResult result = sweep::insert_feature(surface, resolved_params(entry, applied.vertices));
         if (!result.diagnostics.empty()) {
           applied.state = EntryState::failed;

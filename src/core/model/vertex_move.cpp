@@ -4,40 +4,70 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unordered_map>
 
 #include "core/error.h"
 
 namespace linea::model {
 
 // replace_region gives added elements the lowest freed slots in order, so
-// re-adding the vertex and its faces (in ascending face order) puts every
-// one back at its old index and nothing else moves.
-mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position) {
+// re-adding the vertices (in ascending index order) and their faces (in
+// ascending face order) puts every one back at its old index and nothing
+// else moves.
+void move_control_vertices(subdiv::Surface& surface, const std::vector<int32_t>& vertices,
+                           const std::vector<mesh::Point3>& positions) {
   const mesh::ControlMesh& mesh = surface.control_mesh();
-  if (vertex < 0 || static_cast<std::size_t>(vertex) >= mesh.vertex_count())
-    throw Error(Status::out_of_range, "vertex: " + std::to_string(vertex) + " is not a control vertex (the mesh has " +
-                                          std::to_string(mesh.vertex_count()) + ")");
-  for (double c : position)
-    if (!std::isfinite(c)) throw Error(Status::invalid_argument, "position: every coordinate must be finite");
-  std::vector<int32_t> faces = mesh.vertex_faces(vertex);
-  std::sort(faces.begin(), faces.end());
-  for (int32_t f : faces)
-    if (mesh.is_hole(f))
-      throw Error(Status::unsupported, "vertex: " + std::to_string(vertex) + " is a corner of hole face " +
-                                           std::to_string(f) + ", whose points are not moved by hand");
-  const double corner = mesh.vertex_sharpness(vertex);
+  std::vector<std::pair<int32_t, mesh::Point3>> moves;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const int32_t v = vertices[i];
+    if (v < 0 || static_cast<std::size_t>(v) >= mesh.vertex_count())
+      throw Error(Status::out_of_range, "vertex: " + std::to_string(v) + " is not a control vertex (the mesh has " +
+                                            std::to_string(mesh.vertex_count()) + ")");
+    for (double c : positions.at(i))
+      if (!std::isfinite(c)) throw Error(Status::invalid_argument, "position: every coordinate must be finite");
+    moves.emplace_back(v, positions[i]);
+  }
+  std::sort(moves.begin(), moves.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::unordered_map<int32_t, int32_t> replacement;
+  const auto count = static_cast<int32_t>(mesh.vertex_count());
   mesh::RegionEdit edit;
-  edit.remove_faces = faces;
-  edit.remove_vertices = {vertex};
-  edit.new_vertices = {position};
-  const auto replacement = static_cast<int32_t>(mesh.vertex_count());
-  for (int32_t f : faces) {
+  std::vector<std::pair<int32_t, double>> corners;
+  for (const auto& [v, p] : moves) {
+    if (!replacement.emplace(v, count + static_cast<int32_t>(edit.new_vertices.size())).second)
+      throw Error(Status::invalid_argument, "vertex: " + std::to_string(v) + " is listed twice");
+    edit.remove_vertices.push_back(v);
+    edit.new_vertices.push_back(p);
+    edit.remove_faces.insert(edit.remove_faces.end(), mesh.vertex_faces(v).begin(), mesh.vertex_faces(v).end());
+    if (mesh.vertex_sharpness(v) > 0.0) corners.emplace_back(v, mesh.vertex_sharpness(v));
+  }
+  std::sort(edit.remove_faces.begin(), edit.remove_faces.end());
+  edit.remove_faces.erase(std::unique(edit.remove_faces.begin(), edit.remove_faces.end()), edit.remove_faces.end());
+  for (int32_t f : edit.remove_faces) {
+    if (mesh.is_hole(f))
+      throw Error(Status::unsupported, "vertex: a moved vertex is a corner of hole face " + std::to_string(f) +
+                                           ", whose points are not moved by hand");
     std::vector<int32_t> loop = mesh.face(f);
-    std::replace(loop.begin(), loop.end(), vertex, replacement);
+    for (int32_t& w : loop) {
+      const auto it = replacement.find(w);
+      if (it != replacement.end()) w = it->second;
+    }
     edit.new_faces.push_back(std::move(loop));
   }
-  mesh::TopologyEdit report = surface.replace_region(edit);
-  if (corner > 0.0) surface.set_vertex_sharpness(vertex, corner);
+  surface.replace_region(edit);
+  for (const auto& [v, sharpness] : corners) surface.set_vertex_sharpness(v, sharpness);
+}
+
+mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position) {
+  move_control_vertices(surface, {vertex}, {position});
+  // The edit an owner records: the vertex and its faces, each at its old index.
+  mesh::TopologyEdit report;
+  const mesh::ControlMesh& mesh = surface.control_mesh();
+  report.vertices_before = report.vertices_after = mesh.vertex_count();
+  report.faces_before = report.faces_after = mesh.face_count();
+  report.removed_vertices = report.added_vertices = {vertex};
+  report.removed_faces = mesh.vertex_faces(vertex);
+  std::sort(report.removed_faces.begin(), report.removed_faces.end());
+  report.added_faces = report.removed_faces;
   return report;
 }
 

@@ -14,4 +14,8 @@ namespace linea::model {
 // Error(out_of_range / invalid_argument) naming `vertex` or `position`.
 mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position);
 
+// Moves several distinct vertices at once, the same way (O(their faces)).
+void move_control_vertices(subdiv::Surface& surface, const std::vector<int32_t>& vertices,
+                           const std::vector<mesh::Point3>& positions);
+
 }  // namespace linea::model
