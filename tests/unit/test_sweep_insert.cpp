@@ -219,7 +219,7 @@ TEST(SweepInsertion, RefusedInsertionsReportAndChangeNothing) {
   boss.section.closed = true;
   boss.directrix.curve = {{5, 3, 0}, {5, 3, 1}};
   FeatureParams level = rib_along_row(3, 2, 7, nx);
-  level.insertion_level = 2;
+  level.insertion_level = subdiv::Surface::max_level + 1;
   FeatureParams bad = rib_along_row(3, 2, 7, nx);
   bad.scaling.k = -1.0;
   bad.directrix.vertices.push_back(9999);
@@ -237,6 +237,7 @@ TEST(SweepInsertion, RefusedInsertionsReportAndChangeNothing) {
   EXPECT_TRUE(produced.count(DiagnosticCode::feature_not_buildable));
   EXPECT_TRUE(produced.count(DiagnosticCode::negative_scale));
   EXPECT_TRUE(produced.count(DiagnosticCode::directrix_vertex_out_of_range));
+  EXPECT_TRUE(produced.count(DiagnosticCode::insertion_level_invalid));
 }
 
 // A groove across two ribs (the thesis's Fig. 23): its directrix runs over

@@ -12,10 +12,71 @@
 #include "core/sweep/region_sweep.h"
 
 namespace linea::sweep {
+namespace {
+
+// The edit that makes `mesh` the control mesh of `surface`: every face and
+// vertex replaced, creases carried over (corners are set by the caller).
+mesh::RegionEdit whole_replacement(const subdiv::Surface& surface, const mesh::MeshData& mesh) {
+  mesh::RegionEdit edit;
+  const mesh::ControlMesh& old = surface.control_mesh();
+  for (int32_t f = 0; f < static_cast<int32_t>(old.face_count()); ++f) edit.remove_faces.push_back(f);
+  for (int32_t v = 0; v < static_cast<int32_t>(old.vertex_count()); ++v) edit.remove_vertices.push_back(v);
+  const auto base = static_cast<int32_t>(old.vertex_count());
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    edit.new_vertices.push_back({mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]});
+  std::size_t at = 0;
+  for (int32_t size : mesh.face_sizes) {
+    std::vector<int32_t> loop(mesh.face_vertices.begin() + static_cast<std::ptrdiff_t>(at),
+                              mesh.face_vertices.begin() + static_cast<std::ptrdiff_t>(at + size));
+    for (int32_t& v : loop) v += base;
+    edit.new_faces.push_back(std::move(loop));
+    at += static_cast<std::size_t>(size);
+  }
+  for (const auto& c : mesh.creases) edit.new_creases.push_back({c.v0 + base, c.v1 + base, c.sharpness});
+  return edit;
+}
+
+// SPEC 2.4: the feature goes into level k of the refined surface, which
+// becomes the surface's control mesh, refined back to the density the caller
+// worked at (level n - k of the new control mesh, when it had been refined to n).
+InsertionResult insert_at_level(subdiv::Surface& surface, const FeatureParams& params) {
+  const int32_t k = params.insertion_level;
+  const auto start = std::chrono::steady_clock::now();
+  InsertionResult result;
+  if (k > subdiv::Surface::max_level) {
+    result.diagnostics.push_back({DiagnosticCode::insertion_level_invalid, "insertion_level",
+                                  "the insertion level is " + std::to_string(k) + "; the surface refines to level " +
+                                      std::to_string(subdiv::Surface::max_level) + " at most"});
+    return result;
+  }
+  const int32_t working = surface.refined_level();
+  subdiv::Surface refined(surface);
+  refined.refine(k);
+  const mesh::MeshData level_data = refined.level_mesh_data(k);
+  subdiv::Surface level(level_data, surface.options());
+  FeatureParams at_level = params;
+  at_level.insertion_level = 0;
+  InsertionResult inner = insert_feature(level, at_level);
+  if (!inner.diagnostics.empty()) return inner;
+  const mesh::MeshData edited = level.control_mesh().to_mesh_data();
+  result.edit = surface.replace_region(whole_replacement(surface, edited));
+  for (const auto& corner : edited.corners)
+    surface.set_vertex_sharpness(result.edit.added_vertices[static_cast<std::size_t>(corner.vertex)], corner.sharpness);
+  if (working > k) surface.refine(working - k);
+  result.influence_faces = inner.influence_faces;
+  result.directrix = inner.directrix;
+  result.section_loop = inner.section_loop;
+  result.insert_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace
 
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& given) {
   InsertionResult result;
   const auto start = std::chrono::steady_clock::now();
+  if (given.insertion_level > 0) return insert_at_level(surface, given);
   FeatureParams params = given;
   if (!sweeps_region(params.feature_class) && params.directrix.vertices.empty() &&
       !params.directrix.snap_curve.empty()) {
@@ -33,11 +94,6 @@ InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& gi
     }
   }
   result.diagnostics = check_feature(params, surface.control_mesh());
-  if (params.insertion_level > 0) {
-    result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "insertion_level",
-                                  "features are inserted into the control mesh (level 0) for now; level " +
-                                      std::to_string(params.insertion_level) + " is not supported yet"});
-  }
   if (!result.diagnostics.empty()) return result;
   try {
     FeatureEdit feature;
