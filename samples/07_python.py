@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Sample 07: the tutorials from Python: load-refine-save, a rib and its edit, a character line."""
+"""Sample 07: from Python: load-refine-save, a rib with its edit and undo, a character line."""
 import math
 import os
 import sys
@@ -41,6 +41,13 @@ def insert_rib(output_path):
         theirs = ([list(map(float, p)) for p in surface.positions()], surface.faces())
         print("edit applied to our own arrays matches:", mine == theirs)
         print("control mesh height %.6f" % max(p[2] for p in surface.positions()))
+        # The surface keeps its history: the rib can be undone and redone.
+        print("history:", ", ".join("%s %s" % (e.feature_class.name, e.state.name)
+                                    for e in surface.history))
+        surface.undo()
+        print("undo gives back the grid:",
+              [list(map(float, p)) for p in surface.positions()] == [list(p) for p in positions])
+        surface.redo()
         surface.write(output_path)
         print("wrote", output_path)
 

@@ -181,6 +181,8 @@ expect "level 2: 98 vertices, 96 faces"
 expect "rib: vertices 77 -> 98, faces 60 -> 84"
 expect "edit applied to our own arrays matches: True"
 expect "control mesh height 0.400000"
+expect "history: RIB ACTIVE"
+expect "undo gives back the grid: True"
 expect "height at the centre: 0.300000"
 check_mesh "${work}/07_refined.obj" 98 96 2
 check_mesh "${work}/07_rib.obj" 98 84 1
