@@ -1,6 +1,7 @@
 // The stand-in host's own shapes: a polygon mesh (points and face loops) and a NURBS curve (its CVs).
 #pragma once
 
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -10,6 +11,7 @@
 struct HostMesh {
   MPointArray points;
   std::vector<MIntArray> polygons;  // vertex loops, counter-clockwise seen from outside
+  std::map<std::pair<int, int>, double> edgeCreases;  // by (lower, higher) vertex index
 };
 
 // The host's curve: control vertices, degree (1 = polyline) and form.

@@ -52,9 +52,11 @@ MStatus LineaSweepCommand::doIt(const MArgList& args) {
 
   std::vector<std::string> errors;
   std::vector<MeshEdit> edits;
-  if (!insert_with_linea(request, selection, edits, errors)) return fail(errors);
+  CreaseTable creases;
+  if (!insert_with_linea(request, selection, edits, creases, errors)) return fail(errors);
   mesh_ = selection.mesh;
   edits_ = std::move(edits);
+  creasesAfter_ = std::move(creases);
   inverses_.assign(edits_.size(), MeshEdit());
   status = redoIt();
   if (!status) {
@@ -67,27 +69,37 @@ MStatus LineaSweepCommand::doIt(const MArgList& args) {
 
 MStatus LineaSweepCommand::redoIt() {
   MFnMesh mesh(mesh_);
+  // Creases go by vertex pairs, which the edit renumbers: clear them while the topology changes.
+  creasesBefore_ = host_creases(mesh);
+  set_host_creases(mesh, {});
+  // Takes back the members already applied, so the mesh is as it was.
+  auto take_back = [&](std::size_t applied, const MStatus& why) {
+    for (std::size_t j = applied; j-- > 0;) {
+      MeshEdit unused;
+      apply_mesh_edit(mesh, inverses_[j], unused);
+    }
+    set_host_creases(mesh, creasesBefore_);
+    return fail({mesh_.partialPathName() + ": " + why.errorString()});
+  };
   for (std::size_t i = 0; i < edits_.size(); ++i) {
     MStatus status = apply_mesh_edit(mesh, edits_[i], inverses_[i]);
-    if (!status) {
-      // Take back the members already applied, so the mesh is as it was.
-      for (std::size_t j = i; j-- > 0;) {
-        MeshEdit unused;
-        apply_mesh_edit(mesh, inverses_[j], unused);
-      }
-      return fail({mesh_.partialPathName() + ": " + status.errorString()});
-    }
+    if (!status) return take_back(i, status);
   }
+  MStatus status = set_host_creases(mesh, creasesAfter_);
+  if (!status) return take_back(edits_.size(), status);
   return MS::kSuccess;
 }
 
 MStatus LineaSweepCommand::undoIt() {
   MFnMesh mesh(mesh_);
+  set_host_creases(mesh, {});
   for (std::size_t i = inverses_.size(); i-- > 0;) {
     MeshEdit forward;
     MStatus status = apply_mesh_edit(mesh, inverses_[i], forward);
     if (!status) return fail({mesh_.partialPathName() + ": " + status.errorString()});
   }
+  MStatus status = set_host_creases(mesh, creasesBefore_);
+  if (!status) return fail({mesh_.partialPathName() + ": " + status.errorString()});
   return MS::kSuccess;
 }
 

@@ -5,6 +5,7 @@
 
 #include "maya/MObject.h"
 #include "maya/MPxCommand.h"
+#include "crease_table.h"
 #include "mesh_edit.h"
 
 namespace linea_maya {
@@ -17,9 +18,9 @@ class LineaSweepCommand : public MPxCommand {
 
   // Parses the flags and the selection, asks Linea for the edits, then redoIt().
   MStatus doIt(const MArgList& args) override;
-  // Applies the edits to the host mesh in order.
+  // Applies the edits to the host mesh in order, then Linea's creases.
   MStatus redoIt() override;
-  // Applies their inverses in reverse order.
+  // Applies their inverses in reverse order, then the creases from before.
   MStatus undoIt() override;
   // Only a command that changed the mesh joins the undo queue.
   bool isUndoable() const override { return !edits_.empty(); }
@@ -31,6 +32,8 @@ class LineaSweepCommand : public MPxCommand {
   MDagPath mesh_;
   std::vector<MeshEdit> edits_;     // one per inserted member, in the order they apply
   std::vector<MeshEdit> inverses_;  // filled as each edit is applied
+  CreaseTable creasesBefore_;       // the host's creases, read as redoIt starts
+  CreaseTable creasesAfter_;        // Linea's creases after the insertion
 };
 
 }  // namespace linea_maya

@@ -34,7 +34,9 @@ MStatus surface_from_mesh(const MDagPath& path, SurfaceHandle& out, std::vector<
     return MS::kFailure;
   }
   out.reset(surface);
-  return MS::kSuccess;
+  const MStatus passed = pass_creases_to_linea(surface, host_creases(mesh));
+  if (!passed) errors.push_back(path.partialPathName() + ": " + passed.errorString());
+  return passed;
 }
 
 linea_sweep_params sweep_params(const SweepRequest& r, const SweepSelection& s) {
@@ -62,7 +64,8 @@ linea_sweep_params sweep_params(const SweepRequest& r, const SweepSelection& s) 
 }  // namespace
 
 MStatus insert_with_linea(const SweepRequest& request, const SweepSelection& selection,
-                          std::vector<MeshEdit>& edits, std::vector<std::string>& errors) {
+                          std::vector<MeshEdit>& edits, CreaseTable& creasesAfter,
+                          std::vector<std::string>& errors) {
   SurfaceHandle surface;
   if (!surface_from_mesh(selection.mesh, surface, errors)) return MS::kFailure;
   linea_sweep_params params = sweep_params(request, selection);
@@ -114,7 +117,14 @@ MStatus insert_with_linea(const SweepRequest& request, const SweepSelection& sel
       return MS::kFailure;
     }
   }
+  CreaseTable creases;
+  MStatus ok = linea_creases(surface.get(), creases);
+  if (!ok) {
+    errors.push_back(ok.errorString());
+    return MS::kFailure;
+  }
   edits = std::move(read);
+  creasesAfter = std::move(creases);
   return MS::kSuccess;
 }
 

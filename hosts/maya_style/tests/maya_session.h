@@ -60,7 +60,7 @@ inline bool same_bits(const MPoint& a, const MPoint& b) {
          std::memcmp(&a.z, &b.z, sizeof(double)) == 0;
 }
 
-// Every position bit-identical and every face loop equal.
+// Every position bit-identical, every face loop and crease equal.
 inline void expect_identical(const HostMesh& actual, const HostMesh& expected) {
   ASSERT_EQ(actual.points.size(), expected.points.size());
   ASSERT_EQ(actual.polygons.size(), expected.polygons.size());
@@ -68,6 +68,7 @@ inline void expect_identical(const HostMesh& actual, const HostMesh& expected) {
     EXPECT_TRUE(same_bits(actual.points[v], expected.points[v])) << "vertex " << v;
   for (std::size_t f = 0; f < actual.polygons.size(); ++f)
     EXPECT_EQ(actual.polygons[f], expected.polygons[f]) << "face " << f;
+  EXPECT_EQ(actual.edgeCreases, expected.edgeCreases);
 }
 
 // The host mesh as a Linea surface, for computing reference results directly.

@@ -161,6 +161,65 @@ TEST_F(MayaSession, AClosedEdgeLoopGivesAClosedRib) {
   expect_identical(plane(), before);
 }
 
+TEST_F(MayaSession, CreasesFollowLineaAndComeBackOnUndo) {
+  // A crease the host already has, away from the feature, on edge (2, 3).
+  HostMesh creased = plane();
+  creased.edgeCreases[{2, 3}] = 1.5;
+  maya.addMesh("pPlane1", creased);
+  const HostMesh before = plane();
+  select_path(kRow3);
+  ASSERT_TRUE(maya.executeCommand("lineaSweep -type rib -crease 3")) << error_text();
+
+  // Linea's own result, the host crease given to it too.
+  linea_surface s = surface_of(before);
+  ASSERT_EQ(linea_surface_set_edge_sharpness(s, 2, 3, 1.5), LINEA_OK);
+  const std::vector<double> section = section_of(tent_curve());
+  const std::vector<int32_t> directrix(kRow3.begin(), kRow3.end());
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = section.data();
+  p.section_point_count = section.size() / 3;
+  p.directrix = directrix.data();
+  p.directrix_count = directrix.size();
+  p.crease_sharpness = 3.0;
+  ASSERT_EQ(linea_surface_insert_sweep(s, &p, nullptr, nullptr), LINEA_OK) << linea_last_error_message();
+  size_t count = 0;
+  ASSERT_EQ(linea_surface_level_crease_count(s, 0, &count), LINEA_OK);
+  std::vector<int32_t> ends(2 * count);
+  std::vector<double> sharpness(count);
+  ASSERT_EQ(linea_surface_level_creases(s, 0, ends.data(), sharpness.data(), count), LINEA_OK);
+  std::map<std::pair<int, int>, double> expected;
+  for (size_t i = 0; i < count; ++i) expected[std::minmax(ends[2 * i], ends[2 * i + 1])] = sharpness[i];
+  linea_surface_release(s);
+
+  EXPECT_GT(count, 10u);  // the feature's boundary edges, both sides
+  EXPECT_EQ(expected.at({2, 3}), 1.5);
+  EXPECT_EQ(plane().edgeCreases, expected);
+  const auto after = plane().edgeCreases;
+  ASSERT_TRUE(maya.undo());
+  EXPECT_EQ(plane().edgeCreases, before.edgeCreases);
+  expect_identical(plane(), before);
+  ASSERT_TRUE(maya.redo());
+  EXPECT_EQ(plane().edgeCreases, after);
+}
+
+TEST_F(MayaSession, TheSessionOfTheDocsRuns) {
+  // docs/hosts-maya-style.md, "An example session".
+  const HostMesh before = plane();
+  ASSERT_TRUE(maya.select({"pPlane1.vtx[35:41]", "curve1"}));
+  ASSERT_TRUE(maya.executeCommand("lineaSweep -type groove -k0 0.3 -k1 1")) << error_text();
+  const HostMesh grooved = plane();
+  ASSERT_TRUE(maya.undo());
+  expect_identical(plane(), before);
+  ASSERT_TRUE(maya.redo());
+  expect_identical(plane(), grooved);
+  ASSERT_TRUE(maya.select({"pPlane1.vtx[12:14]", "curve1"}));
+  ASSERT_TRUE(maya.executeCommand("lineaSweep -t rib -pattern translation 2 -step 5 0 0")) << error_text();
+  EXPECT_EQ(maya.result(), "2");
+  EXPECT_EQ(maya.undoQueueLength(), 2u);
+  EXPECT_TRUE(maya.errors().empty()) << error_text();
+}
+
 TEST_F(MayaSession, UnloadingThePluginRemovesTheCommand) {
   EXPECT_TRUE(maya.hasCommand("lineaSweep"));
   ASSERT_TRUE(maya.unloadPlugin());

@@ -1,6 +1,8 @@
 // MFnMesh over the stand-in scene's HostMesh.
 #include "maya/MFnMesh.h"
 
+#include <algorithm>
+
 #include "host_shapes.h"
 #include "stand_in_maya.h"
 
@@ -62,6 +64,36 @@ MStatus MFnMesh::getEdgeVertices(int edgeId, int2& vertexList) const {
   if (edgeId < 0 || static_cast<std::size_t>(edgeId) >= all.size()) return out_of_range("edge", edgeId, all.size());
   vertexList[0] = all[edgeId].first;
   vertexList[1] = all[edgeId].second;
+  return MS::kSuccess;
+}
+
+MStatus MFnMesh::getCreaseEdges(MUintArray& edgeIds, MDoubleArray& creaseData) const {
+  if (!mesh_) return MS::kFailure;
+  edgeIds.clear();
+  creaseData.clear();
+  const auto& all = edges();
+  for (std::size_t e = 0; e < all.size(); ++e) {
+    const std::pair<int, int> key = std::minmax(all[e].first, all[e].second);
+    auto found = mesh_->edgeCreases.find(key);
+    if (found == mesh_->edgeCreases.end()) continue;
+    edgeIds.push_back(static_cast<unsigned int>(e));
+    creaseData.push_back(found->second);
+  }
+  return MS::kSuccess;
+}
+
+MStatus MFnMesh::setCreaseEdges(const MUintArray& edgeIds, const MDoubleArray& creaseData) {
+  if (!mesh_) return MS::kFailure;
+  if (edgeIds.size() != creaseData.size())
+    return MStatus(MS::kInvalidParameter, "setCreaseEdges: one crease value per edge is needed");
+  const auto& all = edges();
+  for (unsigned int e : edgeIds)
+    if (e >= all.size()) return out_of_range("edge", static_cast<int>(e), all.size());
+  for (std::size_t i = 0; i < edgeIds.size(); ++i) {
+    const std::pair<int, int> key = std::minmax(all[edgeIds[i]].first, all[edgeIds[i]].second);
+    if (creaseData[i] > 0.0) mesh_->edgeCreases[key] = creaseData[i];
+    else mesh_->edgeCreases.erase(key);
+  }
   return MS::kSuccess;
 }
 

@@ -22,6 +22,9 @@ class MFnMesh {
   int polygonVertexCount(int polygonId) const;
   MStatus getPolygonVertices(int polygonId, MIntArray& vertexList) const;
   MStatus getEdgeVertices(int edgeId, int2& vertexList) const;
+  // Creased edges and their sharpness; setting 0 removes a crease.
+  MStatus getCreaseEdges(MUintArray& edgeIds, MDoubleArray& creaseData) const;
+  MStatus setCreaseEdges(const MUintArray& edgeIds, const MDoubleArray& creaseData);
 
   // The stand-in host's primitives for editing a mesh in place by index
   // (Maya itself renumbers on deleteFace/addPolygon; see docs/hosts-maya-style.md).

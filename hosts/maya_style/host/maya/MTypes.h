@@ -6,6 +6,8 @@
 
 using MString = std::string;
 using MIntArray = std::vector<int>;
+using MUintArray = std::vector<unsigned int>;
+using MDoubleArray = std::vector<double>;
 using MStringArray = std::vector<std::string>;
 using int2 = int[2];
 
