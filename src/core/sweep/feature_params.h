@@ -83,8 +83,10 @@ struct FeatureParams {
   SectionParams section;
   DirectrixParams directrix;
   ScalingParams scaling;
-  // The level the feature is inserted at (SPEC 2.4); -1 means the default,
-  // one below the surface's working level.
+  // The level the feature is inserted at (SPEC 2.4): 0 or -1 (the default)
+  // the control mesh; k >= 1 level k of the refined surface, which then
+  // becomes the control mesh (see insert_feature). Directrix vertex indices
+  // are indices of that level's mesh.
   int32_t insertion_level = -1;
   // Semi-sharp crease on the feature boundary (SPEC 2.7); 0 = smooth attachment.
   double crease_sharpness = 0.0;

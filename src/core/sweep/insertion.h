@@ -23,8 +23,12 @@ struct InsertionResult {
 
 // Checks every parameter (all failures at once), builds the feature and
 // applies it as one local edit of the control mesh. On any diagnostic the
-// surface is left exactly as it was. The feature goes into the control
-// mesh (insertion level 0); other levels are reported as not buildable yet.
+// surface is left exactly as it was. Insertion level 0 (or -1, the default)
+// puts the feature into the control mesh as a local edit. Level k >= 1
+// inserts it into level k of the refined surface: that mesh, with the
+// feature, becomes the control mesh (the edit replaces every vertex and
+// face), directrix indices and curve snapping refer to level k, and a
+// surface that was refined to n > k is refined to n - k again.
 // A boss or pocket's closed section is snapped onto an edge loop and the
 // region inside it swept along the directrix curve (region_sweep.h).
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
