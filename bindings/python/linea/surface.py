@@ -25,7 +25,7 @@ def _options(scheme, boundary):
     return options
 
 
-def face_arrays(faces):
+def _faces_to_c(faces):
     """face_sizes and face_vertices (C arrays) and their lengths from faces given as a
     list of vertex loops, or as an (n, k) integer array of n faces of k vertices."""
     if faces is None:
@@ -60,7 +60,7 @@ class Surface(Handle):
     def from_arrays(cls, positions, faces, scheme=None, boundary=None):
         """A surface from positions (n by 3, flat or nested) and faces (vertex loops)."""
         points, vertex_count = _arrays.doubles(positions, 3, "positions")
-        face_sizes, face_count, face_vertices, face_vertex_count = face_arrays(faces)
+        face_sizes, face_count, face_vertices, face_vertex_count = _faces_to_c(faces)
         handle = _capi.linea_surface()
         call("linea_surface_create", byref(_options(scheme, boundary)), points, vertex_count,
              face_sizes, face_count, face_vertices, face_vertex_count, byref(handle))
