@@ -60,9 +60,9 @@ TEST_F(LineaRefuses, AMixedScaleWithItsMaximumAtAnEnd) {
   EXPECT_NE(error_text().find("(flag -p/-portion)"), std::string::npos) << error_text();
 }
 
-TEST_F(LineaRefuses, AnInsertionLevelLineaCannotBuild) {
-  const auto lines = refused("lineaSweep -level 2");
-  EXPECT_TRUE(has_line(lines, "lineaSweep: insertion_level (flag -l/-level): ", "[feature_not_buildable]")) << error_text();
+TEST_F(LineaRefuses, AnInsertionLevelBelowTheDefault) {
+  const auto lines = refused("lineaSweep -level -2");
+  EXPECT_TRUE(has_line(lines, "lineaSweep: insertion_level (flag -l/-level): ", "[insertion_level_invalid]")) << error_text();
 }
 
 TEST_F(LineaRefuses, APathAlongTheBoundary) {
