@@ -177,6 +177,45 @@ TEST(SweepBossPocket, BossOnATorusKeepsItClosed) {
   EXPECT_GT(std::hypot(top[0], top[1]), std::hypot(centre[0], centre[1]) + 0.1);
 }
 
+// A pocket in the side of a vase of revolution (its bottom pole an
+// extraordinary vertex): the outline round 2 x 2 faces of rings 4..6 is not
+// planar, the floor sinks towards the axis, the pole is untouched.
+TEST(SweepBossPocket, PocketInTheSideOfAVase) {
+  const int segments = 12;
+  subdiv::Surface surface(to_mesh_data(test::vase_of_revolution(8, segments)), {});
+  const mesh::MeshData before = surface.control_mesh().to_mesh_data();
+  const auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + s; };
+  FeatureParams p;
+  p.feature_class = FeatureClass::pocket;
+  for (auto [r, s] : {std::pair{4, 0}, {4, 1}, {4, 2}, {5, 2}, {6, 2}, {6, 1}, {6, 0}, {5, 0}}) {
+    const int32_t v = ring(r, s);
+    p.section.points.push_back({before.positions[3 * v], before.positions[3 * v + 1], before.positions[3 * v + 2]});
+  }
+  p.section.closed = true;
+  const int32_t middle = ring(5, 1);
+  const Vec3 centre{before.positions[3 * middle], before.positions[3 * middle + 1], before.positions[3 * middle + 2]};
+  p.directrix.curve = {centre, {centre[0] * 1.2, centre[1] * 1.2, centre[2]}};  // drawn outwards
+  const InsertionResult done = insert_feature(surface, p);
+  ASSERT_TRUE(done.diagnostics.empty()) << to_string(done.diagnostics.front());
+  const mesh::ControlMesh& mesh = surface.control_mesh();
+  EXPECT_EQ(done.influence_faces, 4u);
+  EXPECT_EQ(done.edit.removed_vertices, (std::vector<int32_t>{middle}));
+  const mesh::TopologySummary s = mesh.summary(mesh::Scheme::catmull_clark);
+  EXPECT_EQ(s.euler_characteristic, 1);  // a disc, as before
+  EXPECT_EQ(s.boundary_loops, 1u);
+  EXPECT_NO_THROW(mesh::ControlMesh check(mesh.to_mesh_data()));
+  EXPECT_EQ(mesh.valence(0), static_cast<std::size_t>(segments));
+  for (int32_t v = 0; v < static_cast<int32_t>(before.vertex_count()); ++v) {
+    if (v == middle) continue;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(mesh.position(after(done.edit, v))[c], before.positions[3 * v + c]) << v;
+  }
+  // The floor's middle vertex went in, towards the axis, not out.
+  const auto& floor = mesh.position(done.edit.added_vertices.back());
+  EXPECT_LT(std::hypot(floor[0], floor[1]), std::hypot(centre[0], centre[1]) - 0.1);
+  surface.refine(2);
+  EXPECT_EQ(surface.refined_level(), 2);
+}
+
 TEST(SweepBossPocket, RefusalsNameTheParameterAndChangeNothing) {
   subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, ny)), {});
   const std::string before = digest(surface);
