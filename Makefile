@@ -5,6 +5,10 @@
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 BENCH_BUILD ?= build-bench
+FUZZ_BUILD ?= build-fuzz
+TSAN_BUILD ?= build-tsan
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= obj ply off bspline model capi_calls cli_args
 JOBS ?= 2
 CMAKE ?= cmake
 CTEST ?= ctest
@@ -16,7 +20,7 @@ CLI = $(BUILD)/src/cli/linea
 CONFIGURE = $(CMAKE) -S . $(CMAKE_ARGS)
 BUILD_ALL = $(CMAKE) --build
 
-.PHONY: all deps demo test sanitize bench docs clean
+.PHONY: all deps demo test sanitize fuzz tsan bench docs clean
 
 all: test
 
@@ -39,6 +43,34 @@ sanitize: deps
 	$(BUILD_ALL) $(ASAN_BUILD) -j$(JOBS)
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(CTEST) --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
+
+# The libFuzzer targets of tests/fuzz (clang, ASan+UBSan), each run FUZZ_SECONDS seconds from
+# its seed corpus; new inputs go to $(FUZZ_BUILD)/corpus/TARGET, crashes to $(FUZZ_BUILD)/crash-TARGET-*.
+# liblinea.so takes clang's shared ASan runtime, loaded after libstdc++: hence verify_asan_link_order=0.
+fuzz: deps
+	CC=clang CXX=clang++ $(CONFIGURE) -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DLINEA_FUZZ=ON -DLINEA_BUILD_TESTS=OFF -DLINEA_BUILD_DOCS=OFF
+	$(BUILD_ALL) $(FUZZ_BUILD) -j$(JOBS)
+	@set -e; for target in $(FUZZ_TARGETS); do \
+	  corpus=$(FUZZ_BUILD)/corpus/$$target; log=$(FUZZ_BUILD)/fuzz-$$target.log; \
+	  mkdir -p $$corpus; \
+	  echo "== fuzz_$$target: $(FUZZ_SECONDS) s"; \
+	  if ! ASAN_OPTIONS=verify_asan_link_order=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	       $(FUZZ_BUILD)/tests/fuzz/fuzz_$$target -max_total_time=$(FUZZ_SECONDS) \
+	       -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/crash-$$target- \
+	       $$corpus $(FUZZ_BUILD)/tests/fuzz/seeds/$$target > $$log 2>&1; then \
+	    tail -n 40 $$log; echo "fuzz_$$target: crashed (input in $(FUZZ_BUILD)/crash-$$target-*)"; exit 1; \
+	  fi; \
+	  grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)" $$log; \
+	done
+
+# The C API and nasty-mesh tests (the threads test among them) under ThreadSanitizer.
+tsan: deps
+	$(CONFIGURE) -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DLINEA_TSAN=ON -DLINEA_BUILD_DOCS=OFF
+	$(BUILD_ALL) $(TSAN_BUILD) -j$(JOBS)
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  $(CTEST) --test-dir $(TSAN_BUILD) --output-on-failure -j$(JOBS) -R '^(capi|nasty)\.'
 
 # Google Benchmark programs (tests/bench), built by the `benchmarks` target.
 bench: deps

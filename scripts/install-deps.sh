@@ -16,6 +16,8 @@ LINEA_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # docs (Doxygen without dot) and the ABI baseline check (abidw, abidiff)
   doxygen abigail-tools
+  # fuzzing and ThreadSanitizer (make fuzz, make tsan): clang with libFuzzer and its sanitizer runtimes
+  clang libclang-rt-14-dev
   # MeshLab filter plug-in (hosts/meshlab): MeshLab, the Qt 5 and GLEW headers it was built
   # with, Xvfb for the headless meshlabserver test, dpkg-dev to unpack its source package
   meshlab qtbase5-dev libqt5opengl5-dev libqt5xmlpatterns5-dev libglew-dev xvfb xauth dpkg-dev

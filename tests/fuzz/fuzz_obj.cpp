@@ -1,0 +1,7 @@
+// libFuzzer target: the Wavefront OBJ reader with OpenSubdiv's t tags, through linea_surface_create_from_file.
+#include "fuzz_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  linea_fuzz::load_mesh_file(data, size, ".obj");
+  return 0;
+}
