@@ -1,5 +1,5 @@
 // lineaSweep flag errors: each case answered with its own sentence naming the flag, the host mesh unchanged.
-#include "maya_session.h"
+#include "stand_in_scene.h"
 
 namespace maya_style_test {
 namespace {
@@ -11,7 +11,7 @@ struct BadFlags {
 
 void PrintTo(const BadFlags& bad, std::ostream* os) { *os << bad.line; }
 
-class BadFlagsTest : public MayaSession, public ::testing::WithParamInterface<BadFlags> {};
+class BadFlagsTest : public StandInMayaTest, public ::testing::WithParamInterface<BadFlags> {};
 
 TEST_P(BadFlagsTest, IsRefusedWithItsOwnErrorAndChangesNothing) {
   select_path(kRow3);
@@ -26,7 +26,7 @@ TEST_P(BadFlagsTest, IsRefusedWithItsOwnErrorAndChangesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    MayaSession, BadFlagsTest,
+    StandInMayaTest, BadFlagsTest,
     ::testing::Values(
         BadFlags{"lineaSweep -colour red", "-colour: not a flag of this command"},
         BadFlags{"lineaSweep -k", "-k/-scale: needs 1 value, but none was given"},
@@ -72,7 +72,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "-st/-step: conflicts with -pattern rotation, which uses -angle"},
         BadFlags{"lineaSweep -pattern rotation 3", "-ang/-angle: -pattern rotation needs -angle (degrees)"}));
 
-TEST_F(MayaSession, NegativeNumbersAreValuesNotFlags) {
+TEST_F(StandInMayaTest, NegativeNumbersAreValuesNotFlags) {
   select_path(kRow3);
   // -k -1 reaches Linea, which refuses the factor (and names the flag).
   EXPECT_FALSE(maya.executeCommand("lineaSweep -k -1"));
@@ -80,12 +80,12 @@ TEST_F(MayaSession, NegativeNumbersAreValuesNotFlags) {
   EXPECT_NE(error_text().find("[negative_scale]"), std::string::npos) << error_text();
 }
 
-TEST_F(MayaSession, AnUnclosedQuoteIsTheHostsError) {
+TEST_F(StandInMayaTest, AnUnclosedQuoteIsTheHostsError) {
   EXPECT_FALSE(maya.executeCommand("lineaSweep \"-type rib"));
   EXPECT_EQ(error_text(), "a quote is not closed: lineaSweep \"-type rib\n");
 }
 
-TEST_F(MayaSession, AnUnknownCommandIsTheHostsError) {
+TEST_F(StandInMayaTest, AnUnknownCommandIsTheHostsError) {
   EXPECT_FALSE(maya.executeCommand("lineaSwep -type rib"));
   EXPECT_EQ(error_text(), "Cannot find procedure \"lineaSwep\".\n");
 }

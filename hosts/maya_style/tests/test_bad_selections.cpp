@@ -1,13 +1,13 @@
 // lineaSweep selection errors: no path, a branching path, components of two meshes, a missing curve, each with its own error and the host mesh unchanged.
-#include "maya_session.h"
+#include "stand_in_scene.h"
 
 namespace maya_style_test {
 namespace {
 
-class BadSelection : public MayaSession {
+class BadSelection : public StandInMayaTest {
  protected:
   void SetUp() override {
-    MayaSession::SetUp();
+    StandInMayaTest::SetUp();
     maya.addMesh("pPlane2", grid_mesh(4, 4));
     HostCurve quadratic = tent_curve();
     quadratic.degree = 2;

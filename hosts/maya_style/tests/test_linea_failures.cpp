@@ -1,10 +1,10 @@
 // lineaSweep when Linea refuses the feature: every diagnostic shown with its parameter and flag, the host mesh unchanged.
-#include "maya_session.h"
+#include "stand_in_scene.h"
 
 namespace maya_style_test {
 namespace {
 
-class LineaRefuses : public MayaSession {
+class LineaRefuses : public StandInMayaTest {
  protected:
   // Runs `line` on row 3 and `curve`; returns the displayed lines after checking nothing changed.
   std::vector<std::string> refused(const std::string& line, const std::string& curve = "curve1") {

@@ -1,7 +1,7 @@
 // lineaSweep patterns on the stand-in host: several selected paths, generated translations and rotations, undone and redone.
 #include <cmath>
 
-#include "maya_session.h"
+#include "stand_in_scene.h"
 
 namespace maya_style_test {
 namespace {
@@ -18,7 +18,7 @@ linea_sweep_params tent_params(const std::vector<double>& section, linea_feature
   return p;
 }
 
-TEST_F(MayaSession, SeveralSelectedPathsInsertOnePattern) {
+TEST_F(StandInMayaTest, SeveralSelectedPathsInsertOnePattern) {
   const HostMesh before = plane();
   std::vector<std::string> names = edge_names("pPlane1", plane(), kRow1);
   for (const std::string& e : edge_names("pPlane1", plane(), kRow4)) names.push_back(e);
@@ -49,7 +49,7 @@ TEST_F(MayaSession, SeveralSelectedPathsInsertOnePattern) {
   expect_identical(plane(), after);
 }
 
-TEST_F(MayaSession, GeneratedTranslationPatternMatchesLinea) {
+TEST_F(StandInMayaTest, GeneratedTranslationPatternMatchesLinea) {
   const HostMesh before = plane();
   select_path(kRow1);
   ASSERT_TRUE(maya.executeCommand("lineaSweep -type rib -pattern translation 2 -step 0 3 0")) << error_text();
@@ -77,7 +77,7 @@ TEST_F(MayaSession, GeneratedTranslationPatternMatchesLinea) {
   expect_identical(plane(), after);
 }
 
-TEST_F(MayaSession, GeneratedRotationPatternTurnsThePathAboutTheAxis) {
+TEST_F(StandInMayaTest, GeneratedRotationPatternTurnsThePathAboutTheAxis) {
   // An 8 x 8 grid; row 1, columns 3..5, turned half round (4, 4) lands on row 7.
   maya.addMesh("pPlane2", grid_mesh(8, 8, gentle_height));
   const HostMesh before = *maya.mesh("pPlane2");
@@ -106,7 +106,7 @@ TEST_F(MayaSession, GeneratedRotationPatternTurnsThePathAboutTheAxis) {
   expect_identical(*maya.mesh("pPlane2"), before);
 }
 
-TEST_F(MayaSession, PatternMembersTooCloseAreRefusedWithTheMemberNamed) {
+TEST_F(StandInMayaTest, PatternMembersTooCloseAreRefusedWithTheMemberNamed) {
   const HostMesh before = plane();
   std::vector<std::string> names = edge_names("pPlane1", plane(), kRow3);
   for (const std::string& e : edge_names("pPlane1", plane(), kRow4)) names.push_back(e);

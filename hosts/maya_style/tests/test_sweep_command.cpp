@@ -1,7 +1,7 @@
 // lineaSweep on the stand-in host: the rib applied to the host's own mesh through the edit, undone and redone exactly.
 #include <map>
 
-#include "maya_session.h"
+#include "stand_in_scene.h"
 
 namespace maya_style_test {
 namespace {
@@ -40,7 +40,7 @@ Reference linea_rib(const HostMesh& mesh, const std::vector<int>& path, const Ho
   return r;
 }
 
-TEST_F(MayaSession, RibOnGridMatchesLineaResultOnTheHostMesh) {
+TEST_F(StandInMayaTest, RibOnGridMatchesLineaResultOnTheHostMesh) {
   const HostMesh before = plane();
   select_path(kRow3);
   ASSERT_TRUE(maya.executeCommand("lineaSweep -type rib -k 1")) << error_text();
@@ -71,7 +71,7 @@ TEST_F(MayaSession, RibOnGridMatchesLineaResultOnTheHostMesh) {
   EXPECT_NEAR(top, 0.4, 1e-9);
 }
 
-TEST_F(MayaSession, UndoRestoresTheMeshBitForBitAndRedoReappliesIt) {
+TEST_F(StandInMayaTest, UndoRestoresTheMeshBitForBitAndRedoReappliesIt) {
   const HostMesh before = plane();
   select_path(kRow3);
   ASSERT_TRUE(maya.executeCommand("lineaSweep -type groove"));
@@ -97,7 +97,7 @@ TEST_F(MayaSession, UndoRestoresTheMeshBitForBitAndRedoReappliesIt) {
   EXPECT_FALSE(maya.redo());  // nothing more to redo
 }
 
-TEST_F(MayaSession, TwoCommandsUndoInReverseOrder) {
+TEST_F(StandInMayaTest, TwoCommandsUndoInReverseOrder) {
   const HostMesh before = plane();
   select_path(kRow3);
   ASSERT_TRUE(maya.executeCommand("lineaSweep -t rib -a 0.5"));
@@ -112,7 +112,7 @@ TEST_F(MayaSession, TwoCommandsUndoInReverseOrder) {
   expect_identical(plane(), before);
 }
 
-TEST_F(MayaSession, VerticesAloneGiveTheSamePathAsEdges) {
+TEST_F(StandInMayaTest, VerticesAloneGiveTheSamePathAsEdges) {
   const HostMesh before = plane();
   std::vector<std::string> names;
   for (int v : kRow3) names.push_back("pPlane1.vtx[" + std::to_string(v) + "]");
@@ -122,7 +122,7 @@ TEST_F(MayaSession, VerticesAloneGiveTheSamePathAsEdges) {
   expect_identical(plane(), linea_rib(before, kRow3, tent_curve()).after);
 }
 
-TEST_F(MayaSession, ASelectedEndVertexMarksWhereThePathStarts) {
+TEST_F(StandInMayaTest, ASelectedEndVertexMarksWhereThePathStarts) {
   // A one-sided section shows the direction: S0 lies on the other side when reversed.
   HostCurve ramp;
   ramp.cvs = {MPoint(-0.3, 0, 0), MPoint(-0.3, 0, 0.3), MPoint(0.3, 0, 0)};
@@ -140,7 +140,7 @@ TEST_F(MayaSession, ASelectedEndVertexMarksWhereThePathStarts) {
   EXPECT_TRUE(differs);
 }
 
-TEST_F(MayaSession, ObjectsOnTheCommandLineReplaceTheActiveSelection) {
+TEST_F(StandInMayaTest, ObjectsOnTheCommandLineReplaceTheActiveSelection) {
   const HostMesh before = plane();
   std::string line = "lineaSweep -type rib";
   for (const std::string& e : edge_names("pPlane1", plane(), kRow3)) line += " " + e;
@@ -149,7 +149,7 @@ TEST_F(MayaSession, ObjectsOnTheCommandLineReplaceTheActiveSelection) {
   expect_identical(plane(), linea_rib(before, kRow3, tent_curve()).after);
 }
 
-TEST_F(MayaSession, AClosedEdgeLoopGivesAClosedRib) {
+TEST_F(StandInMayaTest, AClosedEdgeLoopGivesAClosedRib) {
   const HostMesh before = plane();
   // The loop round columns 3..5 of rows 2..4.
   const std::vector<int> loop = {25, 26, 27, 38, 49, 48, 47, 36, 25};
@@ -161,7 +161,7 @@ TEST_F(MayaSession, AClosedEdgeLoopGivesAClosedRib) {
   expect_identical(plane(), before);
 }
 
-TEST_F(MayaSession, CreasesFollowLineaAndComeBackOnUndo) {
+TEST_F(StandInMayaTest, CreasesFollowLineaAndComeBackOnUndo) {
   // A crease the host already has, away from the feature, on edge (2, 3).
   HostMesh creased = plane();
   creased.edgeCreases[{2, 3}] = 1.5;
@@ -203,8 +203,8 @@ TEST_F(MayaSession, CreasesFollowLineaAndComeBackOnUndo) {
   EXPECT_EQ(plane().edgeCreases, after);
 }
 
-TEST_F(MayaSession, TheSessionOfTheDocsRuns) {
-  // docs/hosts-maya-style.md, "An example session".
+TEST_F(StandInMayaTest, TheExampleOfTheDocsRuns) {
+  // docs/hosts-maya-style.md, "An example".
   const HostMesh before = plane();
   ASSERT_TRUE(maya.select({"pPlane1.vtx[35:41]", "curve1"}));
   ASSERT_TRUE(maya.executeCommand("lineaSweep -type groove -k0 0.3 -k1 1")) << error_text();
@@ -220,7 +220,7 @@ TEST_F(MayaSession, TheSessionOfTheDocsRuns) {
   EXPECT_TRUE(maya.errors().empty()) << error_text();
 }
 
-TEST_F(MayaSession, UnloadingThePluginRemovesTheCommand) {
+TEST_F(StandInMayaTest, UnloadingThePluginRemovesTheCommand) {
   EXPECT_TRUE(maya.hasCommand("lineaSweep"));
   ASSERT_TRUE(maya.unloadPlugin());
   EXPECT_FALSE(maya.hasCommand("lineaSweep"));

@@ -1,4 +1,4 @@
-// A stand-in Maya session for the tests: the plug-in loaded, a grid mesh and section curves in the scene, and mesh comparisons.
+// The stand-in Maya the tests run in: the plug-in loaded, a grid mesh and section curves in the scene, and mesh comparisons.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -114,8 +114,8 @@ inline std::vector<double> section_of(const HostCurve& curve) {
   return points;
 }
 
-// The session: the plug-in loaded, pPlane1 (a 10 x 6 grid) and curve1 (the tent).
-class MayaSession : public ::testing::Test {
+// The plug-in loaded, pPlane1 (a 10 x 6 grid) and curve1 (the tent).
+class StandInMayaTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(maya.loadPlugin(initializePlugin, uninitializePlugin));
