@@ -259,7 +259,9 @@ TEST(FeatureModel, CreasesAfterTheFirstFeatureAreHistoryEntries) {
 }
 
 // 200 random operations: the surface stays a valid 2-manifold with the
-// grid's Euler characteristic, and undoing them all gives back the base.
+// grid's Euler characteristic, each recorded change undoes to the state
+// before it and redoes to the state after it bit for bit, and undoing them
+// all gives back the base.
 TEST(FeatureModel, TwoHundredRandomOperationsKeepTheSurfaceValid) {
   subdiv::Surface surface = bumpy_surface();
   FeatureModel model;
@@ -268,6 +270,8 @@ TEST(FeatureModel, TwoHundredRandomOperationsKeepTheSurfaceValid) {
   std::size_t done = 0;
   for (int step = 0; step < 200; ++step) {
     const std::size_t n = model.size();
+    const Snapshot before = snapshot(surface);
+    const std::size_t undo_before = model.undo_count();
     try {
       switch (pick(7)) {
         case 0:
@@ -304,6 +308,13 @@ TEST(FeatureModel, TwoHundredRandomOperationsKeepTheSurfaceValid) {
     } catch (const Error& error) {
       // Refused operations (a directrix vertex beyond the mesh before that entry, ...) change nothing.
       EXPECT_NE(error.status(), Status::internal_error) << error.what();
+    }
+    if (model.undo_count() == undo_before + 1) {  // a recorded change: undo and redo it once
+      const Snapshot after = snapshot(surface);
+      model.undo(surface);
+      expect_identical(before, snapshot(surface));
+      model.redo(surface);
+      expect_identical(after, snapshot(surface));
     }
     ASSERT_NO_THROW(mesh::ControlMesh(surface.control_mesh().to_mesh_data())) << "step " << step;
     EXPECT_EQ(surface.control_mesh().summary(mesh::Scheme::catmull_clark).euler_characteristic, 1) << step;

@@ -262,6 +262,7 @@ void FeatureModel::commit(subdiv::Surface& current, Regenerated regenerated) {
   entries_ = std::move(regenerated.entries);
   applied_ = std::move(regenerated.applied);
   ids_ = std::move(regenerated.ids);
+  ids_stale_ = false;
 }
 
 std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current, std::size_t index,
