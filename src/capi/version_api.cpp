@@ -1,6 +1,8 @@
 // Version and status-name entry points of the C ABI.
 #include <linea/linea.h>
 
+#include "capi/handles.h"
+
 #define LINEA_STRINGIFY_(x) #x
 #define LINEA_STRINGIFY(x) LINEA_STRINGIFY_(x)
 
@@ -14,7 +16,8 @@ LINEA_API const char* linea_version(void) {
 LINEA_API int32_t linea_version_number(void) { return LINEA_VERSION_NUMBER; }
 
 LINEA_API const char* linea_status_name(linea_status status) {
-  switch (status) {
+  // A C caller may pass any int; reading it as the enum would be undefined behaviour.
+  switch (linea::capi::enum_value(status)) {
     case LINEA_OK: return "LINEA_OK";
     case LINEA_ERROR_INVALID_ARGUMENT: return "LINEA_ERROR_INVALID_ARGUMENT";
     case LINEA_ERROR_INVALID_HANDLE: return "LINEA_ERROR_INVALID_HANDLE";

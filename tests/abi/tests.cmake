@@ -58,3 +58,11 @@ else()
   message(WARNING "abi.compatible is not added: it needs abidw and abidiff (Debian package "
                   "abigail-tools, see scripts/install-deps.sh), python3 and LINEA_ABI_DEBUG_INFO=ON")
 endif()
+
+# --- abi.bad_input_coverage: every LINEA_API function has a tests/capi/test_bad_input_*.cpp call ---
+if(Python3_Interpreter_FOUND)
+  add_test(NAME abi.bad_input_coverage
+    COMMAND "${Python3_EXECUTABLE}" "${LINEA_ABI_TEST_DIR}/check_bad_input_coverage.py"
+            --header "${LINEA_PUBLIC_HEADER}" --tests-dir "${PROJECT_SOURCE_DIR}/tests/capi")
+  set_tests_properties(abi.bad_input_coverage PROPERTIES LABELS "abi")
+endif()
