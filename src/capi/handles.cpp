@@ -68,11 +68,14 @@ void check_handle(const void* handle, HandleKind kind, const char* parameter) {
   }
 }
 
-void set_error_message(const std::string& message) {
-  const std::size_t n = std::min(message.size(), max_message - 1);
-  std::memcpy(last_error, message.data(), n);
+void set_error_message(const char* prefix, const char* message) noexcept {
+  std::size_t n = 0;
+  for (const char* part : {prefix, message})
+    for (; part != nullptr && *part != '\0' && n < max_message - 1; ++part) last_error[n++] = *part;
   last_error[n] = '\0';
 }
+
+void set_error_message(const char* message) noexcept { set_error_message(nullptr, message); }
 
 void require_capacity(std::size_t capacity, std::size_t needed, const char* parameter,
                       const char* unit) {

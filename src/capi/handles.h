@@ -91,7 +91,11 @@ void publish(std::unique_ptr<T> object, HandleKind kind, Handle* out) {
   *out = object.release();
 }
 
-void set_error_message(const std::string& message);
+// Copy into the thread-local buffer without allocating: they run in the
+// firewall's handlers, where a bad_alloc would escape a noexcept function.
+void set_error_message(const char* message) noexcept;
+void set_error_message(const char* prefix, const char* message) noexcept;
+inline void set_error_message(const std::string& message) { set_error_message(message.c_str()); }
 
 // Throws Error(invalid_argument) when a required pointer is NULL.
 inline void require(const void* pointer, const char* parameter) {
@@ -136,7 +140,7 @@ linea_status guarded(Body&& body) noexcept {
     set_error_message("out of memory: the operation was abandoned and nothing changed");
     return LINEA_ERROR_OUT_OF_MEMORY;
   } catch (const std::exception& error) {
-    set_error_message(std::string("internal error: ") + error.what());
+    set_error_message("internal error: ", error.what());
     return LINEA_ERROR_INTERNAL;
   } catch (...) {
     set_error_message("internal error: unknown exception");

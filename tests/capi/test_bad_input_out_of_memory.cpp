@@ -94,6 +94,31 @@ TEST(OutOfMemory, TheInjectionReachesTheLibrary) {
   linea_surface_release(s);
 }
 
+// A call that fails for another reason must still answer when the memory runs
+// out while its message is being written (the firewall's handlers used to
+// build a std::string, and a bad_alloc there escaped noexcept: std::terminate).
+TEST(OutOfMemory, AFailedCallsMessageNeedsNoMemory) {
+  linea_surface s = create(cube());
+  const uint64_t before = surface_hash(s);
+  for (long n = 1;; ++n) {
+    allocations = 0;
+    fail_at = n;
+    const linea_status status = linea_surface_set_vertex_sharpness(s, 123456, 1.0);
+    const bool fired = allocations >= n;
+    fail_at = 0;
+    EXPECT_TRUE(status == LINEA_ERROR_OUT_OF_MEMORY || status == LINEA_ERROR_OUT_OF_RANGE ||
+                status == LINEA_ERROR_INVALID_ARGUMENT)
+        << linea_status_name(status);
+    EXPECT_STRNE(linea_last_error_message(), "");
+    if (!fired) {
+      EXPECT_NE(std::string(linea_last_error_message()).find("123456"), std::string::npos);
+      break;
+    }
+  }
+  EXPECT_EQ(surface_hash(s), before);
+  linea_surface_release(s);
+}
+
 TEST(OutOfMemory, Create) {
   const TestMesh m = grid(4, 3, [](int i, int j) { return 0.1 * i * j; });
   linea_surface s = nullptr;
@@ -172,8 +197,10 @@ TEST(OutOfMemory, DISABLED_InsertSweepPattern) {
   linea_surface_release(s);
 }
 
-// Disabled: a failed allocation in linea_bspline_apply_character_line ends in
-// std::terminate (an exception escapes the noexcept firewall). Enable when fixed.
+// Disabled: with a failing allocation this character line is refused by
+// charline::plan_feature instead of answering OUT_OF_MEMORY (to be looked at).
+// It first found that a failed call's message allocated in the firewall
+// (std::terminate under memory exhaustion; see AFailedCallsMessageNeedsNoMemory).
 TEST(OutOfMemory, DISABLED_ApplyCharacterLine) {
   std::vector<double> points;
   for (int i = 0; i < 8; ++i)
