@@ -553,7 +553,14 @@ typedef enum linea_field {
   LINEA_FIELD_GAUSSIAN = 1,   /**< Gaussian curvature K of the limit surface. */
   LINEA_FIELD_MEAN = 2,       /**< Mean curvature H of the limit surface. */
   LINEA_FIELD_ISOPHOTE = 3,   /**< Isophote value ⟨N, B⟩ of the limit normal N and light direction B. */
-  LINEA_FIELD_REFLECTION = 4  /**< Reflection-line value of the light line A + tB seen from the camera. */
+  LINEA_FIELD_REFLECTION = 4, /**< Reflection-line value of the light line A + tB seen from the eye O. */
+  LINEA_FIELD_HIGHLIGHT = 5,  /**< Highlight-line value ⟨B × N, A − Q⟩ at point Q: 0 where the normal
+                                   line at Q meets the light line A + tB. */
+  LINEA_FIELD_SILHOUETTE = 6, /**< Silhouette value ⟨N, (O − Q) / |O − Q|⟩: 0 on the silhouette seen
+                                   from the eye O. */
+  LINEA_FIELD_DEVIATION = 7   /**< Distance of each point to a reference surface (≥ 0); needs a
+                                   reference surface (linea_render_options::reference,
+                                   linea_field_options::reference). Subdivision surfaces only. */
 } linea_field;
 
 /** Gaussian and mean curvature of the limit surface at every vertex of
@@ -591,6 +598,13 @@ typedef struct linea_render_options {
   double camera_target[3];    /**< Point looked at (default 0,0,0). */
   double camera_up[3];        /**< Up direction (default 0,0,1). */
   double field_of_view;       /**< Vertical field of view in degrees, in (0, 180) (default 35). */
+  linea_surface reference;    /**< ::LINEA_FIELD_DEVIATION: the surface measured against (default NULL). */
+  int32_t reference_level;    /**< Level of @c reference whose limit points and faces are measured
+                                   against: -1 (default) for its highest held level. */
+  int32_t lines;              /**< Light lines drawn over the surface in black: 0 (default) for none,
+                                   else 1..64 level sets of the field at values evenly spaced over
+                                   the open range (−range, range); 1 draws the zero level, i.e.
+                                   reflection and highlight lines and the silhouette. */
 } linea_render_options;
 
 /** Fills @p options with defaults and sets struct_size.
@@ -606,6 +620,126 @@ LINEA_API linea_status linea_render_options_init(linea_render_options* options);
 LINEA_API linea_status linea_surface_render_png(linea_surface surface,
                                                 const linea_render_options* options,
                                                 const char* path);
+
+/** Principal curvatures and directions of the limit surface at every vertex
+ * of level @p level (at the limit point of the vertex), with the sign
+ * convention of linea_surface_limit_curvature(): k1 ≥ k2, K = k1 k2,
+ * H = (k1 + k2) / 2; direction1 is the unit tangent of k1 and direction2 =
+ * N × direction1. At an umbilic (e.g. a sphere) every tangent is principal
+ * and the directions are one orthonormal pair. Where the normal is undefined
+ * all values are 0. Nothing is written on failure.
+ * @param surface the surface to evaluate.
+ * @param level 0 for the control mesh, else a level made by linea_surface_refine().
+ * @param k1 NULL or one double per vertex: receives the larger principal curvature.
+ * @param k2 NULL or one double per vertex: receives the smaller principal curvature.
+ * @param direction1 NULL or 3 doubles per vertex: receives the direction of k1.
+ * @param direction2 NULL or 3 doubles per vertex: receives the direction of k2
+ *        (at least one of the four outputs is required).
+ * @param capacity number of vertices each output holds. */
+LINEA_API linea_status linea_surface_limit_principal(linea_surface surface, int32_t level,
+                                                     double* k1, double* k2, double* direction1,
+                                                     double* direction2, size_t capacity);
+
+/** What a field is computed from; fill with linea_field_options_init(). */
+typedef struct linea_field_options {
+  size_t struct_size;         /**< sizeof(linea_field_options), set by init. */
+  linea_field field;          /**< The field; not ::LINEA_FIELD_NONE (default ::LINEA_FIELD_GAUSSIAN). */
+  double light_point[3];      /**< A point A of the light line A + tB (default 0,0,0). */
+  double light_direction[3];  /**< Light direction B of isophotes and of the light line (default 0,0,1);
+                                   must not be zero. */
+  double eye[3];              /**< Eye O of reflection lines and silhouettes (default 3,−4,2.5, the
+                                   default camera position). */
+  linea_surface reference;    /**< ::LINEA_FIELD_DEVIATION: the surface measured against (default NULL). */
+  int32_t reference_level;    /**< Level of @c reference measured against: -1 (default) for its
+                                   highest held level. */
+} linea_field_options;
+
+/** Fills @p options with defaults and sets struct_size.
+ * @param options the struct to fill. */
+LINEA_API linea_status linea_field_options_init(linea_field_options* options);
+
+/** Values of a field at the limit points of every vertex of level @p level,
+ * for a host's own colour map: curvatures as linea_surface_limit_curvature(),
+ * light-line values from the limit normals, deviations as
+ * linea_surface_deviation(). Isophotes are ⟨N, B⟩ = cos of the angle between
+ * the normal and B. Nothing is written on failure.
+ * @param surface the surface to evaluate.
+ * @param level 0 for the control mesh, else a level made by linea_surface_refine().
+ * @param options the field, initialised by linea_field_options_init().
+ * @param values receives one double per vertex.
+ * @param capacity number of doubles @p values holds. */
+LINEA_API linea_status linea_surface_field_values(linea_surface surface, int32_t level,
+                                                  const linea_field_options* options,
+                                                  double* values, size_t capacity);
+
+/** Unsigned distance of the limit point of every vertex of level @p level of
+ * @p surface to @p reference: to the faces of level @p reference_level of
+ * the reference drawn on their limit points (polygons split into
+ * triangles), so refine the reference for a closer approximation of its
+ * limit surface. A surface measured against itself gives 0 everywhere.
+ * Nothing is written on failure.
+ * @param surface the surface measured, e.g. after a feature.
+ * @param level a level held by @p surface.
+ * @param reference the surface measured against, e.g. a clone made before the feature.
+ * @param reference_level a level held by @p reference, or -1 for its highest.
+ * @param distances receives one double per vertex of the level.
+ * @param capacity number of doubles @p distances holds. */
+LINEA_API linea_status linea_surface_deviation(linea_surface surface, int32_t level,
+                                               linea_surface reference, int32_t reference_level,
+                                               double* distances, size_t capacity);
+
+/** Light lines of a field as polylines: the level set field = @p value,
+ * marched over the faces of level @p level drawn on their limit points.
+ * Isophotes at angle θ to B are @p value = cos θ; reflection lines,
+ * highlight lines and silhouettes are @p value = 0. Two calls: first with
+ * @p points, @p line_sizes and @p closed NULL to learn @p point_count and
+ * @p line_count, then with buffers that hold them. Polyline i has
+ * line_sizes[i] consecutive points (3 doubles each); closed[i] is 1 when it
+ * joins its last point to its first (the first point is not repeated).
+ * Nothing is written on failure (a buffer too small included): the first
+ * call, which only counts, is the one that tells the sizes.
+ * @param surface the surface.
+ * @param level 0 for the control mesh, else a level made by linea_surface_refine().
+ * @param options the field, initialised by linea_field_options_init().
+ * @param value the level of the field, finite.
+ * @param point_count receives the total number of points, required.
+ * @param line_count receives the number of polylines, required.
+ * @param points NULL, or receives the points of every polyline one after the other.
+ * @param point_capacity number of points @p points holds.
+ * @param line_sizes NULL, or receives the number of points of each polyline.
+ * @param closed NULL, or receives 1 for a closed polyline, else 0.
+ * @param line_capacity number of polylines @p line_sizes and @p closed each hold. */
+LINEA_API linea_status linea_surface_light_lines(linea_surface surface, int32_t level,
+                                                 const linea_field_options* options, double value,
+                                                 size_t* point_count, size_t* line_count,
+                                                 double* points, size_t point_capacity,
+                                                 int32_t* line_sizes, int32_t* closed,
+                                                 size_t line_capacity);
+
+/** Summary of a field over a region, from linea_surface_field_statistics()
+ * and linea_bspline_field_statistics(). Set struct_size before the call. */
+typedef struct linea_field_statistics {
+  size_t struct_size; /**< sizeof(linea_field_statistics): set it before the call. */
+  size_t count;       /**< Samples summarised. */
+  double min;         /**< Smallest value. */
+  double max;         /**< Largest value. */
+  double mean;        /**< Mean value. */
+  double rms;         /**< Root mean square, sqrt(mean of the squares). */
+} linea_field_statistics;
+
+/** Statistics of a field (as linea_surface_field_values()) over a region of
+ * the vertices of level @p level. Nothing is written on failure.
+ * @param surface the surface.
+ * @param level 0 for the control mesh, else a level made by linea_surface_refine().
+ * @param options the field, initialised by linea_field_options_init().
+ * @param vertices NULL for every vertex of the level, else @p vertex_count
+ *        vertex indices of the level (repeats count again).
+ * @param vertex_count number of indices in @p vertices (≥ 1; ignored when NULL).
+ * @param statistics receives the summary (set its struct_size first). */
+LINEA_API linea_status linea_surface_field_statistics(linea_surface surface, int32_t level,
+                                                      const linea_field_options* options,
+                                                      const int32_t* vertices, size_t vertex_count,
+                                                      linea_field_statistics* statistics);
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -773,6 +907,98 @@ typedef struct linea_charline_report {
 LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
                                                           const linea_charline_params* params,
                                                           linea_charline_report* report);
+/** @} */
+
+/* ------------------------------------------------------------------------ */
+/** @name B-spline surface analysis and pictures
+ * Exact curvature and light-line fields of B-spline surfaces (from their
+ * derivatives, not from a tessellation), light lines as polylines, and
+ * headless pictures. Grids of samples_u by samples_v samples are uniform
+ * over the parameter domain, ends included: sample (a, b), a along u and b
+ * along v, is at index a * samples_v + b. @{ */
+
+/** Principal curvatures and directions at (u, v), with the sign convention
+ * of linea_bspline_evaluate(): normal curvatures are positive where the
+ * surface bends towards the normal du × dv / |du × dv|, k1 ≥ k2. Where the
+ * tangent plane is degenerate the call fails with
+ * ::LINEA_ERROR_INVALID_ARGUMENT. Nothing is written on failure.
+ * @param surface the surface.
+ * @param u, v the parameter, inside the domain.
+ * @param k1 NULL or receives the larger principal curvature.
+ * @param k2 NULL or receives the smaller principal curvature.
+ * @param direction1 NULL or 3 doubles: receives the unit tangent of k1.
+ * @param direction2 NULL or 3 doubles: receives the unit tangent of k2
+ *        (at least one of the four outputs is required). */
+LINEA_API linea_status linea_bspline_curvature(linea_bspline surface, double u, double v,
+                                               double* k1, double* k2, double* direction1,
+                                               double* direction2);
+
+/** Values of a field on a samples_u by samples_v grid of (u, v). Where the
+ * tangent plane is degenerate (a pole) the normal is the limit of its
+ * neighbours' and curvatures are 0. ::LINEA_FIELD_DEVIATION is refused.
+ * Nothing is written on failure.
+ * @param surface the surface.
+ * @param options the field, initialised by linea_field_options_init().
+ * @param samples_u grid samples along u, 2..4096.
+ * @param samples_v grid samples along v, 2..4096.
+ * @param values receives samples_u * samples_v doubles.
+ * @param capacity number of doubles @p values holds. */
+LINEA_API linea_status linea_bspline_field_values(linea_bspline surface,
+                                                  const linea_field_options* options,
+                                                  int32_t samples_u, int32_t samples_v,
+                                                  double* values, size_t capacity);
+
+/** Light lines of a field on a B-spline surface: the level set field =
+ * @p value marched over the quads of a samples by samples grid of exact
+ * surface points and field values. Two calls and outputs as
+ * linea_surface_light_lines().
+ * @param surface the surface.
+ * @param options the field, initialised by linea_field_options_init().
+ * @param samples grid samples per parameter direction, 2..4096.
+ * @param value the level of the field, finite.
+ * @param point_count receives the total number of points, required.
+ * @param line_count receives the number of polylines, required.
+ * @param points NULL, or receives the points of every polyline one after the other.
+ * @param point_capacity number of points @p points holds.
+ * @param line_sizes NULL, or receives the number of points of each polyline.
+ * @param closed NULL, or receives 1 for a closed polyline, else 0.
+ * @param line_capacity number of polylines @p line_sizes and @p closed each hold. */
+LINEA_API linea_status linea_bspline_light_lines(linea_bspline surface,
+                                                 const linea_field_options* options,
+                                                 int32_t samples, double value,
+                                                 size_t* point_count, size_t* line_count,
+                                                 double* points, size_t point_capacity,
+                                                 int32_t* line_sizes, int32_t* closed,
+                                                 size_t line_capacity);
+
+/** Statistics of a field over the parameter rectangle [u0, u1] × [v0, v1]
+ * (inside the domain, u0 ≤ u1, v0 ≤ v1), sampled on a uniform grid of
+ * samples by samples points of the rectangle, ends included.
+ * Nothing is written on failure.
+ * @param surface the surface.
+ * @param options the field, initialised by linea_field_options_init().
+ * @param u0, u1 the u range.
+ * @param v0, v1 the v range.
+ * @param samples grid samples per direction of the rectangle, 2..4096.
+ * @param statistics receives the summary (set its struct_size first). */
+LINEA_API linea_status linea_bspline_field_statistics(linea_bspline surface,
+                                                      const linea_field_options* options,
+                                                      double u0, double u1, double v0, double v1,
+                                                      int32_t samples,
+                                                      linea_field_statistics* statistics);
+
+/** Renders the surface headless and writes a PNG file, like
+ * linea_surface_render_png(): drawn as the quads of a samples by samples
+ * grid of exact points and normals, with exact field values at the grid
+ * points; options->level is ignored, options->wireframe draws the control
+ * net, and ::LINEA_FIELD_DEVIATION is refused. A failed call writes no file.
+ * @param surface the surface to draw.
+ * @param options NULL for defaults, else initialised by linea_render_options_init().
+ * @param samples grid samples per parameter direction, 2..4096.
+ * @param path output file name (UTF-8), e.g. "surface.png". */
+LINEA_API linea_status linea_bspline_render_png(linea_bspline surface,
+                                                const linea_render_options* options,
+                                                int32_t samples, const char* path);
 /** @} */
 
 #ifdef __cplusplus

@@ -1,9 +1,8 @@
-// C entry points for surface analysis and pictures: limit curvature and headless PNG rendering.
+// C entry points for surface analysis and pictures: limit curvature, fields, light lines,
+// deviation, statistics and headless PNG rendering of subdivision surfaces.
 #include <linea/linea.h>
 
 #include <algorithm>
-#include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <set>
@@ -11,12 +10,12 @@
 #include <utility>
 #include <vector>
 
+#include "capi/analysis_support.h"
 #include "capi/handles.h"
+#include "core/analysis/field_values.h"
 #include "core/analysis/light_lines.h"
 #include "core/analysis/limit_curvature.h"
 #include "core/render/camera.h"
-#include "core/render/colour_map.h"
-#include "core/render/png_writer.h"
 #include "core/render/rasteriser.h"
 
 using linea::Error;
@@ -24,80 +23,13 @@ using linea::Status;
 using linea::capi::guarded;
 using linea::capi::require;
 using linea::capi::require_capacity;
+using linea::capi::require_level;
 using linea::capi::surface_of;
 namespace analysis = linea::analysis;
 namespace render = linea::render;
 namespace subdiv = linea::subdiv;
 
 namespace {
-
-constexpr int32_t max_picture_side = 8192;
-
-void require_finite(double value, const std::string& parameter) {
-  if (!std::isfinite(value))
-    throw Error(Status::invalid_argument, parameter + ": must be a finite number");
-}
-
-std::array<double, 3> finite_vector(const double (&v)[3], const std::string& parameter) {
-  for (int i = 0; i < 3; ++i) require_finite(v[i], parameter + "[" + std::to_string(i) + "]");
-  return {v[0], v[1], v[2]};
-}
-
-bool is_zero(const std::array<double, 3>& v) { return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0; }
-
-void require_level(const subdiv::Surface& s, int32_t level, const std::string& parameter) {
-  if (level < 0 || level > s.refined_level()) {
-    throw Error(Status::out_of_range,
-                parameter + ": " + std::to_string(level) + " is not held; the surface has levels 0.." +
-                    std::to_string(s.refined_level()) + " (call linea_surface_refine first)");
-  }
-}
-
-// The caller's options, checked, with the defaults filled in for NULL.
-linea_render_options checked_options(const linea_render_options* options) {
-  linea_render_options o{};
-  linea_render_options_init(&o);
-  if (options == nullptr) return o;
-  if (options->struct_size < sizeof(linea_render_options) ||
-      options->struct_size > (std::size_t{1} << 16)) {
-    throw Error(Status::invalid_argument,
-                "options.struct_size: set it with linea_render_options_init()");
-  }
-  std::memcpy(static_cast<void*>(&o), options, sizeof(o));
-  if (o.width < 1 || o.width > max_picture_side)
-    throw Error(Status::invalid_argument,
-                "options.width: " + std::to_string(o.width) + " is not in 1..8192");
-  if (o.height < 1 || o.height > max_picture_side)
-    throw Error(Status::invalid_argument,
-                "options.height: " + std::to_string(o.height) + " is not in 1..8192");
-  const int32_t field = linea::capi::enum_value(options->field);
-  if (field < LINEA_FIELD_NONE || field > LINEA_FIELD_REFLECTION)
-    throw Error(Status::invalid_argument,
-                "options.field: " + std::to_string(field) + " is not a linea_field");
-  require_finite(o.range, "options.range");
-  finite_vector(o.light_direction, "options.light_direction");
-  finite_vector(o.light_point, "options.light_point");
-  finite_vector(o.camera_position, "options.camera_position");
-  finite_vector(o.camera_target, "options.camera_target");
-  finite_vector(o.camera_up, "options.camera_up");
-  require_finite(o.field_of_view, "options.field_of_view");
-  if (!(o.field_of_view > 0.0 && o.field_of_view < 180.0))
-    throw Error(Status::invalid_argument, "options.field_of_view: must be in (0, 180) degrees");
-  if (o.stripes != 0 && field == LINEA_FIELD_NONE)
-    throw Error(Status::invalid_argument,
-                "options.stripes: needs a field (e.g. LINEA_FIELD_ISOPHOTE), but field is NONE");
-  if ((field == LINEA_FIELD_ISOPHOTE || field == LINEA_FIELD_REFLECTION) &&
-      is_zero(finite_vector(o.light_direction, "options.light_direction")))
-    throw Error(Status::invalid_argument, "options.light_direction: must not be zero");
-  const auto position = finite_vector(o.camera_position, "options.camera_position");
-  const auto target = finite_vector(o.camera_target, "options.camera_target");
-  if (position == target)
-    throw Error(Status::invalid_argument,
-                "options.camera_position: must differ from options.camera_target");
-  if (is_zero(finite_vector(o.camera_up, "options.camera_up")))
-    throw Error(Status::invalid_argument, "options.camera_up: must not be zero");
-  return o;
-}
 
 // Unique edges of the control mesh, for the wireframe overlay.
 render::Wireframe control_wireframe(const subdiv::Surface& s) {
@@ -121,6 +53,18 @@ render::Wireframe control_wireframe(const subdiv::Surface& s) {
   return wire;
 }
 
+// Curvature samples of every vertex of a level, after the shared checks.
+std::vector<analysis::CurvatureSample> vertex_curvature(const subdiv::Surface& s, int32_t level,
+                                                        std::size_t capacity) {
+  const std::size_t needed = s.level_vertex_count(level);
+  require_capacity(capacity, needed, "capacity", "vertices");
+  const analysis::LimitCurvature curvature(s, level);
+  std::vector<analysis::CurvatureSample> samples = curvature.at_vertices();
+  if (samples.size() != needed)
+    throw Error(Status::internal_error, "limit curvature: vertex count mismatch");
+  return samples;
+}
+
 }  // namespace
 
 extern "C" {
@@ -133,16 +77,32 @@ LINEA_API linea_status linea_surface_limit_curvature(linea_surface surface, int3
     require_level(s, level, "level");
     if (!gaussian && !mean)
       throw Error(Status::invalid_argument, "gaussian, mean: both are NULL; pass at least one");
-    const std::size_t needed = s.level_vertex_count(level);
-    require_capacity(capacity, needed, "capacity", "vertices");
     // Computed in full before anything is written, so that a failure writes nothing.
-    const analysis::LimitCurvature curvature(s, level);
-    const std::vector<analysis::CurvatureSample> samples = curvature.at_vertices();
-    if (samples.size() != needed)
-      throw Error(Status::internal_error, "limit curvature: vertex count mismatch");
-    for (std::size_t i = 0; i < needed; ++i) {
+    const auto samples = vertex_curvature(s, level, capacity);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
       if (gaussian) gaussian[i] = samples[i].gaussian;
       if (mean) mean[i] = samples[i].mean;
+    }
+  });
+}
+
+LINEA_API linea_status linea_surface_limit_principal(linea_surface surface, int32_t level,
+                                                     double* k1, double* k2, double* direction1,
+                                                     double* direction2, size_t capacity) {
+  return guarded([&] {
+    const auto& s = surface_of(surface).surface;
+    require_level(s, level, "level");
+    if (!k1 && !k2 && !direction1 && !direction2)
+      throw Error(Status::invalid_argument,
+                  "k1, k2, direction1, direction2: all are NULL; pass at least one");
+    const auto samples = vertex_curvature(s, level, capacity);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (k1) k1[i] = samples[i].k1;
+      if (k2) k2[i] = samples[i].k2;
+      for (std::size_t c = 0; c < 3; ++c) {
+        if (direction1) direction1[3 * i + c] = samples[i].direction1[c];
+        if (direction2) direction2[3 * i + c] = samples[i].direction2[c];
+      }
     }
   });
 }
@@ -168,6 +128,9 @@ LINEA_API linea_status linea_render_options_init(linea_render_options* options) 
       options->camera_up[i] = camera.up[static_cast<std::size_t>(i)];
     }
     options->field_of_view = camera.field_of_view_degrees;
+    options->reference = nullptr;
+    options->reference_level = -1;
+    options->lines = 0;
   });
 }
 
@@ -178,83 +141,121 @@ LINEA_API linea_status linea_surface_render_png(linea_surface surface,
     const auto& s = surface_of(surface).surface;
     require(path, "path");
     if (*path == '\0') throw Error(Status::invalid_argument, "path: must not be empty");
-    const linea_render_options o = checked_options(options);
-    const int32_t level = o.level == -1 ? s.refined_level() : o.level;
-    require_level(s, level, "options.level");
-    const int32_t field = linea::capi::enum_value(o.field);
+    const linea_render_options o = linea::capi::checked_render_options(options);
+    const int32_t level = linea::capi::held_level(s, o.level, "options.level");
+    if (linea::capi::enum_value(o.field) == LINEA_FIELD_DEVIATION) {
+      const auto& r = surface_of(o.reference, "options.reference").surface;
+      linea::capi::held_level(r, o.reference_level, "options.reference_level");
+    }
 
     // The drawn mesh: the level's faces on its limit points.
     render::Scene scene;
-    scene.mesh = s.level_mesh_data(level);
-    const std::size_t n = s.level_vertex_count(level);
-    std::vector<double> normals(3 * n);
-    s.limit_points(level, scene.mesh.positions.data(), normals.data());
+    scene.mesh = analysis::limit_level_mesh(s, level);
     if (o.wireframe != 0) scene.wireframe = control_wireframe(s);
-
-    render::RenderOptions ro;
-    ro.width = o.width;
-    ro.height = o.height;
-    ro.camera.position = {o.camera_position[0], o.camera_position[1], o.camera_position[2]};
-    ro.camera.target = {o.camera_target[0], o.camera_target[1], o.camera_target[2]};
-    ro.camera.up = {o.camera_up[0], o.camera_up[1], o.camera_up[2]};
-    ro.camera.field_of_view_degrees = o.field_of_view;
-    if (o.auto_frame != 0) {
-      // Framed here rather than in render() so that reflection lines see the final eye.
-      std::vector<double> framed = scene.mesh.positions;
-      framed.insert(framed.end(), scene.wireframe.positions.begin(),
-                    scene.wireframe.positions.end());
-      ro.camera = render::frame_bounding_sphere(ro.camera, framed,
-                                                static_cast<double>(o.width) / o.height);
-    }
-    ro.auto_frame = false;
-
-    const analysis::Vec3 light{o.light_direction[0], o.light_direction[1], o.light_direction[2]};
-    auto normal_at = [&](std::size_t i) {
-      return analysis::Vec3{normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]};
+    const auto field = [&](const analysis::FieldSpec* spec) {
+      if (spec == nullptr)
+        return linea::capi::deviation_values(s, level, o.reference, o.reference_level,
+                                             "options.reference", "options.reference_level");
+      return analysis::limit_field_values(s, level, *spec);
     };
-    auto position_at = [&](std::size_t i) {
-      return analysis::Vec3{scene.mesh.positions[3 * i], scene.mesh.positions[3 * i + 1],
-                            scene.mesh.positions[3 * i + 2]};
-    };
-    switch (field) {
-      case LINEA_FIELD_GAUSSIAN:
-      case LINEA_FIELD_MEAN: {
-        const analysis::LimitCurvature curvature(s, level);
-        const auto samples = curvature.at_vertices();
-        scene.field = field == LINEA_FIELD_GAUSSIAN ? analysis::gaussian_values(samples)
-                                                    : analysis::mean_values(samples);
-        break;
-      }
-      case LINEA_FIELD_ISOPHOTE:
-        scene.field.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-          scene.field[i] = analysis::isophote_value(normal_at(i), light);
-        break;
-      case LINEA_FIELD_REFLECTION: {
-        analysis::LightLine line;
-        line.point = {o.light_point[0], o.light_point[1], o.light_point[2]};
-        line.direction = light;
-        scene.field.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-          scene.field[i] =
-              analysis::reflection_value(position_at(i), normal_at(i), line, ro.camera.position);
-        break;
-      }
-      default: break;
+    linea::capi::render_scene_png(std::move(scene), o, field, path);
+  });
+}
+
+LINEA_API linea_status linea_field_options_init(linea_field_options* options) {
+  return guarded([&] {
+    require(options, "options");
+    std::memset(static_cast<void*>(options), 0, sizeof(*options));
+    options->struct_size = sizeof(*options);
+    options->field = LINEA_FIELD_GAUSSIAN;
+    options->light_direction[2] = 1.0;
+    const render::Camera camera;
+    for (int i = 0; i < 3; ++i) options->eye[i] = camera.position[static_cast<std::size_t>(i)];
+    options->reference = nullptr;
+    options->reference_level = -1;
+  });
+}
+
+LINEA_API linea_status linea_surface_field_values(linea_surface surface, int32_t level,
+                                                  const linea_field_options* options,
+                                                  double* values, size_t capacity) {
+  return guarded([&] {
+    const auto& s = surface_of(surface).surface;
+    require_level(s, level, "level");
+    const linea_field_options o = linea::capi::checked_field_options(options);
+    require(values, "values");
+    require_capacity(capacity, s.level_vertex_count(level), "capacity", "values");
+    const std::vector<double> field = linea::capi::surface_field(s, level, o);
+    std::copy(field.begin(), field.end(), values);
+  });
+}
+
+LINEA_API linea_status linea_surface_deviation(linea_surface surface, int32_t level,
+                                               linea_surface reference, int32_t reference_level,
+                                               double* distances, size_t capacity) {
+  return guarded([&] {
+    const auto& s = surface_of(surface).surface;
+    require_level(s, level, "level");
+    const auto& r = surface_of(reference, "reference").surface;
+    linea::capi::held_level(r, reference_level, "reference_level");
+    require(distances, "distances");
+    require_capacity(capacity, s.level_vertex_count(level), "capacity", "distances");
+    const std::vector<double> d = linea::capi::deviation_values(
+        s, level, reference, reference_level, "reference", "reference_level");
+    std::copy(d.begin(), d.end(), distances);
+  });
+}
+
+LINEA_API linea_status linea_surface_light_lines(linea_surface surface, int32_t level,
+                                                 const linea_field_options* options, double value,
+                                                 size_t* point_count, size_t* line_count,
+                                                 double* points, size_t point_capacity,
+                                                 int32_t* line_sizes, int32_t* closed,
+                                                 size_t line_capacity) {
+  return guarded([&] {
+    const auto& s = surface_of(surface).surface;
+    require_level(s, level, "level");
+    const linea_field_options o = linea::capi::checked_field_options(options);
+    linea::capi::require_finite(value, "value");
+    require(point_count, "point_count");
+    require(line_count, "line_count");
+    const std::vector<double> field = linea::capi::surface_field(s, level, o);
+    const auto lines = analysis::level_set(analysis::limit_level_mesh(s, level), field, value);
+    linea::capi::write_polylines(lines, point_count, line_count, points, point_capacity,
+                                 line_sizes, closed, line_capacity);
+  });
+}
+
+LINEA_API linea_status linea_surface_field_statistics(linea_surface surface, int32_t level,
+                                                      const linea_field_options* options,
+                                                      const int32_t* vertices, size_t vertex_count,
+                                                      linea_field_statistics* statistics) {
+  return guarded([&] {
+    const auto& s = surface_of(surface).surface;
+    require_level(s, level, "level");
+    const linea_field_options o = linea::capi::checked_field_options(options);
+    linea::capi::require_statistics_struct(statistics);
+    const std::size_t n = s.level_vertex_count(level);
+    if (vertices != nullptr) {
+      if (vertex_count == 0)
+        throw Error(Status::invalid_argument, "vertex_count: is 0; pass NULL vertices for all");
+      for (std::size_t i = 0; i < vertex_count; ++i)
+        if (vertices[i] < 0 || static_cast<std::size_t>(vertices[i]) >= n)
+          throw Error(Status::out_of_range, "vertices[" + std::to_string(i) + "]: " +
+                                                std::to_string(vertices[i]) +
+                                                " is not a vertex of level " +
+                                                std::to_string(level) + " (0.." +
+                                                std::to_string(n - 1) + ")");
     }
-    if (field != LINEA_FIELD_NONE) {
-      scene.field_range = o.range > 0.0 ? o.range : 0.0;
-      if (o.stripes != 0) {
-        scene.shading = render::Shading::stripes;
-        const double span = o.range > 0.0 ? o.range : render::symmetric_range(scene.field);
-        scene.stripe_period = span / 10.0;
-      } else {
-        scene.shading = render::Shading::field;
-      }
+    const std::vector<double> field = linea::capi::surface_field(s, level, o);
+    std::vector<double> region;
+    if (vertices == nullptr) {
+      region = field;
+    } else {
+      for (std::size_t i = 0; i < vertex_count; ++i)
+        region.push_back(field[static_cast<std::size_t>(vertices[i])]);
     }
-    // Rendered and encoded in memory first: a failure before this point writes no file.
-    const render::Image image = render::render(scene, ro);
-    render::write_png(image, path);
+    linea::capi::write_statistics(region, statistics);
   });
 }
 

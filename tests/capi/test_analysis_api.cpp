@@ -173,7 +173,8 @@ TEST(RenderPngApi, EveryFieldRenders) {
   SurfaceGuard g{create(linea::test::cube())};
   ASSERT_EQ(linea_surface_refine(g.s, 2), LINEA_OK);
   const linea_field fields[] = {LINEA_FIELD_NONE, LINEA_FIELD_GAUSSIAN, LINEA_FIELD_MEAN,
-                                LINEA_FIELD_ISOPHOTE, LINEA_FIELD_REFLECTION};
+                                LINEA_FIELD_ISOPHOTE, LINEA_FIELD_REFLECTION,
+                                LINEA_FIELD_HIGHLIGHT, LINEA_FIELD_SILHOUETTE};
   for (const linea_field field : fields) {
     for (int32_t stripes = 0; stripes <= (field == LINEA_FIELD_NONE ? 0 : 1); ++stripes) {
       linea_render_options o;
@@ -218,9 +219,9 @@ TEST(RenderPngApi, BadArgumentsWriteNoFile) {
        "options.level"},
       {"level -2", [](linea_render_options& o) { o.level = -2; }, LINEA_ERROR_OUT_OF_RANGE,
        "options.level"},
-      {"field 5",
+      {"field 8",
        [](linea_render_options& o) {
-         const int32_t bad = 5;
+         const int32_t bad = 8;
          std::memcpy(&o.field, &bad, sizeof(bad));
        },
        LINEA_ERROR_INVALID_ARGUMENT, "options.field"},

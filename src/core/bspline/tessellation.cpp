@@ -23,7 +23,9 @@ double sample_parameter(int a, int count, double start, double end) {
   return start + (end - start) * (static_cast<double>(a) / (count - 1));
 }
 
-Vec3 sample_normal(const BSplineSurface& surface, double u, double v) {
+}  // namespace
+
+Vec3 normal_or_limit(const BSplineSurface& surface, double u, double v) {
   if (const std::optional<Vec3> n = surface.try_normal(u, v)) return *n;
   // Step towards the middle of the domain: off a pole or collapsed edge the
   // normal is defined and converges to the limit as the step shrinks.
@@ -36,8 +38,6 @@ Vec3 sample_normal(const BSplineSurface& surface, double u, double v) {
   if (const std::optional<Vec3> n = surface.try_normal(nu, nv)) return *n;
   return {0.0, 0.0, 0.0};
 }
-
-}  // namespace
 
 SurfaceSampling tessellate(const BSplineSurface& surface, int samples_u, int samples_v) {
   check_samples("samples_u", samples_u);
@@ -55,7 +55,7 @@ SurfaceSampling tessellate(const BSplineSurface& surface, int samples_u, int sam
     for (int b = 0; b < samples_v; ++b) {
       const double v = sample_parameter(b, samples_v, surface.v_start(), surface.v_end());
       const Vec3 p = surface.point(u, v);
-      const Vec3 n = sample_normal(surface, u, v);
+      const Vec3 n = normal_or_limit(surface, u, v);
       s.mesh.positions.insert(s.mesh.positions.end(), p.begin(), p.end());
       s.normals.insert(s.normals.end(), n.begin(), n.end());
       s.parameters.push_back(u);

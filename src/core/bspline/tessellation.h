@@ -32,4 +32,8 @@ struct SurfaceSampling {
 // repeated positions (as separate vertices), so the mesh stays a regular grid.
 SurfaceSampling tessellate(const BSplineSurface& surface, int samples_u, int samples_v);
 
+// The unit normal at (u, v), or where the tangent plane is degenerate the
+// normal a tiny step towards the middle of the domain (see tessellate), or 0.
+Vec3 normal_or_limit(const BSplineSurface& surface, double u, double v);
+
 }  // namespace linea::bspline
