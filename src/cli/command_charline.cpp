@@ -17,27 +17,13 @@
 
 #include "command.h"
 #include "json_file.h"
+#include "bspline_handle.h"
 #include "option_checks.h"
 #include "surface_handle.h"
 
 namespace linea_cli {
 
 namespace {
-
-// Owns one linea_bspline.
-class BSplineHandle {
- public:
-  BSplineHandle() = default;
-  explicit BSplineHandle(linea_bspline s) : s_(s) {}
-  BSplineHandle(const BSplineHandle&) = delete;
-  BSplineHandle& operator=(const BSplineHandle&) = delete;
-  ~BSplineHandle() { linea_bspline_release(s_); }
-  linea_bspline get() const { return s_; }
-  linea_bspline* out() { return &s_; }
-
- private:
-  linea_bspline s_ = nullptr;
-};
 
 std::string lower_extension(const std::string& path) {
   const std::size_t slash = path.find_last_of("/\\");

@@ -1,8 +1,10 @@
-// `linea render FILE -o PICTURE.png`: a headless picture of a mesh file's limit surface, with an
-// optional curvature or light-line map.
+// `linea render FILE -o PICTURE.png`: a headless picture of a mesh file's limit surface or of a
+// B-spline surface file, with an optional curvature, light-line or deviation map.
 #include <linea/linea.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bspline_handle.h"
 #include "command.h"
 #include "option_checks.h"
 #include "surface_handle.h"
@@ -29,14 +32,30 @@ struct RenderCliOptions {
   std::string camera;  // "px,py,pz;tx,ty,tz"
   std::string size = "800x600";
   bool wireframe = false;
+  std::string reference;  // --map deviation: the mesh file measured against
+  int32_t lines = 0;
+  int32_t samples = 64;   // B-spline grid samples per direction
 };
+
+// B-spline files are told from meshes by their extension.
+bool is_bspline_file(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || path.find_first_of("/\\", dot) != std::string::npos) return false;
+  std::string ext = path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".bspline";
+}
 
 const std::map<std::string, linea_field>& field_names() {
   static const std::map<std::string, linea_field> names{{"none", LINEA_FIELD_NONE},
                                                         {"gaussian", LINEA_FIELD_GAUSSIAN},
                                                         {"mean", LINEA_FIELD_MEAN},
                                                         {"isophote", LINEA_FIELD_ISOPHOTE},
-                                                        {"reflection", LINEA_FIELD_REFLECTION}};
+                                                        {"reflection", LINEA_FIELD_REFLECTION},
+                                                        {"highlight", LINEA_FIELD_HIGHLIGHT},
+                                                        {"silhouette", LINEA_FIELD_SILHOUETTE},
+                                                        {"deviation", LINEA_FIELD_DEVIATION}};
   return names;
 }
 
@@ -83,9 +102,6 @@ bool parse_size(const std::string& text, int32_t& width, int32_t& height) {
 }
 
 int run_render(const RenderCliOptions& options) {
-  const SurfaceHandle surface = SurfaceHandle::from_file(options.input, nullptr);
-  check(linea_surface_refine(surface.get(), options.levels), "--levels");
-
   linea_render_options render{};
   check(linea_render_options_init(&render));
   // The validators already checked these, so the parses and lookups cannot fail.
@@ -96,6 +112,7 @@ int run_render(const RenderCliOptions& options) {
   render.stripes = options.stripes ? 1 : 0;
   render.range = options.range;
   render.wireframe = options.wireframe ? 1 : 0;
+  render.lines = options.lines;
   if (!options.camera.empty()) {
     std::array<double, 3> position{}, target{};
     parse_camera(options.camera, position, target);
@@ -105,7 +122,23 @@ int run_render(const RenderCliOptions& options) {
     }
     render.auto_frame = 0;  // the camera is exactly where the user put it
   }
-  check(linea_surface_render_png(surface.get(), &render, options.output.c_str()), options.output);
+  if (is_bspline_file(options.input)) {
+    BSplineHandle surface;
+    check(linea_bspline_create_from_file(options.input.c_str(), surface.out()), options.input);
+    check(linea_bspline_render_png(surface.get(), &render, options.samples, options.output.c_str()),
+          options.output);
+  } else {
+    const SurfaceHandle surface = SurfaceHandle::from_file(options.input, nullptr);
+    check(linea_surface_refine(surface.get(), options.levels), "--levels");
+    SurfaceHandle reference;
+    if (render.field == LINEA_FIELD_DEVIATION) {
+      reference = SurfaceHandle::from_file(options.reference, nullptr);
+      check(linea_surface_refine(reference.get(), options.levels), "--levels");
+      render.reference = reference.get();
+      render.reference_level = options.levels;
+    }
+    check(linea_surface_render_png(surface.get(), &render, options.output.c_str()), options.output);
+  }
   std::cout << "wrote " << options.output << '\n';
   return 0;
 }
@@ -115,8 +148,11 @@ int run_render(const RenderCliOptions& options) {
 Command register_render_command(CLI::App& parent) {
   auto options = std::make_shared<RenderCliOptions>();
   CLI::App* app = parent.add_subcommand(
-      "render", "Render a mesh file's limit surface to a PNG, optionally with a curvature map");
-  app->add_option("FILE", options->input, "Input mesh (.obj .ply .off)")->required();
+      "render",
+      "Render a mesh file's limit surface or a B-spline surface to a PNG, optionally with a "
+      "curvature, light-line or deviation map");
+  app->add_option("FILE", options->input, "Input mesh (.obj .ply .off) or B-spline surface (.bspline)")
+      ->required();
   app->add_option("-o,--output", options->output, "Output picture (.png)")->required();
   app->add_option("--map", options->map, "Field drawn on the surface")
       ->transform(one_of(field_choices()))
@@ -149,6 +185,25 @@ Command register_render_command(CLI::App& parent) {
           "WxH"))
       ->capture_default_str();
   app->add_flag("--wireframe", options->wireframe, "Draw the control mesh over the surface");
+  app->add_option("--reference", options->reference,
+                  "--map deviation: the mesh file measured against (refined like FILE)");
+  app->add_option("--lines", options->lines,
+                  "Light lines drawn over the map: level sets of the field at N values evenly "
+                  "spaced over (-range, range); 1 draws the zero level")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+  app->add_option("--samples", options->samples,
+                  "B-spline surfaces: grid samples per parameter direction")
+      ->check(CLI::Range(2, 4096))
+      ->capture_default_str();
+  // Checked while parsing, so that a missing reference is a usage error.
+  app->callback([options] {
+    if (options->map == "deviation" && options->reference.empty())
+      throw CLI::ValidationError("--reference",
+                                 "--map deviation needs the mesh file to measure against");
+    if (options->map != "deviation" && !options->reference.empty())
+      throw CLI::ValidationError("--reference", "is read only with --map deviation");
+  });
   return Command{app, [options] { return run_render(*options); }};
 }
 
