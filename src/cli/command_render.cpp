@@ -32,6 +32,8 @@ struct RenderCliOptions {
   std::string camera;  // "px,py,pz;tx,ty,tz"
   std::string size = "800x600";
   bool wireframe = false;
+  std::string light;        // "x,y,z": light direction B
+  std::string light_point;  // "x,y,z": a point A of the light line
   std::string reference;  // --map deviation: the mesh file measured against
   int32_t lines = 0;
   int32_t samples = 64;   // B-spline grid samples per direction
@@ -113,6 +115,11 @@ int run_render(const RenderCliOptions& options) {
   render.range = options.range;
   render.wireframe = options.wireframe ? 1 : 0;
   render.lines = options.lines;
+  std::array<double, 3> triple{};
+  if (!options.light.empty() && parse_triple(options.light, triple))
+    for (std::size_t i = 0; i < 3; ++i) render.light_direction[i] = triple[i];
+  if (!options.light_point.empty() && parse_triple(options.light_point, triple))
+    for (std::size_t i = 0; i < 3; ++i) render.light_point[i] = triple[i];
   if (!options.camera.empty()) {
     std::array<double, 3> position{}, target{};
     parse_camera(options.camera, position, target);
@@ -185,6 +192,19 @@ Command register_render_command(CLI::App& parent) {
           "WxH"))
       ->capture_default_str();
   app->add_flag("--wireframe", options->wireframe, "Draw the control mesh over the surface");
+  const CLI::Validator triple_check(
+      [](std::string& value) -> std::string {
+        std::array<double, 3> t{};
+        return parse_triple(value, t) ? std::string()
+                                      : "'" + value + "' is not \"x,y,z\" (three finite numbers)";
+      },
+      "X,Y,Z");
+  app->add_option("--light", options->light,
+                  "Light direction B of isophotes and of the light line A + tB (default 0,0,1)")
+      ->check(triple_check);
+  app->add_option("--light-point", options->light_point,
+                  "A point A of the light line of reflection and highlight lines (default 0,0,0)")
+      ->check(triple_check);
   app->add_option("--reference", options->reference,
                   "--map deviation: the mesh file measured against (refined like FILE)");
   app->add_option("--lines", options->lines,

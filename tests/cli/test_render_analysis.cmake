@@ -33,6 +33,9 @@ linea_check_png(bspline_silhouette bspline_silhouette.png)
 linea_check(highlight ARGS render "${cube}" -o highlight.png --map highlight --lines 3
   --size 64x48 -l 2)
 linea_check_png(highlight highlight.png)
+linea_check(highlight_light ARGS render "${cylinder}" -o highlight_light.png --map highlight
+  --light 0,0,1 --light-point 3,1,0 --lines 2 --size 64x48)
+linea_check_png(highlight_light highlight_light.png)
 linea_check(silhouette ARGS render "${cube}" -o silhouette.png --map silhouette --size 64x48)
 linea_check_png(silhouette silhouette.png)
 linea_check(deviation ARGS render "${cube}" -o deviation.png --map deviation --reference "${cube}"
@@ -55,6 +58,10 @@ linea_check(reference_without_deviation ARGS render "${cube}" -o bad.png --map m
   --reference "${cube}" EXIT 2 ONE_ERROR_LINE STDERR "--reference")
 linea_check(bad_lines ARGS render "${cube}" -o bad.png --map mean --lines 65 EXIT 2
   ONE_ERROR_LINE STDERR "65")
+linea_check(bad_light ARGS render "${cube}" -o bad.png --map isophote --light 1,2 EXIT 2
+  ONE_ERROR_LINE STDERR "1,2")
+linea_check(zero_light ARGS render "${cube}" -o bad.png --map isophote --light 0,0,0 EXIT 1
+  ONE_ERROR_LINE STDERR "options.light_direction")
 linea_check(bad_samples ARGS render "${cylinder}" -o bad.png --samples 1 EXIT 2 ONE_ERROR_LINE)
 
 # Runtime errors: exit 1, naming what is at fault.
