@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Makes the pictures of docs/pictures with the linea command: one per feature class, plus the demo's.
+# Makes the pictures of docs/pictures with the linea command: one per feature class, a deviation
+# map, a character line on a B-spline before and after, its light lines, plus the demo's.
 #
 #   scripts/doc-pictures.sh [path/to/linea] [out-dir]     # defaults: build/src/cli/linea docs/pictures
 set -euo pipefail
@@ -36,6 +37,30 @@ for class in rib groove bump cavity; do
   "${linea}" render "${work}/${class}.obj" -o "${out}/class_${class}_mean.png" --map mean \
     --range 1.5 --levels 3 --size 400x260 --camera "${camera}"
 done
+
+# How far the rib moved the surface: the distance of the rib's limit surface to the bare grid's.
+"${linea}" render "${work}/rib.obj" -o "${out}/rib_deviation.png" --map deviation \
+  --reference "${work}/grid.obj" --levels 3 --size 400x260 --camera "${camera}"
+
+# A character line on a flat 10 x 10 B-spline patch, inside a circle of radius 3.5 that stays put:
+# the exact Gaussian curvature before and after, then highlight lines and isophotes after.
+"${linea}" bspline make --degree 3 --controls 16,16 --extent 10,10 -o "${work}/flat.bspline" \
+  > /dev/null
+circle="8.5,5,0;8.031,6.75,0;6.75,8.031,0;5,8.5,0;3.25,8.031,0;1.969,6.75,0;1.5,5,0"
+circle="${circle};1.969,3.25,0;3.25,1.969,0;5,1.5,0;6.75,1.969,0;8.031,3.25,0;8.5,5,0"
+"${linea}" charline --input "${work}/flat.bspline" --target "3.5,5,0.25;5,5,0.4;6.5,5,0.25" \
+  --limiting "${circle}" --output "${work}/charline.bspline" > /dev/null
+patch_camera="11,-9,9;5,5,0"
+for stage in flat charline; do
+  "${linea}" render "${work}/${stage}.bspline" -o "${out}/bspline_${stage}_gaussian.png" \
+    --map gaussian --range 0.03 --samples 96 --size 400x300 --camera "${patch_camera}"
+done
+"${linea}" render "${work}/charline.bspline" -o "${out}/bspline_charline_highlight.png" \
+  --map highlight --light 1,0,0 --light-point 0,5,3 --lines 11 --samples 96 --size 400x300 \
+  --camera "${patch_camera}"
+"${linea}" render "${work}/charline.bspline" -o "${out}/bspline_charline_isophotes.png" \
+  --map isophote --stripes --range 0.3 --light 1,0.5,0.6 --samples 96 --size 400x300 \
+  --camera "${patch_camera}"
 
 # The demo's models.
 "${linea}" demo --out "${work}/demo" > /dev/null
