@@ -179,19 +179,19 @@ void write_polylines(const std::vector<analysis::LevelPolyline>& lines, size_t* 
   std::size_t total = 0;
   for (const auto& line : lines) total += line.points.size();
   if (points) require_capacity(point_capacity, total, "point_capacity", "points");
-  if (line_sizes || closed) require_capacity(line_capacity, lines.size(), "line_capacity", "polylines");
+  if (line_sizes || closed)
+    require_capacity(line_capacity, lines.size(), "line_capacity", "polylines");
   *point_count = total;
   *line_count = lines.size();
-  std::size_t k = 0;
+  std::size_t k = 0;  // the next point's index in `points`
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (line_sizes) line_sizes[i] = static_cast<int32_t>(lines[i].points.size());
     if (closed) closed[i] = lines[i].closed ? 1 : 0;
-    if (points)
-      for (const auto& p : lines[i].points)
-      {
-        for (int c = 0; c < 3; ++c) points[3 * k + static_cast<std::size_t>(c)] = p[c];
-        ++k;
-      }
+    if (!points) continue;
+    for (const auto& p : lines[i].points) {
+      for (std::size_t c = 0; c < 3; ++c) points[3 * k + c] = p[c];
+      ++k;
+    }
   }
 }
 
