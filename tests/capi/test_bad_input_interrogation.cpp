@@ -1,6 +1,6 @@
-// C API bad-input tests of the analysis calls: every entry point answers NULL, released and
-// wrong-kind handles, NULL and too-small buffers, NaN, bad enums and levels with a status and
-// a message naming the parameter, and writes nothing.
+// C API bad-input tests of the interrogation calls (curvature, fields, light lines, deviation): NULL,
+// released and wrong-kind handles, NULL and too-small buffers, NaN, bad enums and levels give a
+// status and a message naming the parameter, and nothing is written.
 #include <linea/linea.h>
 
 #include <gtest/gtest.h>

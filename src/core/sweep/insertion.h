@@ -16,12 +16,21 @@ struct InsertionResult {
   std::size_t influence_faces = 0;      // faces of the directrix 1-ring replaced
   double insert_ms = 0.0;               // the construction and the edit, nothing else
   std::vector<int32_t> directrix;       // the vertex path the feature was inserted along
+  // Boss, pocket: the edge loop the closed section snapped onto, in indices
+  // before the edit (the directrix above stays empty for them).
+  std::vector<int32_t> section_loop;
 };
 
 // Checks every parameter (all failures at once), builds the feature and
 // applies it as one local edit of the control mesh. On any diagnostic the
-// surface is left exactly as it was. The feature goes into the control
-// mesh (insertion level 0); other levels are reported as not buildable yet.
+// surface is left exactly as it was. Insertion level 0 (or -1, the default)
+// puts the feature into the control mesh as a local edit. Level k >= 1
+// inserts it into level k of the refined surface: that mesh, with the
+// feature, becomes the control mesh (the edit replaces every vertex and
+// face), directrix indices and curve snapping refer to level k, and a
+// surface that was refined to n > k is refined to n - k again.
+// A boss or pocket's closed section is snapped onto an edge loop and the
+// region inside it swept along the directrix curve (region_sweep.h).
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
 // an edge path first; result.directrix holds the path used.
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);

@@ -1,0 +1,460 @@
+// The feature model of a surface: base mesh, ordered history, regeneration, undo and redo.
+#include "core/model/feature_model.h"
+
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "core/error.h"
+#include "core/model/replay.h"
+#include "core/model/vertex_move.h"
+
+namespace linea::model {
+namespace {
+
+const char* kind_name(EntryKind kind) {
+  switch (kind) {
+    case EntryKind::sweep:
+      return "a sweep feature";
+    case EntryKind::vertex_move:
+      return "a control-point move";
+    case EntryKind::crease:
+      return "a crease edit";
+  }
+  return "an entry";
+}
+
+std::string first_diagnostic(const Applied& applied) {
+  if (applied.diagnostics.empty()) return "it does not fit";
+  const sweep::Diagnostic& d = applied.diagnostics.front();
+  return d.parameter + ": " + d.message;
+}
+
+}  // namespace
+
+const Entry& FeatureModel::entry(std::size_t index) const {
+  check_index(index, "index");
+  return entries_[index];
+}
+
+const Applied& FeatureModel::applied(std::size_t index) const {
+  check_index(index, "index");
+  return applied_[index];
+}
+
+void FeatureModel::check_index(std::size_t index, const char* parameter) const {
+  if (index >= entries_.size())
+    throw Error(Status::out_of_range, std::string(parameter) + ": " + std::to_string(index) +
+                                          " is past the " + std::to_string(entries_.size()) +
+                                          " entries of the history");
+}
+
+void FeatureModel::start_recording(const subdiv::Surface& current) {
+  if (base_) return;
+  base_ = std::make_shared<const subdiv::Surface>(current.control_mesh().to_mesh_data(), current.options());
+  ids_ = VertexIds::identity(current.control_mesh().vertex_count());
+}
+
+std::vector<VertexId> FeatureModel::ids_of(const std::vector<int32_t>& vertices) const {
+  std::vector<VertexId> ids;
+  ids.reserve(vertices.size());
+  for (int32_t v : vertices) ids.push_back(ids_.id(v));
+  return ids;
+}
+
+void FeatureModel::reserve_append(std::size_t count) {
+  entries_.reserve(entries_.size() + count);
+  applied_.reserve(applied_.size() + count);
+  undo_.reserve(undo_.size() + count);
+}
+
+// Runs after the surface changed, so it must not fail: the vectors were
+// reserved, the moves do not allocate, and the id table, whose update does
+// allocate, is marked stale on failure and rebuilt when next needed.
+void FeatureModel::append(Entry entry, Applied applied, Entry undo_copy) noexcept {
+  if (entry.kind == EntryKind::sweep) {
+    try {
+      ids_.apply(applied.edit, entry.id);  // as apply_entry does
+    } catch (...) {
+      ids_stale_ = true;
+    }
+  }
+  Step step;
+  step.kind = Step::Kind::insert;
+  step.index = entries_.size();
+  step.after = std::move(undo_copy);
+  entries_.push_back(std::move(entry));
+  applied_.push_back(std::move(applied));
+  undo_.push_back(std::move(step));
+  redo_.clear();
+  ++next_id_;
+}
+
+// The id table replayed from the base and every applied edit: only after
+// an allocation failed in the middle of an update.
+void FeatureModel::refresh_ids() {
+  if (!ids_stale_) return;
+  VertexIds ids = VertexIds::identity(base_->control_mesh().vertex_count());
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (entries_[i].kind == EntryKind::sweep && applied_[i].state == EntryState::active)
+      ids.apply(applied_[i].edit, entries_[i].id);
+  ids_ = std::move(ids);
+  ids_stale_ = false;
+}
+
+sweep::InsertionResult FeatureModel::insert_sweep(subdiv::Surface& current, const sweep::FeatureParams& params) {
+  const bool was_recording = recording();
+  sweep::InsertionResult result;
+  Entry entry, undo_copy;
+  Applied applied;
+  try {
+    start_recording(current);
+    refresh_ids();
+    entry.id = next_id_;
+    entry.kind = EntryKind::sweep;
+    entry.params = params;
+    // A curve directrix is kept as the curve (snapped again at regeneration);
+    // a vertex path as persistent ids of the mesh before the insertion. A
+    // vertex beyond the mesh is left to the checks, which refuse it.
+    bool in_range = true;
+    for (int32_t v : params.directrix.vertices)
+      in_range = in_range && v >= 0 && static_cast<std::size_t>(v) < ids_.size();
+    if (in_range && !params.directrix.vertices.empty()) {
+      entry.vertices = ids_of(params.directrix.vertices);
+      applied.vertices = params.directrix.vertices;
+      applied.patch = capture_patch(current, ids_, params.directrix.vertices);
+    }
+    entry.params.directrix.vertices.clear();
+    undo_copy = entry;
+    reserve_append(1);
+    result = sweep::insert_feature(current, params);
+  } catch (...) {
+    if (!was_recording) *this = FeatureModel();
+    throw;
+  }
+  if (!result.diagnostics.empty()) {
+    if (!was_recording) *this = FeatureModel();  // nothing recorded: stay as before
+    return result;
+  }
+  applied.edit = std::move(result.edit);  // the caller reads it back with applied()
+  append(std::move(entry), std::move(applied), std::move(undo_copy));
+  return result;
+}
+
+FeatureModel::PreparedPattern FeatureModel::prepare_pattern(const subdiv::Surface& current,
+                                                           const sweep::FeatureParams& params,
+                                                           const std::vector<sweep::DirectrixParams>& selections) {
+  start_recording(current);
+  refresh_ids();
+  PreparedPattern prepared;
+  for (const sweep::DirectrixParams& selection : selections) {
+    for (int32_t v : selection.vertices)
+      if (v < 0 || static_cast<std::size_t>(v) >= ids_.size()) return PreparedPattern{};  // refused by the checks
+    Entry entry;
+    entry.params = params;
+    entry.params.directrix = selection;
+    entry.params.directrix.vertices.clear();
+    // A moved vertex keeps its id, so the ids taken here hold for every member.
+    entry.vertices = ids_of(selection.vertices);
+    Applied applied;
+    applied.vertices = selection.vertices;
+    applied.patch = capture_patch(current, ids_, selection.vertices);
+    prepared.entries.push_back(std::move(entry));
+    prepared.applied.push_back(std::move(applied));
+  }
+  prepared.undo_copies = prepared.entries;
+  reserve_append(prepared.entries.size());
+  return prepared;
+}
+
+void FeatureModel::commit_pattern(PreparedPattern prepared, std::vector<sweep::InsertionResult>& insertions) noexcept {
+  if (prepared.entries.size() != insertions.size()) return;  // nothing was inserted
+  for (std::size_t k = 0; k < insertions.size(); ++k) {
+    prepared.entries[k].id = prepared.undo_copies[k].id = next_id_;
+    prepared.applied[k].edit = std::move(insertions[k].edit);
+    append(std::move(prepared.entries[k]), std::move(prepared.applied[k]), std::move(prepared.undo_copies[k]));
+  }
+}
+
+void FeatureModel::move_vertex(subdiv::Surface& current, int32_t vertex, const mesh::Point3& position) {
+  const bool was_recording = recording();
+  Entry entry, undo_copy;
+  Applied applied;
+  try {
+    start_recording(current);
+    refresh_ids();
+    if (vertex >= 0 && static_cast<std::size_t>(vertex) < ids_.size()) {
+      entry.id = next_id_;
+      entry.kind = EntryKind::vertex_move;
+      entry.vertices = {ids_.id(vertex)};
+      entry.position = position;
+      applied.vertices = {vertex};
+      undo_copy = entry;
+      reserve_append(1);
+    }
+    applied.edit = move_control_vertex(current, vertex, position);  // throws for a bad vertex or position
+  } catch (...) {
+    if (!was_recording) *this = FeatureModel();
+    throw;
+  }
+  append(std::move(entry), std::move(applied), std::move(undo_copy));
+}
+
+void FeatureModel::set_crease(subdiv::Surface& current, const std::vector<int32_t>& vertices, double sharpness) {
+  if (!recording()) {  // part of the base to come
+    if (vertices.size() == 2) return current.set_edge_sharpness(vertices[0], vertices[1], sharpness);
+    return current.set_vertex_sharpness(vertices[0], sharpness);
+  }
+  refresh_ids();
+  Entry entry;
+  entry.id = next_id_;
+  entry.kind = EntryKind::crease;
+  for (int32_t v : vertices)
+    if (v >= 0 && static_cast<std::size_t>(v) < ids_.size()) entry.vertices.push_back(ids_.id(v));
+  entry.sharpness = sharpness;
+  Applied applied;
+  applied.vertices = vertices;
+  Entry undo_copy = entry;
+  reserve_append(1);
+  if (vertices.size() == 2)
+    current.set_edge_sharpness(vertices[0], vertices[1], sharpness);  // throws for a bad edge
+  else
+    current.set_vertex_sharpness(vertices[0], sharpness);
+  append(std::move(entry), std::move(applied), std::move(undo_copy));
+}
+
+void FeatureModel::set_edge_crease(subdiv::Surface& current, int32_t v0, int32_t v1, double sharpness) {
+  set_crease(current, {v0, v1}, sharpness);
+}
+
+void FeatureModel::set_vertex_crease(subdiv::Surface& current, int32_t vertex, double sharpness) {
+  set_crease(current, {vertex}, sharpness);
+}
+
+FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, const PendingDirectrix* pending) const {
+  Regenerated out;
+  out.surface = std::make_unique<subdiv::Surface>(*base_);
+  out.ids = VertexIds::identity(base_->control_mesh().vertex_count());
+  out.entries = std::move(entries);
+  out.applied.reserve(out.entries.size());
+  for (std::size_t i = 0; i < out.entries.size(); ++i) {
+    Entry& entry = out.entries[i];
+    if (pending && pending->index == i) {
+      entry.vertices.clear();
+      const std::size_t count = out.surface->control_mesh().vertex_count();
+      for (std::size_t k = 0; k < pending->vertices.size(); ++k) {
+        const int32_t v = pending->vertices[k];
+        if (v < 0 || static_cast<std::size_t>(v) >= count)
+          throw Error(Status::invalid_argument,
+                      "params.directrix[" + std::to_string(k) + "]: vertex " + std::to_string(v) +
+                          " does not exist before entry " + std::to_string(i) + " (the control mesh has " +
+                          std::to_string(count) + " vertices there)");
+        entry.vertices.push_back(out.ids.id(v));
+      }
+    }
+    out.applied.push_back(apply_entry(*out.surface, out.ids, entry));
+  }
+  return out;
+}
+
+void FeatureModel::commit(subdiv::Surface& current, Regenerated regenerated) {
+  current = std::move(*regenerated.surface);
+  entries_ = std::move(regenerated.entries);
+  applied_ = std::move(regenerated.applied);
+  ids_ = std::move(regenerated.ids);
+  ids_stale_ = false;
+}
+
+std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current, std::size_t index,
+                                                        const sweep::FeatureParams& params) {
+  check_index(index, "index");
+  if (entries_[index].kind != EntryKind::sweep)
+    throw Error(Status::invalid_argument, "index: entry " + std::to_string(index) + " is " +
+                                              kind_name(entries_[index].kind) + ", not a sweep feature");
+  if (try_local_edit(current, index, params)) {
+    last_edit_local_ = true;
+    return {};
+  }
+  std::vector<Entry> entries = entries_;
+  entries[index].params = params;
+  entries[index].params.directrix.vertices.clear();
+  const PendingDirectrix pending{index, params.directrix.vertices};
+  Regenerated regenerated = regenerate(std::move(entries), &pending);
+  const Applied& edited = regenerated.applied[index];
+  if (edited.state == EntryState::failed) return edited.diagnostics;
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entries_[index];
+  step.after = regenerated.entries[index];
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
+  commit(current, std::move(regenerated));
+  undo_.push_back(std::move(step));
+  redo_.clear();
+  last_edit_local_ = false;
+  return {};
+}
+
+// The local path of set_params: the same directrix, the same shape of edit,
+// and no later entry that reads a vertex this feature added (or any failed
+// one, which might fit again). Otherwise the caller regenerates.
+bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, const sweep::FeatureParams& params) {
+  refresh_ids();
+  const Entry& entry = entries_[index];
+  const Applied& applied = applied_[index];
+  if (entry.suppressed || applied.state != EntryState::active || !applied.patch) return false;
+  if (params.directrix.vertices != applied.vertices || !params.directrix.snap_curve.empty()) return false;
+  for (std::size_t j = index + 1; j < entries_.size(); ++j) {
+    if (applied_[j].state == EntryState::failed) return false;
+    if (applied_[j].state != EntryState::active) continue;
+    const std::vector<VertexId>& read =
+        entries_[j].kind == EntryKind::sweep ? (applied_[j].patch ? applied_[j].patch->read : entries_[j].vertices)
+                                             : entries_[j].vertices;
+    if (entries_[j].kind == EntryKind::sweep && !applied_[j].patch) return false;
+    for (VertexId id : read)
+      if (id.owner == entry.id) return false;
+  }
+  const std::optional<PatchBuild> before = build_on_patch(*applied.patch, resolved_params(entry, applied.vertices));
+  const std::optional<PatchBuild> after = build_on_patch(*applied.patch, params);
+  if (!before || !after || before->shape != after->shape) return false;
+  std::vector<int32_t> vertices;
+  for (std::size_t t = 0; t < after->positions.size(); ++t) {
+    const int32_t v = ids_.index({entry.id, static_cast<int32_t>(t)});
+    if (v < 0) return false;
+    vertices.push_back(v);
+  }
+  for (int32_t v : vertices)
+    if (current.control_mesh().vertex_sharpness(v) > 0.0) return false;  // a corner edit: regenerate
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entry;
+  step.after = entry;
+  step.after.params = params;
+  step.after.params.directrix.vertices.clear();
+  Entry edited = step.after;
+  undo_.reserve(undo_.size() + 1);  // nothing below may fail once the surface changed
+  move_control_vertices(current, vertices, after->positions);
+  entries_[index] = std::move(edited);
+  undo_.push_back(std::move(step));
+  redo_.clear();
+  return true;
+}
+
+void FeatureModel::set_suppressed(subdiv::Surface& current, std::size_t index, bool suppressed) {
+  check_index(index, "index");
+  if (entries_[index].suppressed == suppressed) return;  // nothing to do, nothing to undo
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entries_[index];
+  step.after = entries_[index];
+  step.after.suppressed = suppressed;
+  Regenerated regenerated = regenerate(stepped(step, true));
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
+  commit(current, std::move(regenerated));
+  undo_.push_back(std::move(step));
+  redo_.clear();
+}
+
+void FeatureModel::remove(subdiv::Surface& current, std::size_t index) {
+  check_index(index, "index");
+  Step step;
+  step.kind = Step::Kind::remove;
+  step.index = index;
+  step.before = entries_[index];
+  Regenerated regenerated = regenerate(stepped(step, true));
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
+  commit(current, std::move(regenerated));
+  undo_.push_back(std::move(step));
+  redo_.clear();
+}
+
+void FeatureModel::reorder(subdiv::Surface& current, std::size_t from, std::size_t to) {
+  check_index(from, "from");
+  check_index(to, "to");
+  if (from == to) return;
+  Step step;
+  step.kind = Step::Kind::reorder;
+  step.index = from;
+  step.to = to;
+  Regenerated regenerated = regenerate(stepped(step, true));
+  std::unordered_set<int32_t> active;
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (applied_[i].state == EntryState::active) active.insert(entries_[i].id);
+  for (std::size_t i = 0; i < regenerated.entries.size(); ++i) {
+    if (regenerated.applied[i].state == EntryState::failed && active.count(regenerated.entries[i].id))
+      throw Error(Status::invalid_argument, "to: moving entry " + std::to_string(from) + " to " +
+                                                std::to_string(to) + " would make the entry then at " +
+                                                std::to_string(i) + " fail (" +
+                                                first_diagnostic(regenerated.applied[i]) + ")");
+  }
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
+  commit(current, std::move(regenerated));
+  undo_.push_back(std::move(step));
+  redo_.clear();
+}
+
+// The entries after (forward) or before (backward) a step.
+std::vector<Entry> FeatureModel::stepped(const Step& step, bool forward) const {
+  std::vector<Entry> entries = entries_;
+  const auto at = [&](std::size_t i) { return entries.begin() + static_cast<std::ptrdiff_t>(i); };
+  switch (step.kind) {
+    case Step::Kind::insert:
+      if (forward)
+        entries.insert(at(step.index), step.after);
+      else
+        entries.erase(at(step.index));
+      break;
+    case Step::Kind::replace:
+      entries[step.index] = forward ? step.after : step.before;
+      break;
+    case Step::Kind::remove:
+      if (forward)
+        entries.erase(at(step.index));
+      else
+        entries.insert(at(step.index), step.before);
+      break;
+    case Step::Kind::reorder: {
+      const std::size_t from = forward ? step.index : step.to, to = forward ? step.to : step.index;
+      Entry moved = entries[from];
+      entries.erase(at(from));
+      entries.insert(at(to), std::move(moved));
+      break;
+    }
+  }
+  return entries;
+}
+
+void FeatureModel::undo(subdiv::Surface& current) {
+  if (undo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to undo");
+  Regenerated regenerated = regenerate(stepped(undo_.back(), false));
+  redo_.reserve(redo_.size() + 1);
+  commit(current, std::move(regenerated));
+  redo_.push_back(std::move(undo_.back()));
+  undo_.pop_back();
+}
+
+void FeatureModel::redo(subdiv::Surface& current) {
+  if (redo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to redo");
+  Regenerated regenerated = regenerate(stepped(redo_.back(), true));
+  undo_.reserve(undo_.size() + 1);
+  commit(current, std::move(regenerated));
+  undo_.push_back(std::move(redo_.back()));
+  redo_.pop_back();
+}
+
+FeatureModel FeatureModel::rebuild(std::shared_ptr<const subdiv::Surface> base, std::vector<Entry> entries,
+                                   int32_t next_id, std::unique_ptr<subdiv::Surface>& surface) {
+  FeatureModel model;
+  model.base_ = std::move(base);
+  model.next_id_ = next_id;
+  Regenerated regenerated = model.regenerate(std::move(entries));
+  surface = std::move(regenerated.surface);
+  model.entries_ = std::move(regenerated.entries);
+  model.applied_ = std::move(regenerated.applied);
+  model.ids_ = std::move(regenerated.ids);
+  return model;
+}
+
+}  // namespace linea::model
