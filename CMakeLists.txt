@@ -64,6 +64,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 include(GNUInstallDirs)
+# Before any folder adds tests: hosts/ and bindings/ register tests of their own.
+if(LINEA_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(src)
 add_subdirectory(hosts)
 add_subdirectory(bindings)
@@ -72,7 +76,6 @@ include(LineaAbi)
 include(LineaInstall)
 
 if(LINEA_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(LINEA_FUZZ)

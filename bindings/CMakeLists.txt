@@ -1,8 +1,4 @@
 # Language bindings: every folder under bindings/ with a CMakeLists.txt is one binding over the C ABI.
-# The top level enables testing after this folder is added; bindings add tests of their own.
-if(LINEA_BUILD_TESTS)
-  enable_testing()
-endif()
 file(GLOB LINEA_BINDING_DIRS LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(binding_dir ${LINEA_BINDING_DIRS})
   if(IS_DIRECTORY "${binding_dir}" AND EXISTS "${binding_dir}/CMakeLists.txt")

@@ -16,12 +16,6 @@ target_link_libraries(linea_maya_style_plugin PUBLIC Linea::linea linea_maya_sty
 if(LINEA_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # The top level enables testing only after adding hosts/, so neither this
-  # folder nor hosts/ would write a CTestTestfile: enable it here, and mark
-  # hosts/ as tested too (the variable enable_testing() sets) so that ctest
-  # at the top reaches these tests.
-  enable_testing()
-  set(CMAKE_TESTING_ENABLED 1 PARENT_SCOPE)
   file(GLOB MAYA_STYLE_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp")
   foreach(test_source ${MAYA_STYLE_TESTS})
     get_filename_component(test_name ${test_source} NAME_WE)
