@@ -37,6 +37,17 @@ for class in rib groove bump cavity; do
   "${linea}" render "${work}/${class}.obj" -o "${out}/class_${class}_mean.png" --map mean \
     --range 1.5 --levels 3 --size 400x260 --camera "${camera}"
 done
+# A boss and a pocket inside the 4 x 2 outline round the grid's centre (on the surface).
+outline="-2,-1,0.12;2,-1,0.12;2,1,0.12;-2,1,0.12"
+"${linea}" sweep -i "${work}/grid.obj" -o "${work}/boss.obj" --class boss --closed-section \
+  --section "${outline}" --directrix-curve "0,0,0;0,0,0.6" --crease 2
+"${linea}" sweep -i "${work}/grid.obj" -o "${work}/pocket.obj" --class pocket --closed-section \
+  --section "${outline}" --directrix-curve "0,0,0;0,0,0.3;0,0,0.6" --k0 1 --k1 0.5 \
+  --no-height-scaling
+for class in boss pocket; do
+  "${linea}" render "${work}/${class}.obj" -o "${out}/class_${class}_mean.png" --map mean \
+    --range 1.5 --levels 3 --size 400x260 --camera "${camera}"
+done
 
 # How far the rib moved the surface: the distance of the rib's limit surface to the bare grid's.
 "${linea}" render "${work}/rib.obj" -o "${out}/rib_deviation.png" --map deviation \

@@ -302,8 +302,8 @@ typedef enum linea_feature_class {
   LINEA_FEATURE_GROOVE = 1, /**< A rib into the surface. */
   LINEA_FEATURE_BUMP = 2,   /**< Like a rib, vanishing at both ends of an open path. */
   LINEA_FEATURE_CAVITY = 3, /**< A bump into the surface. */
-  LINEA_FEATURE_BOSS = 4,   /**< Closed section swept along a curve in space (not built yet). */
-  LINEA_FEATURE_POCKET = 5  /**< A boss into the surface (not built yet). */
+  LINEA_FEATURE_BOSS = 4,   /**< Raises the region inside a closed outline on the surface along directrix_curve. */
+  LINEA_FEATURE_POCKET = 5  /**< A boss sunk into the surface. */
 } linea_feature_class;
 
 /** How the scale factor varies with arc length along the directrix. */
@@ -354,10 +354,10 @@ typedef struct linea_sweep_params {
   double alpha;                      /**< Pre-scale of the section (default 1). */
   int32_t scale_width;               /**< Non-zero (default): sf scales the width. */
   int32_t scale_height;              /**< Non-zero (default): sf scales the height. */
-  int32_t insertion_level;           /**< 0 (the control mesh) or -1 for the default, which is 0. */
+  int32_t insertion_level;           /**< -1 (default) or 0: the control mesh; k >= 1: level k of the refined surface, which becomes the control mesh (directrix indices are level-k indices; a surface refined to n > k is refined to n - k again). */
   double crease_sharpness;           /**< Sharpness of the feature's boundary edges (0 = smooth). */
-  const double* directrix_curve;     /**< Instead of a path (directrix_count 0): a polyline near the surface, directrix_curve_count by 3. */
-  size_t directrix_curve_count;      /**< Points of the curve; it is snapped onto the edge path that stays within snap_tolerance. */
+  const double* directrix_curve;     /**< Rib, groove, bump, cavity: instead of a path (directrix_count 0), a polyline near the surface snapped onto an edge path. Boss, pocket: the open curve in space the outline rises along, read relative to its first point. directrix_curve_count by 3. */
+  size_t directrix_curve_count;      /**< Points of directrix_curve; a rib's curve is snapped onto the edge path that stays within snap_tolerance. */
   double snap_tolerance;             /**< Largest distance of the snapped path's vertices from the curve. */
 } linea_sweep_params;
 

@@ -242,7 +242,9 @@ Command register_sweep_command(CLI::App& parent) {
   auto o = std::make_shared<SweepOptions>();
   auto given = std::make_shared<GivenOptions>();
   CLI::App* app = parent.add_subcommand(
-      "sweep", "Insert a rib, groove, bump or cavity along a path of control-mesh vertices");
+      "sweep",
+      "Insert a rib, groove, bump or cavity along a path of control-mesh vertices, or a boss or "
+      "pocket inside a closed outline on the surface");
   app->add_option("-i,--input", o->input, "Input mesh (.obj .ply .off), or a model file (.json) to extend")
       ->required();
   app->add_option("-o,--output", o->output, "Output mesh: .obj .ply .off or .stl")->required();
