@@ -169,6 +169,32 @@ class linea_render_options(Structure):
         ("camera_target", c_double * 3),
         ("camera_up", c_double * 3),
         ("field_of_view", c_double),
+        ("reference", linea_surface),
+        ("reference_level", c_int32),
+        ("lines", c_int32),
+    ]
+
+
+class linea_field_options(Structure):
+    _fields_ = [
+        ("struct_size", c_size_t),
+        ("field", linea_field),
+        ("light_point", c_double * 3),
+        ("light_direction", c_double * 3),
+        ("eye", c_double * 3),
+        ("reference", linea_surface),
+        ("reference_level", c_int32),
+    ]
+
+
+class linea_field_statistics(Structure):
+    _fields_ = [
+        ("struct_size", c_size_t),
+        ("count", c_size_t),
+        ("min", c_double),
+        ("max", c_double),
+        ("mean", c_double),
+        ("rms", c_double),
     ]
 
 
@@ -306,6 +332,22 @@ FUNCTIONS = {
     "linea_render_options_init": (linea_status, [POINTER(linea_render_options)]),
     "linea_surface_render_png": (linea_status, [linea_surface, POINTER(linea_render_options),
                                                 c_char_p]),
+    "linea_surface_limit_principal": (linea_status, [linea_surface, c_int32, c_double_p,
+                                                     c_double_p, c_double_p, c_double_p,
+                                                     c_size_t]),
+    "linea_field_options_init": (linea_status, [POINTER(linea_field_options)]),
+    "linea_surface_field_values": (linea_status, [linea_surface, c_int32,
+                                                  POINTER(linea_field_options), c_double_p,
+                                                  c_size_t]),
+    "linea_surface_deviation": (linea_status, [linea_surface, c_int32, linea_surface, c_int32,
+                                               c_double_p, c_size_t]),
+    "linea_surface_light_lines": (linea_status, [linea_surface, c_int32,
+                                                 POINTER(linea_field_options), c_double,
+                                                 c_size_t_p, c_size_t_p, c_double_p, c_size_t,
+                                                 c_int32_p, c_int32_p, c_size_t]),
+    "linea_surface_field_statistics": (linea_status, [linea_surface, c_int32,
+                                                      POINTER(linea_field_options), c_int32_p,
+                                                      c_size_t, POINTER(linea_field_statistics)]),
     # B-spline surfaces and character lines
     "linea_bspline_create": (linea_status, [c_int32, c_int32, c_int32, c_int32, c_double_p,
                                             c_size_t, c_double_p, c_size_t, c_double_p,
@@ -324,6 +366,21 @@ FUNCTIONS = {
     "linea_bspline_apply_character_line": (linea_status, [linea_bspline,
                                                           POINTER(linea_charline_params),
                                                           POINTER(linea_charline_report)]),
+    # B-spline surface analysis and pictures
+    "linea_bspline_curvature": (linea_status, [linea_bspline, c_double, c_double, c_double_p,
+                                               c_double_p, c_double_p, c_double_p]),
+    "linea_bspline_field_values": (linea_status, [linea_bspline, POINTER(linea_field_options),
+                                                  c_int32, c_int32, c_double_p, c_size_t]),
+    "linea_bspline_light_lines": (linea_status, [linea_bspline, POINTER(linea_field_options),
+                                                 c_int32, c_double, c_size_t_p, c_size_t_p,
+                                                 c_double_p, c_size_t, c_int32_p, c_int32_p,
+                                                 c_size_t]),
+    "linea_bspline_field_statistics": (linea_status, [linea_bspline,
+                                                      POINTER(linea_field_options), c_double,
+                                                      c_double, c_double, c_double, c_int32,
+                                                      POINTER(linea_field_statistics)]),
+    "linea_bspline_render_png": (linea_status, [linea_bspline, POINTER(linea_render_options),
+                                                c_int32, c_char_p]),
     # Feature model
     "linea_surface_feature_count": (linea_status, [linea_surface, c_size_t_p]),
     "linea_surface_feature_info": (linea_status, [linea_surface, c_size_t,
@@ -351,7 +408,8 @@ FUNCTIONS = {
 # Every struct of the header, by its C name (checked against the header by the tests).
 STRUCTS = {cls.__name__: cls for cls in (
     linea_surface_options, linea_surface_info, linea_portion, linea_sweep_params,
-    linea_edit_summary, linea_pattern_transform, linea_render_options, linea_charline_params,
+    linea_edit_summary, linea_pattern_transform, linea_render_options, linea_field_options,
+    linea_field_statistics, linea_charline_params,
     linea_charline_report, linea_feature_info)}
 
 

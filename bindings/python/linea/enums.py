@@ -68,12 +68,15 @@ class PatternKind(enum.IntEnum):
 
 
 class Field(enum.IntEnum):
-    """linea_field: the scalar field drawn by Surface.render_png()."""
+    """linea_field: a scalar field drawn by render_png() or computed by field_values()."""
     NONE = 0
     GAUSSIAN = 1
     MEAN = 2
     ISOPHOTE = 3
     REFLECTION = 4
+    HIGHLIGHT = 5
+    SILHOUETTE = 6
+    DEVIATION = 7
 
 
 class CharlineLaw(enum.IntEnum):
