@@ -7,7 +7,7 @@
 """
 from . import _capi
 from ._arrays import HAVE_NUMPY
-from ._records import CharlineReport, EditSummary, SurfaceInfo
+from ._records import CharlineReport, EditSummary, FieldStatistics, SurfaceInfo
 from .bspline import BSpline, BSplineCounts, BSplinePoint, CharacterLine
 from .enums import (Behaviour, Boundary, CharlineLaw, CharlineStop, CharlineTangency,
                     EntryState, FeatureClass, Field, HistoryKind, PatternKind, PortionLaw, Scheme,
@@ -15,6 +15,7 @@ from .enums import (Behaviour, Boundary, CharlineLaw, CharlineStop, CharlineTang
 from .errors import (BufferTooSmallError, CancelledError, FileError, InternalError,
                      InvalidArgumentError, InvalidHandleError, InvalidMeshError, LineaError,
                      OutOfMemoryError, OutOfRangeError, ParseError, UnsupportedError)
+from .fields import LightLine, Principal
 from .model import FeatureInfo, History, UndoCounts
 from .surface import LevelCounts, LimitPoint, Surface
 from .sweep import Diagnostic, Diagnostics, Edit, Portion, Rotation, Sweep, Translation
@@ -23,10 +24,11 @@ __all__ = [
     "BSpline", "BSplineCounts", "BSplinePoint", "Behaviour", "Boundary", "BufferTooSmallError",
     "CancelledError", "CharacterLine", "CharlineLaw", "CharlineReport", "CharlineStop",
     "CharlineTangency", "Diagnostic", "Diagnostics", "Edit", "EditSummary", "EntryState",
-    "FeatureClass", "FeatureInfo", "Field", "FileError", "HAVE_NUMPY", "History",
+    "FeatureClass", "FeatureInfo", "Field", "FieldStatistics", "FileError", "HAVE_NUMPY", "History",
     "HistoryKind", "InternalError", "InvalidArgumentError", "InvalidHandleError",
-    "InvalidMeshError", "LevelCounts", "LimitPoint", "LineaError", "OutOfMemoryError",
-    "OutOfRangeError", "ParseError", "PatternKind", "Portion", "PortionLaw", "Rotation",
+    "InvalidMeshError", "LevelCounts", "LightLine", "LimitPoint", "LineaError", "OutOfMemoryError",
+    "OutOfRangeError", "ParseError", "PatternKind", "Portion", "PortionLaw", "Principal",
+    "Rotation",
     "Scheme", "SectionKind", "Status", "Surface", "SurfaceInfo", "Sweep", "Translation",
     "UndoCounts", "UnsupportedError", "library_path", "status_name", "version",
     "version_number",

@@ -13,6 +13,7 @@ def _record_type(name, struct):
 SurfaceInfo = _record_type("SurfaceInfo", _capi.linea_surface_info)
 EditSummary = _record_type("EditSummary", _capi.linea_edit_summary)
 CharlineReport = _record_type("CharlineReport", _capi.linea_charline_report)
+FieldStatistics = _record_type("FieldStatistics", _capi.linea_field_statistics)
 
 
 def from_struct(record_type, struct):

@@ -1,9 +1,10 @@
-"""BSpline: a B-spline surface handle, its evaluation, and character lines applied to it."""
+"""BSpline: a B-spline surface handle, its evaluation and analysis, and character lines."""
 import collections
 import os
 from ctypes import byref, c_double, c_int32
 
 from . import _arrays, _capi, _records
+from . import fields as _fields
 from ._handle import Handle
 from .enums import CharlineLaw, CharlineTangency
 from .errors import call, enum_argument, invalid_argument
@@ -116,3 +117,53 @@ class BSpline(Handle):
         report = _records.sized(_capi.linea_charline_report)
         call("linea_bspline_apply_character_line", self, byref(params), byref(report))
         return _records.from_struct(_records.CharlineReport, report)
+
+    # Analysis and pictures: exact, from the derivatives. Grids of samples are uniform
+    # over the parameter domain, ends included.
+    def curvature(self, u, v):
+        """Principal curvatures k1 >= k2 at (u, v) and their unit tangents (a Principal)."""
+        k1, k2 = c_double(), c_double()
+        d1, d2 = (c_double * 3)(), (c_double * 3)()
+        call("linea_bspline_curvature", self, u, v, byref(k1), byref(k2), d1, d2)
+        return _fields.Principal(k1.value, k2.value, _arrays.vector(d1), _arrays.vector(d2))
+
+    def field_values(self, field, samples_u, samples_v, **options):
+        """The values of a Field on a samples_u by samples_v grid of (u, v): sample (a, b),
+        a along u, is row a, column b. Keyword options as Surface.field_values() (without
+        reference: Field.DEVIATION is for subdivision surfaces)."""
+        struct = _fields.field_options(field, options)
+        n = samples_u * samples_v if samples_u > 0 and samples_v > 0 else 0
+        values = _arrays.out_doubles(n)
+        call("linea_bspline_field_values", self, byref(struct), samples_u, samples_v, values, n)
+        return _arrays.result(values, samples_u, samples_v)
+
+    def light_lines(self, field, value, samples=64, **options):
+        """The level set field = value over a samples by samples grid as a list of
+        LightLine (points m by 3, closed), as Surface.light_lines()."""
+        struct = _fields.field_options(field, options)
+        return _fields.light_lines("linea_bspline_light_lines", self, byref(struct), samples,
+                                   float(value))
+
+    def field_statistics(self, field, u_range, v_range, samples=32, **options):
+        """The FieldStatistics of a Field over [u0, u1] x [v0, v1] (u_range, v_range),
+        sampled on a samples by samples grid of the rectangle."""
+        struct = _fields.field_options(field, options)
+        (u0, u1), (v0, v1) = _range(u_range, "u_range"), _range(v_range, "v_range")
+        return _fields.statistics("linea_bspline_field_statistics", self, byref(struct),
+                                  u0, u1, v0, v1, samples)
+
+    def render_png(self, path, samples=64, **options):
+        """Renders the surface headless into a PNG file, drawn on a samples by samples grid;
+        keyword options as Surface.render_png() (level is ignored, wireframe draws the
+        control net)."""
+        struct = _fields.render_options(options)
+        call("linea_bspline_render_png", self, byref(struct), samples, os.fsencode(path))
+
+
+def _range(value, parameter):
+    """(low, high) of a parameter range given as a pair of numbers."""
+    try:
+        low, high = value
+        return float(low), float(high)
+    except (TypeError, ValueError):
+        raise invalid_argument(parameter, "must be a pair of numbers (low, high)") from None

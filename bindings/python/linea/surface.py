@@ -1,14 +1,14 @@
 """Surface: a subdivision surface handle (arrays, files, creases, levels, limit, pictures)."""
 import collections
-import ctypes
 import os
 from ctypes import byref, c_double, c_size_t
 
 from . import _arrays, _capi, _records
+from . import fields as _fields
 from . import model as _model
 from . import sweep as _sweep
 from ._handle import Handle
-from .enums import Boundary, Field, Scheme
+from .enums import Boundary, Scheme
 from .errors import call, enum_argument, invalid_argument
 
 LevelCounts = collections.namedtuple("LevelCounts", "vertex_count face_count face_vertex_count")
@@ -203,28 +203,59 @@ class Surface(Handle):
         call("linea_surface_limit_curvature", self, level, gaussian, mean, n)
         return _arrays.result(gaussian, n), _arrays.result(mean, n)
 
+    def principal_curvatures(self, level=0):
+        """Principal curvatures k1 >= k2 of the limit surface at every vertex of a level and
+        their unit directions (a Principal of n, n, n by 3, n by 3)."""
+        n = self.level_counts(level).vertex_count
+        k1, k2 = _arrays.out_doubles(n), _arrays.out_doubles(n)
+        d1, d2 = _arrays.out_doubles(n, 3), _arrays.out_doubles(n, 3)
+        call("linea_surface_limit_principal", self, level, k1, k2, d1, d2, n)
+        return _fields.Principal(_arrays.result(k1, n), _arrays.result(k2, n),
+                                 _arrays.result(d1, n, 3), _arrays.result(d2, n, 3))
+
+    def field_values(self, field, level=0, **options):
+        """The values of a Field at every vertex of a level. Keyword options are the fields
+        of linea_field_options (light_point, light_direction, eye, reference: a Surface,
+        reference_level)."""
+        struct = _fields.field_options(field, options)
+        n = self.level_counts(level).vertex_count
+        values = _arrays.out_doubles(n)
+        call("linea_surface_field_values", self, level, byref(struct), values, n)
+        return _arrays.result(values, n)
+
+    def field_statistics(self, field, level=0, vertices=None, **options):
+        """The FieldStatistics (count, min, max, mean, rms) of a Field over the vertices of
+        a level, or over the given vertex indices; options as field_values()."""
+        struct = _fields.field_options(field, options)
+        indices, count = _arrays.int32s(vertices, "vertices", allow_none=True)
+        return _fields.statistics("linea_surface_field_statistics", self, level, byref(struct),
+                                  indices, count)
+
+    def deviation(self, reference, level=0, reference_level=-1):
+        """The distance of the limit point of every vertex of a level to the Surface
+        `reference` (its level reference_level, -1 for its highest)."""
+        if not isinstance(reference, Surface):
+            raise invalid_argument("reference", "must be a Surface")
+        n = self.level_counts(level).vertex_count
+        distances = _arrays.out_doubles(n)
+        call("linea_surface_deviation", self, level, reference, reference_level, distances, n)
+        return _arrays.result(distances, n)
+
+    def light_lines(self, field, value, level=0, **options):
+        """The level set field = value over the faces of a level as a list of LightLine
+        (points m by 3, closed); isophotes at angle t to light_direction are value cos t,
+        reflection and highlight lines and silhouettes value 0. Options as field_values()."""
+        struct = _fields.field_options(field, options)
+        return _fields.light_lines("linea_surface_light_lines", self, level, byref(struct),
+                                   float(value))
+
     def render_png(self, path, **options):
         """Renders the surface headless into a PNG file. Keyword options are the fields
         of linea_render_options (width, height, level, field, range, stripes,
         light_direction, light_point, wireframe, auto_frame, camera_position,
-        camera_target, camera_up, field_of_view); the rest keep Linea's defaults."""
-        struct = _capi.linea_render_options()
-        call("linea_render_options_init", byref(struct))
-        names = {name for name, _ in struct._fields_} - {"struct_size"}
-        for name, value in options.items():
-            if name not in names:
-                raise invalid_argument(name, "is not a render option (one of %s)"
-                                       % ", ".join(sorted(names)))
-            if name == "field":
-                value = int(enum_argument(Field, value, "field"))
-            if isinstance(getattr(struct, name), ctypes.Array):
-                vector, count = _arrays.doubles(value, 3, name)
-                if count != 1:
-                    raise invalid_argument(name, "needs 3 coordinates")
-                value = vector
-            elif isinstance(value, bool):
-                value = int(value)
-            setattr(struct, name, value)
+        camera_target, camera_up, field_of_view, reference: a Surface for
+        Field.DEVIATION, reference_level, lines); the rest keep Linea's defaults."""
+        struct = _fields.render_options(options)
         call("linea_surface_render_png", self, byref(struct), _path(path))
 
     # Sweep-like features (see sweep.py)
