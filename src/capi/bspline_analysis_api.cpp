@@ -27,13 +27,15 @@ namespace render = linea::render;
 
 namespace {
 
-// The light-line or curvature field of the options; deviation needs a mesh reference.
-analysis::FieldSpec bspline_spec(const linea_field_options& o) {
-  const int32_t field = linea::capi::enum_value(o.field);
-  if (field == LINEA_FIELD_DEVIATION)
+// The light-line or curvature field of the options, checked. Deviation is
+// refused first: the other checks would ask for a reference it cannot use.
+analysis::FieldSpec bspline_spec(const linea_field_options* options) {
+  if (options != nullptr && linea::capi::enum_value(options->field) == LINEA_FIELD_DEVIATION)
     throw Error(Status::invalid_argument,
                 "options.field: DEVIATION is measured on subdivision surfaces only");
-  return linea::capi::field_spec(field, o.light_point, o.light_direction, o.eye);
+  const linea_field_options o = linea::capi::checked_field_options(options);
+  return linea::capi::field_spec(linea::capi::enum_value(o.field), o.light_point,
+                                 o.light_direction, o.eye);
 }
 
 // Edges of the control net (rows along u and along v), for the wireframe overlay.
@@ -97,7 +99,7 @@ LINEA_API linea_status linea_bspline_field_values(linea_bspline surface,
                                                   double* values, size_t capacity) {
   return guarded([&] {
     const auto& s = bspline_of(surface).surface;
-    const analysis::FieldSpec spec = bspline_spec(linea::capi::checked_field_options(options));
+    const analysis::FieldSpec spec = bspline_spec(options);
     linea::capi::require_samples(samples_u, "samples_u");
     linea::capi::require_samples(samples_v, "samples_v");
     require(values, "values");
@@ -124,7 +126,7 @@ LINEA_API linea_status linea_bspline_light_lines(linea_bspline surface,
                                                  size_t line_capacity) {
   return guarded([&] {
     const auto& s = bspline_of(surface).surface;
-    const analysis::FieldSpec spec = bspline_spec(linea::capi::checked_field_options(options));
+    const analysis::FieldSpec spec = bspline_spec(options);
     linea::capi::require_samples(samples, "samples");
     linea::capi::require_finite(value, "value");
     require(point_count, "point_count");
@@ -144,7 +146,7 @@ LINEA_API linea_status linea_bspline_field_statistics(linea_bspline surface,
                                                       linea_field_statistics* statistics) {
   return guarded([&] {
     const auto& s = bspline_of(surface).surface;
-    const analysis::FieldSpec spec = bspline_spec(linea::capi::checked_field_options(options));
+    const analysis::FieldSpec spec = bspline_spec(options);
     require_in(u0, s.u_start(), s.u_end(), "u0");
     require_in(u1, s.u_start(), s.u_end(), "u1");
     require_in(v0, s.v_start(), s.v_end(), "v0");

@@ -74,6 +74,12 @@ std::string absent_png(const std::string& name) {
   return p.string();
 }
 
+// B-splines refuse a DEVIATION field before anything else (they have no
+// reference to measure against), so that case names options.field there.
+const char* bspline_parameter(const linea_field_options& o, const char* parameter) {
+  return o.field == LINEA_FIELD_DEVIATION ? "options.field" : parameter;
+}
+
 TEST(BadInputAnalysis, LimitPrincipal) {
   Handles h;
   const std::size_t n = h.n;
@@ -206,7 +212,7 @@ TEST(BadInputAnalysis, BSplineFieldValues) {
     c.edit(bad);
     SCOPED_TRACE(c.name);
     EXPECT_REFUSED(linea_bspline_field_values(h.bspline.s, &bad, 4, 4, values.data(), 16),
-                   LINEA_ERROR_INVALID_ARGUMENT, c.parameter);
+                   LINEA_ERROR_INVALID_ARGUMENT, bspline_parameter(bad, c.parameter));
   }
   o = options_of(LINEA_FIELD_DEVIATION);
   o.reference = h.surface.s;
@@ -319,7 +325,7 @@ TEST(BadInputAnalysis, BSplineLightLines) {
     c.edit(bad);
     SCOPED_TRACE(c.name);
     EXPECT_REFUSED(call(h.bspline.s, &bad, 16, -0.5, 4096, 64), LINEA_ERROR_INVALID_ARGUMENT,
-                   c.parameter);
+                   bspline_parameter(bad, c.parameter));
   }
   EXPECT_REFUSED(linea_bspline_light_lines(h.bspline.s, &o, 16, -0.5, nullptr, &b.line_count,
                                            nullptr, 0, nullptr, nullptr, 0),
@@ -400,7 +406,7 @@ TEST(BadInputAnalysis, BSplineFieldStatistics) {
     c.edit(bad);
     SCOPED_TRACE(c.name);
     EXPECT_REFUSED(call(h.bspline.s, &bad, 0, 0.5, 0, 1, 4, &st), LINEA_ERROR_INVALID_ARGUMENT,
-                   c.parameter);
+                   bspline_parameter(bad, c.parameter));
   }
   EXPECT_REFUSED(call(h.bspline.s, &o, nan, 0.5, 0, 1, 4, &st), LINEA_ERROR_INVALID_ARGUMENT, "u0");
   EXPECT_REFUSED(call(h.bspline.s, &o, 0, 1.5, 0, 1, 4, &st), LINEA_ERROR_OUT_OF_RANGE, "u1");
