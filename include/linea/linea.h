@@ -224,7 +224,7 @@ LINEA_API linea_status linea_surface_level_crease_count(linea_surface surface, i
                                                         size_t* count);
 /** Copies the creased edges of a level: @p edge_vertices gets 2 indices per
  * edge, @p sharpness one value per edge; @p capacity is the number of edges
- * both buffers hold. */
+ * both buffers hold. With no creases and capacity 0 both buffers may be NULL. */
 LINEA_API linea_status linea_surface_level_creases(linea_surface surface, int32_t level,
                                                    int32_t* edge_vertices, double* sharpness,
                                                    size_t capacity);

@@ -257,8 +257,11 @@ LINEA_API linea_status linea_surface_level_creases(linea_surface surface, int32_
     const auto& s = surface_of(surface).surface;
     std::vector<mesh::CreaseEdge> creases;
     s.level_creases(level, creases);
-    require(edge_vertices, "edge_vertices");
-    require(sharpness, "sharpness");
+    // An empty list needs no buffers: hosts copy "count then copy" without a special case.
+    if (!creases.empty() || capacity > 0) {
+      require(edge_vertices, "edge_vertices");
+      require(sharpness, "sharpness");
+    }
     require_capacity(capacity, creases.size(), "capacity", "edges");
     for (std::size_t i = 0; i < creases.size(); ++i) {
       edge_vertices[2 * i] = creases[i].v0;

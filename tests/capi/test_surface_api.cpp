@@ -257,6 +257,18 @@ TEST(Refine, BadLevelsAndBuffers) {
   EXPECT_EQ(digest(g.s), before);
 }
 
+TEST(Creases, AnEmptyListIsCopiedWithoutBuffers) {
+  SurfaceGuard g{create(linea::test::cube())};
+  ASSERT_EQ(linea_surface_refine(g.s, 1), LINEA_OK);
+  size_t count = 7;
+  ASSERT_EQ(linea_surface_level_crease_count(g.s, 1, &count), LINEA_OK);
+  EXPECT_EQ(count, 0u);
+  EXPECT_EQ(linea_surface_level_creases(g.s, 1, nullptr, nullptr, 0), LINEA_OK);
+  // A capacity without buffers is still refused.
+  expect_failure(linea_surface_level_creases(g.s, 1, nullptr, nullptr, 1),
+                 LINEA_ERROR_INVALID_ARGUMENT, "edge_vertices");
+}
+
 TEST(Creases, SetGetAndStrongGuarantee) {
   SurfaceGuard g{create(linea::test::cube())};
   ASSERT_EQ(linea_surface_refine(g.s, 2), LINEA_OK);
