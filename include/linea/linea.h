@@ -255,6 +255,30 @@ LINEA_API linea_status linea_surface_level_faces(linea_surface surface, int32_t 
                                                  int32_t* face_sizes, size_t face_capacity,
                                                  int32_t* face_vertices,
                                                  size_t face_vertex_capacity);
+
+/** Maps a control-mesh vertex path to the vertex path along the same edges
+ * at level @p level: each refinement step turns [a, b, ...] into
+ * [child(a), child(edge ab), child(b), ...], so an open path of n vertices
+ * has 2^level (n − 1) + 1 at that level and a closed one 2^level n. This is
+ * the directrix of an insertion at linea_sweep_params::insertion_level =
+ * @p level. Call it first with @p level_path NULL and @p capacity 0 for the
+ * count. Nothing is written on failure.
+ * @param surface the surface.
+ * @param level 0 for the control mesh, else a level made by linea_surface_refine()
+ *        (::LINEA_ERROR_OUT_OF_RANGE otherwise).
+ * @param path @p path_count control-mesh vertex indices; consecutive vertices
+ *        share an edge (::LINEA_ERROR_INVALID_ARGUMENT naming path[i] otherwise).
+ * @param path_count number of path vertices (@p path may be NULL when 0).
+ * @param closed non-zero when the path closes: the last and first vertices
+ *        share an edge too (a last vertex repeating the first is dropped).
+ * @param level_path receives the level's vertex indices, or NULL to ask for the count.
+ * @param capacity number of indices @p level_path holds
+ *        (::LINEA_ERROR_BUFFER_TOO_SMALL when fewer than needed).
+ * @param level_path_count receives the number of indices of the level's path. */
+LINEA_API linea_status linea_surface_level_path(linea_surface surface, int32_t level,
+                                                const int32_t* path, size_t path_count,
+                                                int32_t closed, int32_t* level_path,
+                                                size_t capacity, size_t* level_path_count);
 /** @} */
 
 /* ------------------------------------------------------------------------ */

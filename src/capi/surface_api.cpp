@@ -319,6 +319,29 @@ LINEA_API linea_status linea_surface_level_faces(linea_surface surface, int32_t 
   });
 }
 
+LINEA_API linea_status linea_surface_level_path(linea_surface surface, int32_t level,
+                                                const int32_t* path, size_t path_count,
+                                                int32_t closed, int32_t* level_path,
+                                                size_t capacity, size_t* level_path_count) {
+  return guarded([&] {
+    const auto& s = surface_of(surface).surface;
+    if (path_count > 0) require(path, "path");
+    require_count(path_count, "path_count");
+    require(level_path_count, "level_path_count");
+    if (!level_path && capacity > 0)
+      throw Error(Status::invalid_argument, "level_path: must not be NULL when capacity is " +
+                                                std::to_string(capacity));
+    const std::vector<int32_t> control_path(path, path + path_count);
+    const std::vector<int32_t> mapped = s.level_path(level, control_path, closed != 0);
+    // The first call of two asks for the count only.
+    if (level_path) {
+      require_capacity(capacity, mapped.size(), "capacity", "vertices");
+      std::copy(mapped.begin(), mapped.end(), level_path);
+    }
+    *level_path_count = mapped.size();
+  });
+}
+
 LINEA_API linea_status linea_surface_limit_evaluate(linea_surface surface, int32_t face,
                                                     double u, double v, double* position,
                                                     double* du, double* dv, double* normal) {

@@ -78,6 +78,49 @@ TEST(BadInputRefinement, LevelPositionsAndFaces) {
   EXPECT_EQ(h.hash(), before);
 }
 
+TEST(BadInputRefinement, LevelPath) {
+  Handles h;
+  const int32_t path[] = {15, 16, 17};
+  std::vector<int32_t> out(5, -7);
+  size_t count = 99;
+  expect_handles_refused(h, h.not_surfaces(), "surface", [&](linea_surface s) {
+    return linea_surface_level_path(s, 1, path, 3, 0, out.data(), out.size(), &count);
+  });
+  const uint64_t before = h.hash();
+  expect_refused(linea_surface_level_path(h.surface, 1, nullptr, 3, 0, out.data(), 5, &count),
+                 LINEA_ERROR_INVALID_ARGUMENT, "path");
+  expect_refused(linea_surface_level_path(h.surface, 1, path, 3, 0, out.data(), 5, nullptr),
+                 LINEA_ERROR_INVALID_ARGUMENT, "level_path_count");
+  expect_refused(linea_surface_level_path(h.surface, 1, path, 3, 0, nullptr, 5, &count),
+                 LINEA_ERROR_INVALID_ARGUMENT, "level_path");
+  expect_refused(linea_surface_level_path(h.surface, 1, path, huge, 0, out.data(), 5, &count),
+                 LINEA_ERROR_INVALID_ARGUMENT, "path_count");
+  expect_refused(linea_surface_level_path(h.surface, 1, path, 3, 0, out.data(), 4, &count),
+                 LINEA_ERROR_BUFFER_TOO_SMALL, "capacity");
+  for (int32_t level : {-1, 2, big})
+    expect_refused(linea_surface_level_path(h.surface, level, path, 3, 0, out.data(), 5, &count),
+                   LINEA_ERROR_OUT_OF_RANGE, "level");
+  const int32_t jump[] = {15, 16, 18};  // 16 and 18 share no edge
+  expect_refused(linea_surface_level_path(h.surface, 1, jump, 3, 0, out.data(), 5, &count),
+                 LINEA_ERROR_INVALID_ARGUMENT, "path[2]");
+  const int32_t diagonal[] = {15, 23};  // across a face, not along an edge
+  expect_refused(linea_surface_level_path(h.surface, 0, diagonal, 2, 0, out.data(), 5, &count),
+                 LINEA_ERROR_INVALID_ARGUMENT, "path[1]");
+  for (int32_t vertex : {-1, 35, big}) {
+    const int32_t outside[] = {15, vertex};
+    expect_refused(linea_surface_level_path(h.surface, 1, outside, 2, 0, out.data(), 5, &count),
+                   LINEA_ERROR_OUT_OF_RANGE, "path[1]");
+  }
+  // Open, {15, 16, 17} is a path; closed, 17 and 15 share no edge.
+  expect_refused(linea_surface_level_path(h.surface, 1, path, 3, 1, out.data(), 5, &count),
+                 LINEA_ERROR_INVALID_ARGUMENT, "path[0]");
+  expect_refused(linea_surface_level_path(h.surface, 1, path, 2, 1, out.data(), 5, &count),
+                 LINEA_ERROR_INVALID_ARGUMENT, "closed");
+  EXPECT_EQ(count, 99u);  // nothing written on failure
+  EXPECT_EQ(out[0], -7);
+  EXPECT_EQ(h.hash(), before);
+}
+
 TEST(BadInputLimit, Evaluate) {
   Handles h;
   double p[3] = {-7, -7, -7}, du[3], dv[3], n[3];

@@ -292,6 +292,8 @@ FUNCTIONS = {
                                                      c_size_t]),
     "linea_surface_level_faces": (linea_status, [linea_surface, c_int32, c_int32_p, c_size_t,
                                                  c_int32_p, c_size_t]),
+    "linea_surface_level_path": (linea_status, [linea_surface, c_int32, c_int32_p, c_size_t,
+                                                c_int32, c_int32_p, c_size_t, c_size_t_p]),
     # Limit surface
     "linea_surface_limit_evaluate": (linea_status, [linea_surface, c_int32, c_double, c_double,
                                                     c_double_p, c_double_p, c_double_p,

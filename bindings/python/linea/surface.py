@@ -171,6 +171,18 @@ class Surface(Handle):
         return (_arrays.result(sizes, counts.face_count),
                 _arrays.result(vertices, counts.face_vertex_count))
 
+    def level_path(self, level, path, closed=False):
+        """The vertex path of `level` along the edges of a control-mesh vertex path
+        (the directrix of an insertion at that level)."""
+        control, n = _arrays.int32s(path, "path")
+        count = c_size_t()
+        call("linea_surface_level_path", self, level, control, n, int(bool(closed)), None, 0,
+             byref(count))
+        buffer = _arrays.out_int32s(count.value)
+        call("linea_surface_level_path", self, level, control, n, int(bool(closed)), buffer,
+             count.value, byref(count))
+        return _arrays.result(buffer, count.value)
+
     def faces(self, level=0):
         """The faces of a level as a list of vertex loops (lists of ints)."""
         sizes, vertices = self.face_arrays(level)

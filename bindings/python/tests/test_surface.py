@@ -61,6 +61,20 @@ def test_files_round_trip(tmp_path):
         assert level1.info().face_count == 24
 
 
+def test_level_path_follows_the_row_at_level_one():
+    positions, faces = grid(4, 2)
+    with linea.Surface.from_arrays(positions, faces) as surface:
+        surface.refine(1)
+        path = [int(v) for v in surface.level_path(1, [6, 7, 8])]
+        assert len(path) == 5
+        points = plain(surface.positions(1))
+        # On a flat unit grid the row y = 1 is sampled every half at level 1.
+        assert [points[v][0] for v in path] == pytest.approx([1.0, 1.5, 2.0, 2.5, 3.0])
+        assert all(points[v][1] == pytest.approx(1.0) for v in path)
+        with pytest.raises(linea.LineaError, match=r"path\[2\]"):
+            surface.level_path(1, [6, 7, 9])
+
+
 def test_creases_are_kept_through_refinement():
     positions, faces = cube()
     with linea.Surface.from_arrays(positions, faces) as surface:

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/subdiv/level_path.h"
 #include "core/subdiv/limit_evaluator.h"
 #include "core/subdiv/point_array.h"
 #include "core/subdiv/refined_levels.h"
@@ -212,6 +213,14 @@ mesh::MeshData Surface::level_mesh_data(int32_t level) const {
   data.scheme = options_.scheme;
   data.boundary = options_.boundary;
   return data;
+}
+
+std::vector<int32_t> Surface::level_path(int32_t level, const std::vector<int32_t>& path,
+                                         bool closed) const {
+  check_level(level);
+  std::vector<int32_t> checked = checked_path(control_, path, closed);
+  if (level == 0) return checked;
+  return map_path_to_level(refined_->refiner(), level, std::move(checked), closed);
 }
 
 mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {

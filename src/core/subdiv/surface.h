@@ -59,6 +59,9 @@ class Surface {
   void level_creases(int32_t level, std::vector<mesh::CreaseEdge>& creases) const;
   void level_corners(int32_t level, std::vector<mesh::CornerVertex>& corners) const;
   mesh::MeshData level_mesh_data(int32_t level) const;  // for writing files
+  // The vertex path of `level` along the edges of a control-mesh vertex path
+  // (subdiv/level_path.h); throws naming the level or path[i].
+  std::vector<int32_t> level_path(int32_t level, const std::vector<int32_t>& path, bool closed) const;
 
   // Replaces a region of the control mesh (ControlMesh::replace_region) and
   // drops the refined levels, which the caller refines again when it needs
