@@ -61,6 +61,39 @@ linea_sweep_params sweep_params(const SweepRequest& r, const SweepSelection& s) 
   return p;
 }
 
+// A level-K insertion takes its directrix in level-K vertex numbers, and the
+// selection is on the host's mesh (Linea's control mesh): Linea refines to K
+// and carries each selected path along the same edges to that level.
+MStatus paths_at_level(linea_surface surface, int level, const std::vector<VertexPath>& selected,
+                       std::vector<VertexPath>& out, std::vector<std::string>& errors) {
+  if (linea_surface_refine(surface, level) != LINEA_OK) {
+    errors.push_back(std::string("-l/-level: ") + linea_last_error_message());
+    return MS::kFailure;
+  }
+  std::vector<VertexPath> mapped;
+  for (const VertexPath& path : selected) {
+    const int32_t closed = path.closed ? 1 : 0;
+    size_t count = 0;
+    VertexPath at_level;
+    at_level.closed = path.closed;
+    linea_status status = linea_surface_level_path(surface, level, path.vertices.data(), path.vertices.size(),
+                                                   closed, nullptr, 0, &count);
+    if (status == LINEA_OK) {
+      at_level.vertices.resize(count);
+      status = linea_surface_level_path(surface, level, path.vertices.data(), path.vertices.size(), closed,
+                                        at_level.vertices.data(), count, &count);
+    }
+    if (status != LINEA_OK) {
+      errors.push_back(std::string("the selected path at level ") + std::to_string(level) + ": " +
+                       linea_last_error_message());
+      return MS::kFailure;
+    }
+    mapped.push_back(std::move(at_level));
+  }
+  out = std::move(mapped);
+  return MS::kSuccess;
+}
+
 }  // namespace
 
 MStatus insert_with_linea(const SweepRequest& request, const SweepSelection& selection,
@@ -68,14 +101,17 @@ MStatus insert_with_linea(const SweepRequest& request, const SweepSelection& sel
                           std::vector<std::string>& errors) {
   SurfaceHandle surface;
   if (!surface_from_mesh(selection.mesh, surface, errors)) return MS::kFailure;
+  std::vector<VertexPath> paths = selection.paths;
+  if (request.level > 0 && !paths_at_level(surface.get(), request.level, selection.paths, paths, errors))
+    return MS::kFailure;
   linea_sweep_params params = sweep_params(request, selection);
-  const VertexPath& first = selection.paths.front();
+  const VertexPath& first = paths.front();
   params.directrix = first.vertices.data();
   params.directrix_count = first.vertices.size();
   params.directrix_closed = first.closed ? 1 : 0;
 
   const std::size_t members = request.generatedPattern ? static_cast<std::size_t>(request.patternCount)
-                                                       : selection.paths.size();
+                                                       : paths.size();
   std::vector<linea_edit> raw(members, nullptr);
   linea_diagnostics rawDiagnostics = nullptr;
   linea_status status;
@@ -88,7 +124,7 @@ MStatus insert_with_linea(const SweepRequest& request, const SweepSelection& sel
     std::vector<int32_t> directrices;
     std::vector<size_t> counts;
     std::vector<int32_t> closed;
-    for (const VertexPath& path : selection.paths) {
+    for (const VertexPath& path : paths) {
       directrices.insert(directrices.end(), path.vertices.begin(), path.vertices.end());
       counts.push_back(path.vertices.size());
       closed.push_back(path.closed ? 1 : 0);

@@ -190,12 +190,6 @@ MStatus read_sweep_request(const MArgDatabase& args, SweepRequest& request) {
   if (!status) return status;
   if (args.isFlagSet(kAlphaFlag)) args.getFlagArgument(kAlphaFlag, 0, r.alpha);
   if (args.isFlagSet(kLevelFlag)) args.getFlagArgument(kLevelFlag, 0, r.level);
-  // Linea takes a level-K directrix in level-K vertex indices, which a
-  // selection of the host's own mesh does not know.
-  if (r.level > 0)
-    return refuse(names(kLevelFlag, kLevelFlagLong) + ": level " + std::to_string(r.level) +
-                  " needs the directrix in that level's vertex numbers, but the selection is on the mesh itself; "
-                  "use -level 0 (or refine the mesh in the host first)");
   if (args.isFlagSet(kCreaseFlag)) args.getFlagArgument(kCreaseFlag, 0, r.crease);
   if (args.isFlagSet(kClosedFlag)) {
     bool closed = false;

@@ -35,9 +35,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadFlags{"lineaSweep -k abc", "-k/-scale: 'abc' is not a number"},
         BadFlags{"lineaSweep -k 1e999", "-k/-scale: '1e999' is not a number"},
         BadFlags{"lineaSweep -level 1.5", "-l/-level: '1.5' is not an integer"},
-        BadFlags{"lineaSweep -level 2",
-                 "-l/-level: level 2 needs the directrix in that level's vertex numbers, but the selection is on "
-                 "the mesh itself; use -level 0 (or refine the mesh in the host first)"},
         BadFlags{"lineaSweep -closed maybe", "-cl/-closed: 'maybe' is not on/off, true/false, yes/no or 1/0"},
         BadFlags{"lineaSweep -k 1 -scale 2", "-k/-scale: given more than once; it takes one set of values"},
         BadFlags{"lineaSweep -type ribb",
