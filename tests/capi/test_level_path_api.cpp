@@ -140,6 +140,42 @@ TEST(LevelPath, IsADirectrixOfAnInsertionAtThatLevel) {
   linea_edit_release(edit);
 }
 
+TEST(LevelPath, TheCheckOfALevelInsertionReadsLevelIndices) {
+  SurfaceGuard g{create(flat_grid(4, 2))};
+  ASSERT_EQ(linea_surface_refine(g.s, 1), LINEA_OK);
+  const std::vector<int32_t> path = level_path(g.s, 1, {6, 7, 8}, false);
+  const double narrow[] = {-0.2, 0, 0, 0, 0, 0.2, 0.2, 0, 0};
+  const double wide[] = {-3, 0, 0, 0, 0, 0.2, 3, 0, 0};
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = narrow;
+  p.section_point_count = 3;
+  p.directrix = path.data();
+  p.directrix_count = path.size();
+  p.insertion_level = 1;
+  // Level-1 indices beyond the control mesh's 15 vertices are fine at level 1.
+  linea_diagnostics found = nullptr;
+  ASSERT_EQ(linea_surface_check_sweep(g.s, &p, &found), LINEA_OK) << linea_last_error_message();
+  size_t count = 99;
+  ASSERT_EQ(linea_diagnostics_count(found, &count), LINEA_OK);
+  EXPECT_EQ(count, 0u);
+  linea_diagnostics_release(found);
+  // A section wider than level 1's ring is reported, and the check changes nothing.
+  p.section_points = wide;
+  found = nullptr;
+  ASSERT_EQ(linea_surface_check_sweep(g.s, &p, &found), LINEA_OK);
+  ASSERT_EQ(linea_diagnostics_count(found, &count), LINEA_OK);
+  EXPECT_GT(count, 0u);
+  linea_diagnostics_release(found);
+  size_t vertices = 0;
+  ASSERT_EQ(linea_surface_level_counts(g.s, 0, &vertices, nullptr, nullptr), LINEA_OK);
+  EXPECT_EQ(vertices, 15u);
+  linea_surface_info info;
+  info.struct_size = sizeof(info);
+  ASSERT_EQ(linea_surface_get_info(g.s, &info), LINEA_OK);
+  EXPECT_EQ(info.refined_level, 1);
+}
+
 TEST(LevelPath, AnEmptyPathMapsToAnEmptyPath) {
   SurfaceGuard g{create(flat_grid(2, 2))};
   size_t count = 7;
