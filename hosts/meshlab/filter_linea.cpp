@@ -174,8 +174,32 @@ bool FilterLineaPlugin::applyFilter(QAction* action, MeshDocument& document, con
                 {linea_last_error_message()});
   }
 
-  report(progress, 40, pattern ? "Linea: inserting the pattern" : "Linea: inserting the feature");
   linea_sweep_params& p = request.params;
+  if (p.insertion_level > 0) {
+    // The selection is on the layer (the control mesh); a level-k insertion
+    // takes the same path along the edges of level k.
+    report(progress, 30, "Linea: mapping the selected path to the insertion level");
+    size_t mapped_count = 0;
+    std::vector<int32_t> mapped;
+    const int32_t* path = directrix.vertices.data();
+    const size_t path_count = directrix.vertices.size();
+    const int32_t closed = directrix.closed ? 1 : 0;
+    linea_status mapped_status = linea_surface_refine(handles.surface, p.insertion_level);
+    if (mapped_status == LINEA_OK)
+      mapped_status = linea_surface_level_path(handles.surface, p.insertion_level, path, path_count, closed,
+                                               nullptr, 0, &mapped_count);
+    if (mapped_status == LINEA_OK) {
+      mapped.resize(mapped_count);
+      mapped_status = linea_surface_level_path(handles.surface, p.insertion_level, path, path_count, closed,
+                                               mapped.data(), mapped.size(), &mapped_count);
+    }
+    if (mapped_status != LINEA_OK)
+      return fail(QString("the %1 was not inserted; layer '%2' is unchanged:").arg(feature).arg(layer->label()),
+                  {QString("InsertionLevel: %1").arg(linea_last_error_message())});
+    directrix.vertices = mapped;
+  }
+
+  report(progress, 40, pattern ? "Linea: inserting the pattern" : "Linea: inserting the feature");
   p.section_points = section.data();
   p.section_point_count = section.size() / 3;
   p.section_closed = section_closed ? 1 : 0;

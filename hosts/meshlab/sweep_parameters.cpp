@@ -68,7 +68,8 @@ void add_sweep_parameters(MeshDocument& document, RichParameterList* list) {
                           "The directrix runs from its end with the lower vertex index; tick to start at the "
                           "other end (mirrors an asymmetric section, swaps K0 and K1's ends)."));
   list->addParam(RichInt("InsertionLevel", 0, "Insertion level",
-                         "The level the feature is inserted at: 0, the control mesh (the layer itself)."));
+                         "The level the feature is inserted at: 0, the control mesh (the layer itself); "
+                         "K > 0: Catmull-Clark level K of the layer, which then replaces the layer."));
   list->addParam(RichFloat("Crease", 0.0f, "Crease sharpness",
                            "Semi-sharp crease on the feature's boundary edges, 0 to 10 (0 = smooth). "
                            "It shapes the refined layer only: MeshLab layers hold no creases."));

@@ -18,7 +18,7 @@ add_custom_command(OUTPUT "${LINEA_MESHLAB_STAMP}"
   COMMENT "Staging meshlabserver with the Linea plug-in in ${LINEA_MESHLAB_ROOT}")
 add_custom_target(filter_linea_staged ALL DEPENDS "${LINEA_MESHLAB_STAMP}")
 
-foreach(name sweep_rib closed_ring scale_and_direction bad_selection pattern refine)
+foreach(name sweep_rib closed_ring scale_and_direction bad_selection pattern refine insertion_level)
   add_test(NAME meshlab_${name}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"
             --server "${LINEA_MESHLAB_ROOT}/bin/meshlabserver" --xvfb-run "${LINEA_XVFB_RUN}"
