@@ -76,8 +76,11 @@ std::string absent_png(const std::string& name) {
 
 // B-splines refuse a DEVIATION field before anything else (they have no
 // reference to measure against), so that case names options.field there.
+// The field is read as an integer: some cases set values outside the enum.
 const char* bspline_parameter(const linea_field_options& o, const char* parameter) {
-  return o.field == LINEA_FIELD_DEVIATION ? "options.field" : parameter;
+  int32_t field = 0;
+  std::memcpy(&field, &o.field, sizeof field);
+  return field == LINEA_FIELD_DEVIATION ? "options.field" : parameter;
 }
 
 TEST(BadInputAnalysis, LimitPrincipal) {
