@@ -17,6 +17,8 @@
 #include <memory>
 #include <vector>
 
+#include "support/test_meshes.h"
+
 namespace {
 
 constexpr int kRibVertices = 32;
@@ -30,20 +32,11 @@ struct Grid {
 
 // A flat n x n grid of unit quads; vertex (i, j) has index j * (n + 1) + i.
 linea_surface make_grid(int n) {
-  std::vector<double> positions;
-  std::vector<int32_t> sizes, vertices;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) positions.insert(positions.end(), {double(i), double(j), 0.0});
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const int32_t a = j * (n + 1) + i;
-      sizes.push_back(4);
-      vertices.insert(vertices.end(), {a, a + 1, a + n + 2, a + n + 1});
-    }
-  }
+  const linea::test::TestMesh m = linea::test::flat_grid(n, n);
   linea_surface s = nullptr;
-  if (linea_surface_create(nullptr, positions.data(), positions.size() / 3, sizes.data(), sizes.size(),
-                           vertices.data(), vertices.size(), &s) != LINEA_OK) {
+  if (linea_surface_create(nullptr, m.positions.data(), m.vertex_count(), m.face_sizes.data(),
+                           m.face_sizes.size(), m.face_vertices.data(), m.face_vertices.size(),
+                           &s) != LINEA_OK) {
     std::fprintf(stderr, "bench_insert: %s\n", linea_last_error_message());
     std::exit(1);
   }

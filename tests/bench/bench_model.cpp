@@ -19,6 +19,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "support/test_meshes.h"
+
 namespace {
 
 constexpr int kGrid = 1000;
@@ -33,20 +35,10 @@ void require_ok(linea_status status, const char* what) {
 }
 
 linea_surface make_model() {
-  std::vector<double> positions;
-  std::vector<int32_t> sizes, vertices;
-  for (int j = 0; j <= kGrid; ++j)
-    for (int i = 0; i <= kGrid; ++i) positions.insert(positions.end(), {double(i), double(j), 0.0});
-  for (int j = 0; j < kGrid; ++j) {
-    for (int i = 0; i < kGrid; ++i) {
-      const int32_t a = j * (kGrid + 1) + i;
-      sizes.push_back(4);
-      vertices.insert(vertices.end(), {a, a + 1, a + kGrid + 2, a + kGrid + 1});
-    }
-  }
+  const linea::test::TestMesh m = linea::test::flat_grid(kGrid, kGrid);
   linea_surface s = nullptr;
-  require_ok(linea_surface_create(nullptr, positions.data(), positions.size() / 3, sizes.data(), sizes.size(),
-                                  vertices.data(), vertices.size(), &s),
+  require_ok(linea_surface_create(nullptr, m.positions.data(), m.vertex_count(), m.face_sizes.data(),
+                                  m.face_sizes.size(), m.face_vertices.data(), m.face_vertices.size(), &s),
              "create");
   const double section[] = {-0.3, 0, 0, -0.15, 0, 0.4, 0.15, 0, 0.4, 0.3, 0, 0};
   std::vector<int32_t> path(kRibVertices);

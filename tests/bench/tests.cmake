@@ -12,6 +12,7 @@ if(LINEA_BUILD_BENCHMARKS)
     add_executable(${bench_name} ${bench_source})
     target_link_libraries(${bench_name} PRIVATE Linea::linea benchmark::benchmark)
     target_compile_options(${bench_name} PRIVATE -Wall -Wextra)
+    target_include_directories(${bench_name} PRIVATE "${CMAKE_CURRENT_LIST_DIR}/..")
     set_target_properties(${bench_name} PROPERTIES
       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests/bench")
     add_dependencies(benchmarks ${bench_name})
