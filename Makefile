@@ -17,6 +17,12 @@ DEMO_OUT ?= linea-demo
 # The CLI target linea_cli has OUTPUT_NAME linea.
 CLI = $(BUILD)/src/cli/linea
 
+# ccache keys on paths relative to the checkout, so every clone (CI's among them)
+# reuses the objects an earlier build of the same sources left in the cache;
+# without the directory in the key, the debug builds (sanitizers) hit too.
+export CCACHE_BASEDIR ?= $(CURDIR)
+export CCACHE_NOHASHDIR ?= 1
+
 CONFIGURE = $(CMAKE) -S . $(CMAKE_ARGS)
 BUILD_ALL = $(CMAKE) --build
 
