@@ -24,4 +24,8 @@ if(LINEA_BUILD_BENCHMARKS)
     # OpenMesh's VectorT leaves its coordinates uninitialised by design: GCC 12 warns in its headers.
     target_compile_options(bench_refine PRIVATE -Wno-maybe-uninitialized)
   endif()
+  # bench_fdm times the core's FDM and character-line code, which the C ABI does not expose.
+  if(TARGET bench_fdm)
+    target_link_libraries(bench_fdm PRIVATE linea_core)
+  endif()
 endif()
