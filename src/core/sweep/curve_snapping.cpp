@@ -65,6 +65,38 @@ std::vector<int32_t> path_in_tube(const mesh::ControlMesh& mesh, const curves::P
   return path;
 }
 
+// The mesh vertex nearest a point half way round a closed curve, other than
+// `start` and within `tolerance`, or -1. The point exactly half way may fall in
+// the middle of a long edge of an outline drawn through mesh vertices, so the
+// curve's own points on either side of it are tried too.
+int32_t half_way_vertex(const mesh::ControlMesh& mesh, const curves::Polyline& curve, int32_t start,
+                        double tolerance) {
+  const double half = 0.5 * curves::length(curve);
+  std::vector<Vec3> candidates{curves::point_at_length(curve, half)};
+  double along = 0.0;
+  for (std::size_t i = 1; i < curve.points.size(); ++i) {
+    const double next = along + curves::distance(curve.points[i - 1], curve.points[i]);
+    if (along <= half && half <= next) {
+      candidates.push_back(curve.points[i - 1]);
+      candidates.push_back(curve.points[i]);
+      break;
+    }
+    along = next;
+  }
+  int32_t best = -1;
+  double best_distance = tolerance;
+  for (const Vec3& p : candidates) {
+    const int32_t v = nearest_vertex(mesh, p);
+    if (v < 0 || v == start) continue;
+    const double d = curves::distance(mesh.position(v), p);
+    if (d <= best_distance) {
+      best = v;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve,
@@ -85,11 +117,9 @@ SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Pol
     if (end == start) refuse("the curve starts and ends at the same mesh vertex; mark it closed");
     snapped.vertices = path_in_tube(mesh, curve, tolerance, start, end, {});
   } else {
-    // Out to the vertex nearest the point half way round, then back avoiding the way out.
-    const Vec3 half = curves::point_at_length(curve, 0.5 * curves::length(curve));
-    const int32_t middle = nearest_vertex(mesh, half);
-    if (middle == start || curves::distance(mesh.position(middle), half) > tolerance)
-      refuse("the closed curve is too small for the mesh or too far from it");
+    // Out to a vertex half way round, then back avoiding the way out.
+    const int32_t middle = half_way_vertex(mesh, curve, start, tolerance);
+    if (middle < 0) refuse("the closed curve is too small for the mesh or too far from it");
     std::vector<int32_t> out = path_in_tube(mesh, curve, tolerance, start, middle, {});
     std::vector<int32_t> back;
     if (!out.empty()) {
