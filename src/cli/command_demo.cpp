@@ -1,4 +1,4 @@
-// `linea demo [--out DIR]`: runs the demo steps on the embedded models and writes report.json.
+// `linea demo [--out DIR]`: runs the demo steps on the embedded models and patches, writes report.json.
 #include <linea/linea.h>
 
 #include <filesystem>
@@ -44,6 +44,14 @@ int run_demo(const DemoOptions& options) {
       }
     }
     report["models"].push_back(std::move(context.entry));
+  }
+  report["patches"] = nlohmann::ordered_json::array();
+  for (const DemoPatch& patch : demo_patches()) {
+    try {
+      report["patches"].push_back(apply_demo_character_line(patch, out_dir, std::cout));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(patch.name + ", character line: " + e.what());
+    }
   }
 
   const std::filesystem::path report_path = out_dir / "report.json";

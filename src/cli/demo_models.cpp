@@ -95,6 +95,36 @@ DemoModel make_vase_model() {
     cavities.selections.push_back({ring_vertex(4, j), ring_vertex(5, j), ring_vertex(6, j),
                                    ring_vertex(7, j), ring_vertex(8, j)});
   model.features.push_back(std::move(cavities));
+
+  // A boss between the first two cavities: the outline is the loop of edges around
+  // rings 5 to 7 and segments 1 to 3 (the edges along segments 1 and 3 border the
+  // cavities' 1-rings, which the boss leaves alone), given by the vertices' positions
+  // as a stylist would draw it on the surface. It rises along the outward normal of
+  // the vase's wall at the loop's centre and tapers to 70 % of its size at the top.
+  DemoFeature boss = make_feature("boss", LINEA_FEATURE_BOSS, {});
+  boss.spec.scalars.section_closed = 1;
+  boss.spec.scalars.behaviour = LINEA_BEHAVIOUR_MONOTONE;
+  boss.spec.scalars.k0 = 1.0;
+  boss.spec.scalars.k1 = 0.7;
+  boss.spec.scalars.scale_height = 0;  // the taper narrows the top, the height stays
+  boss.spec.scalars.crease_sharpness = 2.0;
+  constexpr std::array<std::array<int32_t, 2>, 8> outline{
+      {{5, 1}, {5, 2}, {5, 3}, {6, 3}, {7, 3}, {7, 2}, {7, 1}, {6, 1}}};  // (ring, segment)
+  for (const auto& [r, j] : outline) {
+    const auto* p = &model.positions[3 * static_cast<std::size_t>(ring_vertex(r, j))];
+    boss.spec.section_points.insert(boss.spec.section_points.end(), p, p + 3);
+  }
+  // The wall's outward normal at ring 6 in the (radius, height) plane of segment 2.
+  const double slope_r = profile[7][0] - profile[5][0], slope_z = profile[7][1] - profile[5][1];
+  const double length = std::hypot(slope_r, slope_z);
+  const double normal_r = slope_z / length, normal_z = -slope_r / length;
+  const double angle = 2.0 * pi * 2 / segments, boss_height = 0.05;
+  const double* centre = &model.positions[3 * static_cast<std::size_t>(ring_vertex(6, 2))];
+  boss.spec.directrix_curve = {centre[0], centre[1], centre[2],
+                               centre[0] + boss_height * normal_r * std::cos(angle),
+                               centre[1] + boss_height * normal_r * std::sin(angle),
+                               centre[2] + boss_height * normal_z};
+  model.features.push_back(std::move(boss));
   return model;
 }
 
@@ -143,8 +173,58 @@ DemoModel make_door_panel_model() {
   return model;
 }
 
+DemoPatch make_door_skin_patch() {
+  constexpr double width = 1.2, height = 0.9, radius = 1.5;
+  DemoPatch patch;
+  patch.name = "door_skin";
+  patch.description = "door skin, cubic B-spline patch 12 x 10, bent to radius 1.5, character line";
+  patch.count_u = 12;
+  patch.count_v = 10;
+  // Control points at the Greville abscissae of the clamped uniform knots, so the flat
+  // patch is exactly [0, W] x [0, H]; then (x, v, 0) goes to (x, R sin(v/R), R cos(v/R)).
+  auto greville = [&](int32_t k, int32_t count) {
+    const int32_t spans = count - patch.degree;
+    double sum = 0.0;
+    for (int32_t a = 1; a <= patch.degree; ++a) {
+      const int32_t i = k + a - patch.degree;
+      sum += i <= 0 ? 0.0 : i >= spans ? 1.0 : static_cast<double>(i) / spans;
+    }
+    return sum / patch.degree;
+  };
+  // A point of the bent sheet at flat coordinates (x, v), lifted by `lift` along its normal.
+  auto on_cylinder = [&](double x, double v, double lift, std::vector<double>& out) {
+    const double r = radius + lift;
+    out.insert(out.end(), {x, r * std::sin(v / radius), r * std::cos(v / radius)});
+  };
+  for (int32_t i = 0; i < patch.count_u; ++i)
+    for (int32_t j = 0; j < patch.count_v; ++j)
+      on_cylinder(width * greville(i, patch.count_u), height * greville(j, patch.count_v), 0.0,
+                  patch.control_points);
+  // The character line: straight across at 55 % of the height, from 25 % to 75 % of
+  // the width, standing 0.015 proud of the skin (the swage line of a door).
+  constexpr int32_t target_samples = 5;
+  for (int32_t k = 0; k < target_samples; ++k)
+    on_cylinder(width * (0.25 + 0.5 * k / (target_samples - 1)), 0.55 * height, 0.015,
+                patch.target);
+  // The limiting line: an ellipse on the skin around it, clear of the patch's edges.
+  constexpr int32_t limiting_samples = 32;
+  for (int32_t k = 0; k <= limiting_samples; ++k) {
+    const double t = 2.0 * pi * (k % limiting_samples) / limiting_samples;
+    on_cylinder(0.5 * width + 0.45 * width * std::cos(t), 0.55 * height + 0.4 * height * std::sin(t),
+                0.0, patch.limiting);
+  }
+  // The 12 x 10 net has enough free control points inside the ellipse for the eight
+  // target points: the line is met in one solve, with no knot inserted.
+  patch.knots_auto = false;
+  return patch;
+}
+
 std::vector<DemoModel> demo_models() {
   return {make_vase_model(), make_door_panel_model()};
+}
+
+std::vector<DemoPatch> demo_patches() {
+  return {make_door_skin_patch()};
 }
 
 }  // namespace linea_cli

@@ -4,10 +4,13 @@
 #include <linea/linea.h>
 
 #include <array>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
+#include "bspline_handle.h"
 #include "info_report.h"
+#include "json_file.h"
 #include "point_stats.h"
 #include "stopwatch.h"
 #include "surface_queries.h"
@@ -177,10 +180,13 @@ nlohmann::ordered_json insert_feature(DemoContext& c, const DemoFeature& feature
   const LevelCounts before = level_counts(s, 0);
   const Stopwatch watch;
   nlohmann::ordered_json members = nlohmann::ordered_json::array();
-  std::size_t influence_faces = 0;
+  std::size_t influence_faces = 0, added_vertices = 0;
   double insert_ms = 0.0;
   SweepSpec spec = feature.spec;
-  for (const std::vector<int32_t>& selection : feature.selections) {
+  // A boss or pocket carries its outline and curve in the spec: one insertion, no path.
+  const std::vector<std::vector<int32_t>> selections =
+      feature.selections.empty() ? std::vector<std::vector<int32_t>>{{}} : feature.selections;
+  for (const std::vector<int32_t>& selection : selections) {
     spec.directrix = vertices.map(selection);
     const SweepOutcome outcome = insert_sweep(s, spec);
     if (!outcome.inserted) {
@@ -190,6 +196,7 @@ nlohmann::ordered_json insert_feature(DemoContext& c, const DemoFeature& feature
     }
     vertices.apply(outcome);
     influence_faces += outcome.summary.influence_face_count;
+    added_vertices += outcome.summary.added_vertex_count;
     insert_ms += outcome.summary.insert_ms;
     members.push_back({{"directrix", spec.directrix},
                        {"influence_faces", outcome.summary.influence_face_count},
@@ -205,7 +212,7 @@ nlohmann::ordered_json insert_feature(DemoContext& c, const DemoFeature& feature
 
   const std::string file_name = c.model.name + "_" + feature.name + ".obj";
   const linea_sweep_params& p = feature.spec.scalars;
-  c.out << "  " << feature.name << ": " << feature.selections.size() << " x "
+  c.out << "  " << feature.name << ": " << selections.size() << " x "
         << feature_class_name(p.feature_class) << " (" << behaviour_name(p.behaviour) << "), "
         << influence_faces << " influence faces, " << before.vertices << " -> " << after.vertices
         << " control vertices, insertion " << insert_ms << " ms\n";
@@ -214,8 +221,9 @@ nlohmann::ordered_json insert_feature(DemoContext& c, const DemoFeature& feature
           {"class", feature_class_name(p.feature_class)},
           {"behaviour", behaviour_name(p.behaviour)},
           {"status", "ok"},
-          {"pattern_size", feature.selections.size()},
+          {"pattern_size", selections.size()},
           {"influence_faces", influence_faces},
+          {"added_vertices", added_vertices},
           {"insert_ms", insert_ms},
           {"vertices_before", before.vertices},
           {"vertices_after", after.vertices},
@@ -246,6 +254,85 @@ void insert_features(DemoContext& c) {
 }
 
 }  // namespace
+
+nlohmann::ordered_json apply_demo_character_line(const DemoPatch& patch,
+                                                 const std::filesystem::path& out_dir,
+                                                 std::ostream& out) {
+  out << patch.name << ": " << patch.description << '\n';
+  BSplineHandle surface;
+  check(linea_bspline_create(patch.degree, patch.degree, patch.count_u, patch.count_v, nullptr, 0,
+                             nullptr, 0, patch.control_points.data(), nullptr, surface.out()),
+        patch.name);
+  linea_charline_params params;
+  check(linea_charline_params_init(&params));
+  params.target = patch.target.data();
+  params.target_count = patch.target.size() / 3;
+  params.limiting = patch.limiting.data();
+  params.limiting_count = patch.limiting.size() / 3;
+  params.target_points = patch.target_points;
+  params.adaptive_epsilon = patch.adaptive_epsilon;
+  params.knots_auto = patch.knots_auto ? 1 : 0;
+  linea_charline_report r;
+  std::memset(&r, 0, sizeof(r));
+  r.struct_size = sizeof(r);
+  check(linea_bspline_apply_character_line(surface.get(), &params, &r), patch.name);
+  int32_t count_u = 0, count_v = 0;
+  check(linea_bspline_get_counts(surface.get(), nullptr, nullptr, &count_u, &count_v), patch.name);
+
+  nlohmann::ordered_json report = {
+      {"name", patch.name},
+      {"description", patch.description},
+      {"status", "ok"},
+      {"diagnostics", nlohmann::ordered_json::array()},
+      {"lines",
+       {{{"kind", "target"},
+         {"max_relative_deviation", r.target_relative_deviation},
+         {"constraints", r.target_constraints}},
+        {{"kind", "limiting"},
+         {"max_relative_deviation", r.limiting_relative_deviation},
+         {"constraints", r.limiting_constraints}}}},
+      {"adaptive_epsilon", patch.adaptive_epsilon},
+      {"stopped", r.stop_reason == LINEA_CHARLINE_STOP_SUCCESS       ? "success"
+                  : r.stop_reason == LINEA_CHARLINE_STOP_NO_PROGRESS ? "no_progress"
+                                                                     : "max_steps"},
+      {"iterations", r.iterations},
+      {"knots_added", r.knots_added},
+      {"free_nodes", r.free_nodes},
+      {"controls_before", {patch.count_u, patch.count_v}},
+      {"controls_after", {count_u, count_v}},
+      {"gaussian_curvature_range", {r.gaussian_min, r.gaussian_max}},
+      {"solve_ms", r.solve_ms},
+      {"files", nlohmann::ordered_json::array()}};
+  out << "  character line: target deviation " << r.target_relative_deviation
+      << " (relative, aimed for " << patch.adaptive_epsilon << "), " << r.iterations
+      << " iterations, " << r.knots_added << " knots added\n";
+
+  const std::string surface_name = patch.name + ".bspline", mesh_name = patch.name + ".obj";
+  const std::string picture_name = patch.name + ".png";
+  for (const std::string& name : {surface_name, mesh_name}) {
+    const std::filesystem::path path = out_dir / name;
+    check(linea_bspline_write_file(surface.get(), path.string().c_str(), patch.tessellation),
+          path.string());
+    out << "wrote " << path.string() << '\n';
+    report["files"].push_back(name);
+  }
+  linea_render_options render{};
+  check(linea_render_options_init(&render));
+  render.width = 480;
+  render.height = 360;
+  render.field = LINEA_FIELD_GAUSSIAN;
+  const std::filesystem::path picture = out_dir / picture_name;
+  check(linea_bspline_render_png(surface.get(), &render, patch.tessellation,
+                                 picture.string().c_str()),
+        picture.string());
+  out << "wrote " << picture.string() << '\n';
+  report["files"].push_back(picture_name);
+  const std::string report_name = patch.name + "_charline.json";
+  report["files"].push_back(report_name);
+  write_json_file(out_dir / report_name, report);
+  out << "wrote " << (out_dir / report_name).string() << '\n';
+  return report;
+}
 
 const std::vector<DemoStep>& demo_steps() {
   // clang-format off

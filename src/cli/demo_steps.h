@@ -41,4 +41,12 @@ struct DemoStep {
 // runs every row for every model, in order.
 const std::vector<DemoStep>& demo_steps();
 
+// Applies the patch's character line through linea_bspline_apply_character_line and
+// writes out_dir/<name>.bspline (the deformed patch), <name>.obj (its tessellation),
+// <name>.png (its Gaussian curvature) and <name>_charline.json (the report, with the
+// keys of `linea charline --report`); returns the report with the files listed.
+nlohmann::ordered_json apply_demo_character_line(const DemoPatch& patch,
+                                                 const std::filesystem::path& out_dir,
+                                                 std::ostream& out);
+
 }  // namespace linea_cli
