@@ -1,4 +1,4 @@
-// The Force Density Method's speed: sparse vs dense Dl solves, the character-line solve, growth with the net.
+// FDM speed: sparse vs dense Dl solves, the character-line solve and its growth with the net.
 //
 // Issue 4 asks for three figures, each against a baseline measured in the
 // same run (printed at the end, not asserted: these machines are shared):
@@ -7,12 +7,16 @@
 //    and LDLT) of the same Dl, on 20 x 20 and 50 x 50 nets with every node
 //    but the border free: factor + solve, and solve with a kept factor;
 //  - the character-line solve (charline::apply_character_line, what the C
-//    API runs) on a 50 x 50 degree-5 net with 40 constraint points, under
-//    10 ms, and its parts (plan, Equilibrium, solve_adaptive, report);
+//    API runs) on a 50 x 50 degree-5 net with 40 constraint points to start
+//    (10 on the target line, 30 on the limiting line), under 10 ms, with the
+//    default options, with knot insertion off, and as one solve; and the
+//    parts of the call (plan, Equilibrium, solve_adaptive, report);
 //  - the growth of that call with the net: the same feature on 10 x 10 ...
 //    80 x 80 nets, and the log-log slope of time against n (nodes), which
 //    must be no worse than 1.3.
-// Every case is timed by the wall clock around the call alone.
+// Every case is timed around the call alone, by the wall clock (what Google
+// Benchmark reports) and by this thread's CPU time (the summary gives both:
+// on a busy machine the wall time includes waiting for a core).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -54,8 +58,12 @@ constexpr int kDegree = 5;
 constexpr int kTargetPoints = 10;
 constexpr int kLimitingPoints = 30;
 
-bool quick() { return std::getenv("LINEA_BENCH_QUICK") != nullptr; }
-int iterations(int n) { return quick() ? 1 : n; }
+bool quick() {
+  return std::getenv("LINEA_BENCH_QUICK") != nullptr;
+}
+int iterations(int n) {
+  return quick() ? 1 : n;
+}
 
 double thread_cpu_seconds() {
   timespec t{};
@@ -97,8 +105,12 @@ void record(const std::string& name, int size, const Stopwatch& watch) {
   cpu_samples()[name][size].push_back(watch.cpu_seconds() * 1e3);
 }
 
-double median_ms(const std::string& name, int size) { return median(wall_samples()[name][size]); }
-double median_cpu_ms(const std::string& name, int size) { return median(cpu_samples()[name][size]); }
+double median_ms(const std::string& name, int size) {
+  return median(wall_samples()[name][size]);
+}
+double median_cpu_ms(const std::string& name, int size) {
+  return median(cpu_samples()[name][size]);
+}
 
 // Times `body` once per iteration (UseManualTime, the wall clock) and keeps the samples.
 template <class Body>
@@ -127,7 +139,8 @@ BSplineSurface flat_patch(int count) {
   std::vector<Vec3> points;
   for (int i = 0; i < count; ++i)
     for (int j = 0; j < count; ++j)
-      points.push_back({greville[static_cast<std::size_t>(i)], greville[static_cast<std::size_t>(j)], 0.0});
+      points.push_back(
+          {greville[static_cast<std::size_t>(i)], greville[static_cast<std::size_t>(j)], 0.0});
   return BSplineSurface(knots, knots, points);
 }
 
@@ -172,7 +185,8 @@ struct DlCase {
     llt_difference = (llt.solve(rhs) - sparse).cwiseAbs().maxCoeff() / scale;
     ldlt_difference = (ldlt.solve(rhs) - sparse).cwiseAbs().maxCoeff() / scale;
     if (!(llt_difference < 1e-9 && ldlt_difference < 1e-9)) {
-      std::fprintf(stderr, "bench_fdm: the dense and sparse solves of the %d x %d net disagree\n", n, n);
+      std::fprintf(stderr, "bench_fdm: the dense and sparse solves of the %d x %d net disagree\n",
+                   n, n);
       std::exit(1);
     }
   }
@@ -203,7 +217,9 @@ DlCase& dl_case(int n) {
 }
 
 // Keeps the optimiser from dropping a result.
-void keep(const Eigen::MatrixXd& m) { benchmark::DoNotOptimize(m.data()[0]); }
+void keep(const Eigen::MatrixXd& m) {
+  benchmark::DoNotOptimize(m.data()[0]);
+}
 
 void BM_sparse_factor_solve(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -260,15 +276,56 @@ void BM_dense_ldlt_solve(benchmark::State& state) {
   timed(state, "dense LDLT solve", n, [&] { keep(c.ldlt.solve(c.rhs)); });
 }
 
-BENCHMARK(BM_sparse_factor_solve)->Arg(20)->Arg(50)->UseManualTime()->Iterations(iterations(200))->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_equilibrium_build_solve)->Arg(20)->Arg(50)->UseManualTime()->Iterations(iterations(200))->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_dense_llt_factor_solve)->Arg(20)->UseManualTime()->Iterations(iterations(200))->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_dense_llt_factor_solve)->Arg(50)->UseManualTime()->Iterations(iterations(5))->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_dense_ldlt_factor_solve)->Arg(20)->UseManualTime()->Iterations(iterations(200))->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_dense_ldlt_factor_solve)->Arg(50)->UseManualTime()->Iterations(iterations(5))->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_sparse_solve)->Arg(20)->Arg(50)->UseManualTime()->Iterations(iterations(1000))->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_dense_llt_solve)->Arg(20)->Arg(50)->UseManualTime()->Iterations(iterations(200))->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_dense_ldlt_solve)->Arg(20)->Arg(50)->UseManualTime()->Iterations(iterations(200))->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_sparse_factor_solve)
+    ->Arg(20)
+    ->Arg(50)
+    ->UseManualTime()
+    ->Iterations(iterations(200))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_equilibrium_build_solve)
+    ->Arg(20)
+    ->Arg(50)
+    ->UseManualTime()
+    ->Iterations(iterations(200))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_dense_llt_factor_solve)
+    ->Arg(20)
+    ->UseManualTime()
+    ->Iterations(iterations(200))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_dense_llt_factor_solve)
+    ->Arg(50)
+    ->UseManualTime()
+    ->Iterations(iterations(5))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_dense_ldlt_factor_solve)
+    ->Arg(20)
+    ->UseManualTime()
+    ->Iterations(iterations(200))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_dense_ldlt_factor_solve)
+    ->Arg(50)
+    ->UseManualTime()
+    ->Iterations(iterations(5))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_sparse_solve)
+    ->Arg(20)
+    ->Arg(50)
+    ->UseManualTime()
+    ->Iterations(iterations(1000))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_dense_llt_solve)
+    ->Arg(20)
+    ->Arg(50)
+    ->UseManualTime()
+    ->Iterations(iterations(200))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_dense_ldlt_solve)
+    ->Arg(20)
+    ->Arg(50)
+    ->UseManualTime()
+    ->Iterations(iterations(200))
+    ->Unit(benchmark::kMicrosecond);
 
 // ------------------------------------------------ the character-line solve
 
@@ -384,12 +441,17 @@ void BM_charline_parts(benchmark::State& state) {
     benchmark::DoNotOptimize(first.residual_norm + final_solve.residual_norm);
     watch = Stopwatch();
     for (const charline::PlannedLine& line : plan.lines)
-      benchmark::DoNotOptimize(charline::measure_deviation(deformed, line, options.samples_per_interval).max_distance);
+      benchmark::DoNotOptimize(
+          charline::measure_deviation(deformed, line, options.samples_per_interval).max_distance);
     record("    measure_deviation, all lines", n, watch);
     state.SetIterationTime(adaptive_s);
   }
 }
-BENCHMARK(BM_charline_parts)->Arg(50)->UseManualTime()->Iterations(iterations(10))->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_charline_parts)
+    ->Arg(50)
+    ->UseManualTime()
+    ->Iterations(iterations(10))
+    ->Unit(benchmark::kMillisecond);
 
 // ---------------------------------------------------------------- summary
 
@@ -422,10 +484,11 @@ double cpu_ratio(const std::string& dense, const std::string& sparse, int n) {
 void print_growth(const std::string& name, bool cpu) {
   std::vector<std::pair<double, double>> points;
   for (const auto& [n, f] : facts()[name])
-    if (n != 50) points.push_back({double(n) * n, cpu ? median_cpu_ms(name, n) : median_ms(name, n)});
+    if (n != 50)
+      points.push_back({double(n) * n, cpu ? median_cpu_ms(name, n) : median_ms(name, n)});
   if (points.size() < 2) return;
-  std::printf("  %s: time ~ n^%.2f over %zu nets (10, 20, 40, 80; n = nodes); local exponents", cpu ? "cpu " : "wall",
-              log_log_slope(points), points.size());
+  std::printf("  %s: time ~ n^%.2f over %zu nets (10, 20, 40, 80; n = nodes); local exponents",
+              cpu ? "cpu " : "wall", log_log_slope(points), points.size());
   for (std::size_t k = 1; k < points.size(); ++k)
     std::printf(" %.2f", std::log(points[k].second / points[k - 1].second) /
                              std::log(points[k].first / points[k - 1].first));
@@ -434,11 +497,13 @@ void print_growth(const std::string& name, bool cpu) {
 
 void print_summary() {
   if (!dl_cases().empty()) {
-    std::printf("\nSparse (SimplicialLDLT, the Equilibrium's kept factor) vs dense Cholesky of the same Dl:\n"
-                "N x N grid net, border fixed, 3 right-hand sides (x, y, z); medians in ms, wall / cpu;\n"
-                "ratios dense / sparse of the CPU medians\n");
-    std::printf("%6s %5s %-22s %19s %19s %19s %7s %7s\n", "net", "free", "", "sparse", "dense LLT", "dense LDLT",
-                "LLT/sp", "LDLT/sp");
+    std::printf(
+        "\nSparse (SimplicialLDLT, the Equilibrium's kept factor) vs dense Cholesky of the same "
+        "Dl:\n"
+        "N x N grid net, border fixed, 3 right-hand sides (x, y, z); medians in ms, wall / cpu;\n"
+        "ratios dense / sparse of the CPU medians\n");
+    std::printf("%6s %5s %-22s %19s %19s %19s %7s %7s\n", "net", "free", "", "sparse", "dense LLT",
+                "dense LDLT", "LLT/sp", "LDLT/sp");
     for (const auto& [n, c] : dl_cases()) {
       const int free = c->equilibrium.free_count();
       std::printf("%3dx%-2d %5d %-22s %s %s %s %7.1f %7.1f\n", n, n, free, "factor + solve",
@@ -448,39 +513,46 @@ void print_summary() {
                   cpu_ratio("dense LDLT factor+solve", "sparse factor+solve", n));
       std::printf("%3dx%-2d %5d %-22s %s %s %s %7.1f %7.1f\n", n, n, free, "solve, factor kept",
                   both("sparse solve", n).c_str(), both("dense LLT solve", n).c_str(),
-                  both("dense LDLT solve", n).c_str(), cpu_ratio("dense LLT solve", "sparse solve", n),
+                  both("dense LDLT solve", n).c_str(),
+                  cpu_ratio("dense LLT solve", "sparse solve", n),
                   cpu_ratio("dense LDLT solve", "sparse solve", n));
-      std::printf("%3dx%-2d %5d %-22s %s\n", n, n, free, "Equilibrium + solve", both("Equilibrium+solve", n).c_str());
-      std::printf("%3dx%-2d       dense solutions - sparse: %.1e (LLT), %.1e (LDLT), relative\n", n, n,
-                  c->llt_difference, c->ldlt_difference);
+      std::printf("%3dx%-2d %5d %-22s %s\n", n, n, free, "Equilibrium + solve",
+                  both("Equilibrium+solve", n).c_str());
+      std::printf("%3dx%-2d       dense solutions - sparse: %.1e (LLT), %.1e (LDLT), relative\n", n,
+                  n, c->llt_difference, c->ldlt_difference);
     }
   }
 
   for (const char* name : {kKnotsAuto, kKnotsOff, kOneSolve}) {
     if (facts()[name].empty()) continue;
-    std::printf("\n%s: degree %d, one target + one limiting line, %d + %d = %d constraint points to start,\n"
-                "epsilon_max 1e-4; medians in ms; points = constraint points at the end\n",
-                name, kDegree, kTargetPoints, kLimitingPoints, kTargetPoints + kLimitingPoints);
-    std::printf("%6s %6s %6s %19s %6s %6s %6s %6s %6s %9s %9s  %s\n", "net", "nodes", "free", "wall       cpu",
-                "points", "added", "steps", "iters", "knots", "tgt dev", "lim dev", "stop");
+    std::printf(
+        "\n%s: degree %d, one target + one limiting line, %d + %d = %d constraint points to "
+        "start,\n"
+        "epsilon_max 1e-4; medians in ms; points = constraint points at the end\n",
+        name, kDegree, kTargetPoints, kLimitingPoints, kTargetPoints + kLimitingPoints);
+    std::printf("%6s %6s %6s %19s %6s %6s %6s %6s %6s %9s %9s  %s\n", "net", "nodes", "free",
+                "wall       cpu", "points", "added", "steps", "iters", "knots", "tgt dev",
+                "lim dev", "stop");
     for (const auto& [n, f] : facts()[name]) {
-      std::printf("%3dx%-2d %6d %6d %s %6d %6d %6d %6d %6d %9.2e %9.2e  %s\n", n, n, n * n, f.free_nodes,
-                  both(name, n).c_str(), f.constraints, f.added, f.steps, f.iterations, f.knots, f.target_deviation,
-                  f.limiting_deviation, f.stop.c_str());
+      std::printf("%3dx%-2d %6d %6d %s %6d %6d %6d %6d %6d %9.2e %9.2e  %s\n", n, n, n * n,
+                  f.free_nodes, both(name, n).c_str(), f.constraints, f.added, f.steps,
+                  f.iterations, f.knots, f.target_deviation, f.limiting_deviation, f.stop.c_str());
     }
     if (facts()[name].count(50))
-      std::printf("  50 x 50: %.1f ms wall, %.1f ms cpu per call (target: under 10 ms)\n", median_ms(name, 50),
-                  median_cpu_ms(name, 50));
+      std::printf("  50 x 50: %.1f ms wall, %.1f ms cpu per call (target: under 10 ms)\n",
+                  median_ms(name, 50), median_cpu_ms(name, 50));
     print_growth(name, false);
     print_growth(name, true);
   }
   std::printf("  (growth target: no worse than n^1.3)\n");
 
   if (!wall_samples()["  solve_adaptive"].empty()) {
-    std::printf("\nThe 50 x 50 call by parts (knots off; each part timed alone; medians in ms, wall / cpu):\n");
-    for (const char* part : {"  plan_feature", "  network + Equilibrium", "  solve_adaptive", "  make_report",
-                             "    fdm::solve, first plan", "    fdm::solve, final plan",
-                             "    measure_deviation, all lines"})
+    std::printf(
+        "\nThe 50 x 50 call by parts (knots off; each part timed alone; medians in ms, wall / "
+        "cpu):\n");
+    for (const char* part : {"  plan_feature", "  network + Equilibrium", "  solve_adaptive",
+                             "  make_report", "    fdm::solve, first plan",
+                             "    fdm::solve, final plan", "    measure_deviation, all lines"})
       std::printf("%-36s %s\n", part, both(part, 50).c_str());
     std::printf("solve_adaptive stopped with %s\n", parts_stop().c_str());
   }
