@@ -191,74 +191,7 @@ TEST(CharlineDistribution, CurvatureLawIsDenserAtACorner) {
                        "count"));
 }
 
-TEST(CharlineFeature, Fig10PositionConstraints) {
-  const BSplineSurface surface = flat_patch(20, 5);
-  const std::vector<Vec3> before = surface.control_points();
-
-  // First the plain solve (no insertion) as in the thesis, then the adaptive one.
-  AdaptiveOptions plain;
-  plain.max_steps = 0;
-  plain.samples_per_interval = 32;
-  const CharacterLineResult first = apply_character_line(surface, fig10_feature(), plain, 0);
-  expect_constraints_met(first);
-  EXPECT_EQ(first.report.lines.size(), 2u);
-  EXPECT_EQ(first.report.lines[0].position_constraints, 8);
-  EXPECT_EQ(first.report.lines[1].position_constraints, 30);
-  std::printf(
-      "Fig. 10, 8 + 30 position constraints: target %.3e, limiting %.3e (thesis 3.45e-4, "
-      "3.36e-5)\n",
-      first.report.lines[0].relative_deviation, first.report.lines[1].relative_deviation);
-  std::printf("%s", format_report(first.report).c_str());
-
-  // Then the adaptive loop with the knot-insertion fallback: on the 20 x 20
-  // net the points cannot get denser than about one per knot span without
-  // the deformation oscillating, so the loop stops (no progress), the spans
-  // in the area are halved, and the feature is solved again.
-  AdaptiveOptions options;
-  options.epsilon_max = 1e-5;
-  options.samples_per_interval = 32;
-  const CharacterLineResult result = apply_character_line(surface, fig10_feature(), options, 2);
-  std::printf("Fig. 10 adaptive (eps 1e-5, up to 2 refinements):\n%s",
-              format_report(result.report).c_str());
-  std::printf(
-      "Fig. 10 adaptive: target %.3e, limiting %.3e (thesis 3.45e-4, 3.36e-5), net %d x %d\n",
-      result.report.lines[0].relative_deviation, result.report.lines[1].relative_deviation,
-      result.original.count_u(), result.original.count_v());
-  expect_constraints_met(result);
-  EXPECT_GT(result.report.knots_added, 0);
-  EXPECT_LT(result.report.lines[0].relative_deviation, 3.45e-4);
-  EXPECT_LT(result.report.lines[1].relative_deviation, 3.36e-5);
-  // The shape stays sane between the lines: no overshoot above the ridge,
-  // hardly any dip below the plate (a wild minimum-norm deformation can meet
-  // the lines and still swing far away elsewhere).
-  double z_min = 0.0, z_max = 0.0;
-  for (int a = 0; a <= 100; ++a) {
-    for (int b = 0; b <= 100; ++b) {
-      const Vec3 p = result.surface.point(a / 100.0, b / 100.0);
-      z_min = std::min(z_min, p[2]);
-      z_max = std::max(z_max, p[2]);
-    }
-  }
-  std::printf("Fig. 10 adaptive: z range of the deformed patch [%.3e, %.3e]\n", z_min, z_max);
-  EXPECT_GT(z_min, -2e-3);
-  EXPECT_LT(z_max, 0.0525);
-  EXPECT_GT(result.report.free_nodes, 0);
-  EXPECT_GT(result.report.fixed_nodes, 0);
-  EXPECT_LT(result.report.gaussian_min, 0.0);   // a ridge on a flat plate: saddles appear
-  EXPECT_EQ(surface.control_points(), before);  // the input is not changed
-
-  // An independent dense check of the reported deviations on the target.
-  const PlannedLine& target = result.plan.lines[0];
-  double worst = 0.0;
-  for (int s = 0; s <= 400; ++s) {
-    const LinePoint lp = point_at_fraction(target.geometry, s / 400.0);
-    worst = std::max(worst, project_point(result.surface, lp.point).distance);
-  }
-  std::printf("Fig. 10 adaptive, dense re-check of the target (401 samples): %.3e\n",
-              worst / result.report.diagonal);
-  EXPECT_LT(worst / result.report.diagonal, 3.45e-4);
-  EXPECT_LE(worst, 1.1 * result.report.lines[0].max_deviation);
-}
+// The Fig. 10 figures (SPEC §3.8) are asserted in test_charline_thesis.cpp.
 
 TEST(CharlineFeature, InitialLinePairsByArcLength) {
   const BSplineSurface surface = flat_patch(20, 5);
@@ -327,7 +260,7 @@ TEST(CharlineAdaptive, StopsWithEachReason) {
     AdaptiveOptions options;
     options.epsilon_max = 1e-12;
     options.max_steps = 1;
-    options.min_spacing = 0.0;  // let the one step add points anywhere
+    options.max_amplification = 0.0;  // let the one step be taken however wild
     const CharacterLineResult r = apply_character_line(surface, fig10_feature(), options, 0);
     EXPECT_EQ(r.adaptive.reason, StopReason::max_steps) << r.adaptive.message;
     EXPECT_EQ(r.adaptive.steps_tried, 1);

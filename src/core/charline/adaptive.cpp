@@ -1,5 +1,4 @@
 // Auto-adaptive constraint insertion (SPEC §3.7): add points where the surface misses a line.
-// line.
 #include "core/charline/adaptive.h"
 
 #include <algorithm>
@@ -109,6 +108,36 @@ bool insert_point(const bspline::BSplineSurface& original, PlannedLine& line, do
   return true;
 }
 
+// The farthest any constraint point must move: from the original surface
+// point to its target.
+double largest_demand(const bspline::BSplineSurface& original, const FeaturePlan& plan) {
+  double d = 0.0;
+  for (const PlannedLine& line : plan.lines) {
+    for (const PlannedPoint& p : line.points) {
+      const Vec3 at = original.point(p.u, p.v);
+      d = std::max(d, std::sqrt((at[0] - p.target[0]) * (at[0] - p.target[0]) +
+                                (at[1] - p.target[1]) * (at[1] - p.target[1]) +
+                                (at[2] - p.target[2]) * (at[2] - p.target[2])));
+    }
+  }
+  return d;
+}
+
+double amplification(const fdm::SolveResult& solve, double demand) {
+  return demand > 0.0 ? solve.max_free_change / demand : 0.0;
+}
+
+bool too_wild(double amplification, const AdaptiveOptions& options) {
+  return options.max_amplification > 0.0 && amplification > options.max_amplification;
+}
+
+std::string wild_message(double amplification, const AdaptiveOptions& options) {
+  return "the control points move " + sci(amplification) +
+         " times as far as the constraint points must (more than max_amplification " +
+         sci(options.max_amplification) +
+         "): the constraints are denser than the free control points can follow";
+}
+
 }  // namespace
 
 AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
@@ -122,6 +151,9 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
   if (!(options.min_spacing >= 0.0 && std::isfinite(options.min_spacing))) {
     throw Error(Status::invalid_argument, "options: min_spacing must be finite and >= 0");
   }
+  if (!(options.max_amplification >= 0.0 && std::isfinite(options.max_amplification))) {
+    throw Error(Status::invalid_argument, "options: max_amplification must be finite and >= 0");
+  }
   if (options.patience < 0) throw Error(Status::invalid_argument, "options: patience must be >= 0");
   if (options.samples_per_interval < 1) {
     throw Error(Status::invalid_argument, "options: samples_per_interval must be >= 1");
@@ -134,6 +166,13 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
   result.total_iterations = result.solve.iterations;
   result.deviations = measure_all(original.with_control_points(result.solve.control_points), plan,
                                   options.samples_per_interval);
+  double demand = largest_demand(original, plan);
+  result.amplification = amplification(result.solve, demand);
+  if (too_wild(result.amplification, options)) {
+    result.reason = StopReason::no_progress;
+    result.message = "no progress: " + wild_message(result.amplification, options);
+    return result;
+  }
 
   // The best state so far: insertions may make things worse for a step or
   // two (a new constraint point pulls the net into a new "tent" before its
@@ -203,6 +242,16 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
     added_total += added;
     result.total_iterations += next.iterations;
     best.total_iterations = result.total_iterations;
+    demand = largest_demand(original, plan);
+    const double next_amplification = amplification(next, demand);
+    if (too_wild(next_amplification, options)) {
+      best.reason = StopReason::no_progress;
+      best.message = "no progress: with the added constraints " +
+                     wild_message(next_amplification, options) + "; largest relative deviation " +
+                     sci(largest(best.deviations) / result.diagonal);
+      break;
+    }
+    result.amplification = next_amplification;
     result.deviations = measure_all(original.with_control_points(next.control_points), plan,
                                     options.samples_per_interval);
     result.solve = std::move(next);

@@ -1,5 +1,4 @@
 // Auto-adaptive constraint insertion (SPEC §3.7): add points where the surface misses a line.
-// line.
 #pragma once
 
 #include <string>
@@ -27,12 +26,23 @@ struct AdaptiveOptions {
   // Insertion steps in a row without a new best deviation before giving up.
   int patience = 3;
   // No point is added closer (in (u, v)) to a neighbouring constraint point
-  // than min_spacing x the local knot span (mean of the u and v span widths): more points than a
-  // span's few degrees of freedom can follow make the minimum-norm deformation oscillate wildly
-  // between the lines while the lines themselves are met (seen on the Fig. 10 case). The remedy for
-  // more accuracy is knot insertion (SPEC §3.9, apply_character_line), not more points. 0
-  // disables the guard.
-  double min_spacing = 0.5;
+  // than min_spacing x the local knot span (mean of the u and v span widths).
+  // Off by default: a spacing rule only guesses how many points the net can
+  // follow, and on a refined net it blocks points the net follows well (the
+  // Fig. 10 case stalled at about one point per span); max_amplification
+  // measures it instead.
+  double min_spacing = 0.0;
+  // The largest amplification a solve may have: how far its control points
+  // move relative to the farthest a constraint point must move (see
+  // AdaptiveResult::amplification). A surface point is a convex combination
+  // of control points, so meeting a line moves the net about as far as the
+  // line asks (1 to 2 times on smooth deformations); when the constraints
+  // are denser than the net's free control points can follow, the minimum-norm
+  // solve still meets them but swings the net many times farther between the
+  // lines. A solve above the bound is refused like an over-constrained one
+  // (no_progress), which is apply_character_line's cue to insert knots.
+  // 0 disables the guard.
+  double max_amplification = 4.0;
   fdm::SolveOptions solve;
 };
 
@@ -65,6 +75,10 @@ struct AdaptiveResult {
   int steps_tried = 0;                    // insertion steps solved in all
   int constraints_added = 0;              // points added up to the accepted state
   int total_iterations = 0;               // solver iterations over all solves
+  // Of the accepted solve: its largest free control-point displacement over
+  // the largest distance from a constraint point's target to the original
+  // surface point it pairs with (0 when no point has to move).
+  double amplification = 0.0;
   StopReason reason = StopReason::success;
   std::string message;  // one sentence saying why it stopped
 };
@@ -75,7 +89,9 @@ struct AdaptiveResult {
 // (between two consecutive constraint points) that deviates by more than
 // epsilon (of the line's kind: tangency where both neighbours have it) and solves again with
 // the same Equilibrium: the free/fixed split does not change, so Dl stays
-// factored. The best state seen (lowest largest deviation) is what is
+// factored. A solve whose amplification exceeds options.max_amplification
+// is refused (the first one too: the loop then stops at once with
+// no_progress and that state). The best state seen (lowest largest deviation) is what is
 // returned: the loop ends with no_progress after more than `patience`
 // steps in a row without a new best, or when a step cannot be taken (the
 // worst samples are already constraint points, the solver refuses the

@@ -1,5 +1,4 @@
 // The character-line pipeline on a B-spline surface: plan, network, adaptive solve, refinement.
-// refinement.
 #include "core/charline/feature.h"
 
 #include <algorithm>
@@ -31,6 +30,10 @@ double largest(const AdaptiveResult& adaptive) {
   return d;
 }
 
+bool wild(const AdaptiveResult& adaptive, const AdaptiveOptions& options) {
+  return options.max_amplification > 0.0 && adaptive.amplification > options.max_amplification;
+}
+
 }  // namespace
 
 bspline::BSplineSurface refine_area(const bspline::BSplineSurface& surface, double u0, double u1,
@@ -60,7 +63,12 @@ CharacterLineResult apply_character_line(const bspline::BSplineSurface& surface,
     bspline::BSplineSurface deformed = current.with_control_points(adaptive.solve.control_points);
     FeatureReport report = make_report(deformed, plan, equilibrium, adaptive, 0.0);
     report.knots_added = knots_added;
-    const bool better = !best || largest(adaptive) < largest(best->adaptive);
+    // A sane attempt (within max_amplification) beats a wild one whatever
+    // their deviations: a wild one meets the lines by swinging the net.
+    const bool sane = !wild(adaptive, options);
+    const bool better = !best || (sane && wild(best->adaptive, options)) ||
+                        (sane == !wild(best->adaptive, options) &&
+                         largest(adaptive) < largest(best->adaptive));
     const StopReason reason = adaptive.reason;
     std::vector<fdm::ParamPoint> area = plan.area;
     if (better) {

@@ -1,5 +1,4 @@
 // The character-line pipeline on a B-spline surface: plan, network, adaptive solve, refinement.
-// refinement.
 #pragma once
 
 #include "core/bspline/bspline_surface.h"
