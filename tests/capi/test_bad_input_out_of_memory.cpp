@@ -147,11 +147,12 @@ TEST(OutOfMemory, RefineAndClone) {
   linea_surface_release(s);
 }
 
-// Disabled: ControlMesh::replace_region edits the control mesh in place, so an
-// allocation failing halfway through an insertion leaves it inconsistent
-// (level_faces then writes more indices than level_counts reports), and the
-// edit handle is made after the surface has changed. Enable when fixed.
-TEST(OutOfMemory, DISABLED_InsertSweep) {
+// ControlMesh::replace_region makes every allocation before its first change,
+// so an insertion that runs out of memory leaves the surface, its levels and
+// its history as they were (unit.SweepOutOfMemory.* follow the core alone).
+// The first N that no longer fails the call is one the feature model absorbs
+// after the commit (its id table, rebuilt when next needed).
+TEST(OutOfMemory, InsertSweep) {
   linea_surface s = create(grid(6, 4, [](int i, int j) { return 0.05 * i * j; }));
   ASSERT_EQ(linea_surface_refine(s, 1), LINEA_OK);
   const double section[] = {-0.3, 0, 0, 0, 0, 0.3, 0.3, 0, 0};
@@ -177,11 +178,12 @@ TEST(OutOfMemory, DISABLED_InsertSweep) {
   linea_surface_release(s);
 }
 
-// Disabled: as InsertSweep (the members are inserted by the same in-place edit).
-TEST(OutOfMemory, DISABLED_InsertSweepPattern) {
-  linea_surface s = create(grid(6, 4, [](int i, int j) { return 0.05 * i * j; }));
+// A pattern's members go in as one edit of the control mesh: all or none.
+// The two ribs stand on row 2, columns 1-3 and 7-9, clear of each other's faces.
+TEST(OutOfMemory, InsertSweepPattern) {
+  linea_surface s = create(grid(10, 4, [](int i, int j) { return 0.05 * i * j; }));
   const double section[] = {-0.3, 0, 0, 0, 0, 0.3, 0.3, 0, 0};
-  const int32_t paths[] = {8, 9, 10, 22, 23, 24};
+  const int32_t paths[] = {23, 24, 25, 29, 30, 31};
   const size_t counts[] = {3, 3};
   linea_sweep_params p;
   linea_sweep_params_init(&p);

@@ -86,12 +86,13 @@ class ControlMesh {
   // vertices go, new ones come, indices stay compact. Everything is checked
   // before anything changes (Error(invalid_argument/invalid_mesh) naming the
   // element); the new faces must join the rest into a 2-manifold again.
+  // Strong guarantee, out of memory included: a throwing call changes nothing.
   TopologyEdit replace_region(const RegionEdit& edit);
 
  private:
   void check_region(const RegionEdit& edit) const;
-  void move_vertex(int32_t from, int32_t to);
-  void move_face(int32_t from, int32_t to);
+  void move_vertex(int32_t from, int32_t to) noexcept;
+  void move_face(int32_t from, int32_t to) noexcept;
   void check_vertex(int32_t v, const char* parameter) const;
   void check_edge(int32_t v0, int32_t v1) const;
 

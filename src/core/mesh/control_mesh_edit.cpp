@@ -140,6 +140,12 @@ void ControlMesh::check_region(const RegionEdit& edit) const {
   }
 }
 
+// Strong guarantee: everything that allocates (the checks, the slot plans, the
+// new loops, the new face lists of every vertex the edit touches, the new
+// creases, and room in every container) happens before the first change; the
+// changes themselves are swaps, moves, assignments within reserved capacity
+// and node moves in the sharpness map, none of which can throw. No step walks
+// the whole mesh: the cost follows the edit.
 TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
   check_region(edit);
   TopologyEdit report;
@@ -149,48 +155,107 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
   report.removed_vertices = edit.remove_vertices;
   std::sort(report.removed_faces.begin(), report.removed_faces.end());
   std::sort(report.removed_vertices.begin(), report.removed_vertices.end());
-  const SlotPlan face_plan = plan_slots(faces_.size(), edit.remove_faces, edit.new_faces.size());
-  const SlotPlan vertex_plan =
-      plan_slots(positions_.size(), edit.remove_vertices, edit.new_vertices.size());
+  SlotPlan face_plan = plan_slots(faces_.size(), edit.remove_faces, edit.new_faces.size());
+  SlotPlan vertex_plan = plan_slots(positions_.size(), edit.remove_vertices, edit.new_vertices.size());
   const auto old_vertex_count = static_cast<int32_t>(positions_.size());
+  auto resolve = [&](int32_t v) { return v < old_vertex_count ? v : vertex_plan.added[v - old_vertex_count]; };
 
-  // Edges of removed faces may disappear; their sharpness goes with them below.
-  std::vector<std::pair<int32_t, int32_t>> old_edges;
+  // The new loops in final vertex slots (before the moves).
+  std::vector<std::vector<int32_t>> loops(edit.new_faces.size());
+  for (std::size_t t = 0; t < loops.size(); ++t) {
+    loops[t].reserve(edit.new_faces[t].size());
+    for (int32_t v : edit.new_faces[t]) loops[t].push_back(resolve(v));
+  }
+  // The face list every touched vertex will have: its kept faces in order, then
+  // the new faces in order (added vertices start with none).
+  const std::unordered_set<int32_t> removed_faces(edit.remove_faces.begin(), edit.remove_faces.end());
+  std::unordered_map<int32_t, std::vector<int32_t>> lists;
+  auto list_of = [&](int32_t v) -> std::vector<int32_t>& {
+    auto [it, fresh] = lists.try_emplace(v);
+    if (fresh && v < old_vertex_count)
+      for (int32_t f : vertex_faces_[v])
+        if (!removed_faces.count(f)) it->second.push_back(f);
+    return it->second;
+  };
+  for (int32_t f : edit.remove_faces)
+    for (int32_t v : face(f)) list_of(v);
+  for (std::size_t t = 0; t < edit.new_vertices.size(); ++t) lists[vertex_plan.added[t]].clear();
+  for (std::size_t t = 0; t < loops.size(); ++t)
+    for (int32_t v : loops[t]) list_of(v).push_back(face_plan.added[t]);
+
+  // Sharpness: edges of removed faces that no face keeps lose theirs; the new
+  // creases are staged in a map of their own and moved over node by node.
+  std::unordered_set<uint64_t> new_edges;
+  for (const auto& loop : loops)
+    for (std::size_t k = 0; k < loop.size(); ++k) new_edges.insert(undirected_edge_key(loop[k], loop[(k + 1) % loop.size()]));
+  auto kept_face_has_edge = [&](int32_t a, int32_t b) {
+    for (int32_t f : vertex_faces_[a]) {
+      if (removed_faces.count(f)) continue;
+      const auto& loop = face(f);
+      const auto n = static_cast<std::size_t>(loop.size());
+      const auto k = static_cast<std::size_t>(std::find(loop.begin(), loop.end(), a) - loop.begin());
+      if (loop[(k + 1) % n] == b || loop[(k + n - 1) % n] == b) return true;
+    }
+    return false;
+  };
+  std::vector<uint64_t> vanished_creases;
   for (int32_t f : edit.remove_faces) {
     const auto& loop = face(f);
-    for (std::size_t k = 0; k < loop.size(); ++k) old_edges.emplace_back(loop[k], loop[(k + 1) % loop.size()]);
-    for (int32_t v : loop) {
-      auto& list = vertex_faces_[v];
-      list.erase(std::find(list.begin(), list.end(), f));
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const int32_t a = loop[k], b = loop[(k + 1) % loop.size()];
+      const uint64_t key = undirected_edge_key(a, b);
+      if (edge_sharpness_.count(key) && !new_edges.count(key) && !kept_face_has_edge(a, b))
+        vanished_creases.push_back(key);
     }
-    face_vertex_count_ -= loop.size();
   }
-  // New vertices take their slots (freed ones are unused by now).
-  positions_.resize(std::max(positions_.size(), vertex_plan.new_count));
-  vertex_faces_.resize(positions_.size());
-  vertex_sharpness_.resize(positions_.size(), 0.0);
+  std::unordered_map<uint64_t, double> staged_creases;
+  for (const auto& crease : edit.new_creases)
+    if (crease.sharpness > 0.0) staged_creases[undirected_edge_key(resolve(crease.v0), resolve(crease.v1))] = crease.sharpness;
+
+  // Room for everything, last: a failed reserve changes nothing either.
+  const std::size_t vertex_room = std::max(positions_.size(), vertex_plan.new_count);
+  const std::size_t face_room = std::max(faces_.size(), face_plan.new_count);
+  positions_.reserve(vertex_room);
+  vertex_faces_.reserve(vertex_room);
+  vertex_sharpness_.reserve(vertex_room);
+  faces_.reserve(face_room);
+  hole_.reserve(face_room);
+  // (The map only grows when it must, so that its order stays as it was otherwise;
+  // re-keying a node keeps the size, so the moves need no room of their own.)
+  const std::size_t creases_after = edge_sharpness_.size() + staged_creases.size() + 1;
+  if (static_cast<double>(creases_after) >
+      static_cast<double>(edge_sharpness_.bucket_count()) * edge_sharpness_.max_load_factor())
+    edge_sharpness_.reserve(creases_after);
+
+  // The commit: nothing below allocates.
+  for (int32_t f : edit.remove_faces) face_vertex_count_ -= face(f).size();
+  positions_.resize(vertex_room);
+  vertex_faces_.resize(vertex_room);
+  vertex_sharpness_.resize(vertex_room, 0.0);
   for (std::size_t t = 0; t < edit.new_vertices.size(); ++t) {
     const int32_t slot = vertex_plan.added[t];
     positions_[slot] = edit.new_vertices[t];
-    vertex_faces_[slot].clear();
     vertex_sharpness_[slot] = 0.0;
   }
-  auto resolve = [&](int32_t v) { return v < old_vertex_count ? v : vertex_plan.added[v - old_vertex_count]; };
-  faces_.resize(std::max(faces_.size(), face_plan.new_count));
-  hole_.resize(faces_.size(), 0);
-  for (std::size_t t = 0; t < edit.new_faces.size(); ++t) {
+  for (auto& [v, list] : lists) vertex_faces_[v].swap(list);
+  faces_.resize(face_room);
+  hole_.resize(face_room, 0);
+  for (std::size_t t = 0; t < loops.size(); ++t) {
     const int32_t slot = face_plan.added[t];
-    auto& loop = faces_[slot];
-    loop.clear();
-    for (int32_t v : edit.new_faces[t]) loop.push_back(resolve(v));
+    faces_[slot].swap(loops[t]);
     hole_[slot] = 0;
-    for (int32_t v : loop) vertex_faces_[v].push_back(slot);
-    face_vertex_count_ += loop.size();
+    face_vertex_count_ += faces_[slot].size();
   }
-  for (const auto& [a, b] : old_edges)
-    if (!has_edge(a, b)) edge_sharpness_.erase(undirected_edge_key(a, b));
-  for (const auto& crease : edit.new_creases)
-    if (crease.sharpness > 0.0) edge_sharpness_[undirected_edge_key(resolve(crease.v0), resolve(crease.v1))] = crease.sharpness;
+  for (uint64_t key : vanished_creases) edge_sharpness_.erase(key);
+  while (!staged_creases.empty()) {
+    auto node = staged_creases.extract(staged_creases.begin());
+    const auto it = edge_sharpness_.find(node.key());
+    if (it != edge_sharpness_.end()) {
+      it->second = node.mapped();
+    } else {
+      edge_sharpness_.insert(std::move(node));
+    }
+  }
 
   for (const auto& [from, to] : face_plan.moves) move_face(from, to);
   faces_.resize(face_plan.new_count);
@@ -202,33 +267,34 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
 
   report.vertices_after = positions_.size();
   report.faces_after = faces_.size();
-  report.added_vertices = vertex_plan.added;
-  report.added_faces = face_plan.added;
-  report.moved_vertices = vertex_plan.moves;
-  report.moved_faces = face_plan.moves;
+  report.added_vertices = std::move(vertex_plan.added);
+  report.added_faces = std::move(face_plan.added);
+  report.moved_vertices = std::move(vertex_plan.moves);
+  report.moved_faces = std::move(face_plan.moves);
   return report;
 }
 
-void ControlMesh::move_face(int32_t from, int32_t to) {
+void ControlMesh::move_face(int32_t from, int32_t to) noexcept {
   faces_[to] = std::move(faces_[from]);
   hole_[to] = hole_[from];
   for (int32_t v : faces_[to]) std::replace(vertex_faces_[v].begin(), vertex_faces_[v].end(), from, to);
 }
 
-void ControlMesh::move_vertex(int32_t from, int32_t to) {
+// Edges keep their sharpness under the new name: the map's nodes are re-keyed
+// in place (extracted and inserted again), so nothing is allocated.
+void ControlMesh::move_vertex(int32_t from, int32_t to) noexcept {
   positions_[to] = positions_[from];
   vertex_sharpness_[to] = vertex_sharpness_[from];
   vertex_faces_[to] = std::move(vertex_faces_[from]);
   vertex_faces_[from].clear();
-  // Re-key the sharpness of its edges, then rename it in its faces.
   for (int32_t f : vertex_faces_[to]) {
     for (int32_t w : faces_[f]) {
       if (w == from) continue;
       const auto it = edge_sharpness_.find(undirected_edge_key(from, w));
       if (it == edge_sharpness_.end()) continue;
-      const double sharpness = it->second;
-      edge_sharpness_.erase(it);
-      edge_sharpness_[undirected_edge_key(to, w)] = sharpness;
+      auto node = edge_sharpness_.extract(it);
+      node.key() = undirected_edge_key(to, w);
+      edge_sharpness_.insert(std::move(node));
     }
   }
   for (int32_t f : vertex_faces_[to]) std::replace(faces_[f].begin(), faces_[f].end(), from, to);

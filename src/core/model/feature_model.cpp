@@ -49,10 +49,14 @@ void FeatureModel::check_index(std::size_t index, const char* parameter) const {
                                           " entries of the history");
 }
 
+// Both parts are made before either is kept: a base without its id table
+// would make every later call see an empty table (out of memory in between).
 void FeatureModel::start_recording(const subdiv::Surface& current) {
   if (base_) return;
-  base_ = std::make_shared<const subdiv::Surface>(current.control_mesh().to_mesh_data(), current.options());
-  ids_ = VertexIds::identity(current.control_mesh().vertex_count());
+  auto base = std::make_shared<const subdiv::Surface>(current.control_mesh().to_mesh_data(), current.options());
+  VertexIds ids = VertexIds::identity(current.control_mesh().vertex_count());
+  base_ = std::move(base);
+  ids_ = std::move(ids);
 }
 
 std::vector<VertexId> FeatureModel::ids_of(const std::vector<int32_t>& vertices) const {

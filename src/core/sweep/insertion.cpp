@@ -59,13 +59,18 @@ InsertionResult insert_at_level(subdiv::Surface& surface, const FeatureParams& p
   InsertionResult inner = insert_feature(level, at_level);
   if (!inner.diagnostics.empty()) return inner;
   const mesh::MeshData edited = level.control_mesh().to_mesh_data();
-  result.edit = surface.replace_region(whole_replacement(surface, edited));
+  // The new surface is made aside (the whole control mesh is replaced anyway, so
+  // this costs no more) and moved in only once refined: a failure on the way,
+  // out of memory included, leaves `surface` as it was.
+  subdiv::Surface next(surface.control_mesh().to_mesh_data(), surface.options());
+  result.edit = next.replace_region(whole_replacement(next, edited));
   for (const auto& corner : edited.corners)
-    surface.set_vertex_sharpness(result.edit.added_vertices[static_cast<std::size_t>(corner.vertex)], corner.sharpness);
-  if (working > k) surface.refine(working - k);
+    next.set_vertex_sharpness(result.edit.added_vertices[static_cast<std::size_t>(corner.vertex)], corner.sharpness);
+  if (working > k) next.refine(working - k);
+  surface = std::move(next);
   result.influence_faces = inner.influence_faces;
-  result.directrix = inner.directrix;
-  result.section_loop = inner.section_loop;
+  result.directrix = std::move(inner.directrix);  // moves: nothing may allocate after the commit
+  result.section_loop = std::move(inner.section_loop);
   result.insert_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -1,6 +1,8 @@
 // One feature definition inserted at several selections at once (the prototype's "Create pattern").
 #include "core/sweep/pattern.h"
 
+#include <algorithm>
+#include <chrono>
 #include <string>
 #include <unordered_map>
 
@@ -31,6 +33,96 @@ Neighbourhood neighbourhood(const mesh::ControlMesh& mesh, const std::vector<int
   return n;
 }
 
+// One member built on the surface as it was before the pattern.
+struct Built {
+  std::vector<int32_t> path;
+  FeatureEdit feature;
+  double ms = 0.0;
+};
+
+// Inserts the members as one edit of the control mesh, so that running out of
+// memory anywhere leaves the surface as it was (ControlMesh::replace_region
+// changes nothing until it cannot fail). The members were built on the mesh
+// before the pattern, which is what each would see when inserted in turn: none
+// replaces a face another reads. The new elements are ordered by the slot each
+// would take if the members were inserted one after the other, so the surface
+// and every member's edit come out exactly as then. That holds while no
+// member frees more slots than it fills (nothing moves); otherwise, false and
+// nothing done: the caller inserts the members in turn.
+bool commit_at_once(subdiv::Surface& surface, const std::vector<Built>& built, PatternResult& result) {
+  const mesh::ControlMesh& mesh = surface.control_mesh();
+  std::size_t vertices = mesh.vertex_count(), faces = mesh.face_count();
+  const std::size_t original_vertices = vertices;
+  std::vector<mesh::TopologyEdit> edits(built.size());
+  for (std::size_t k = 0; k < built.size(); ++k) {
+    const mesh::RegionEdit& e = built[k].feature.edit;
+    if (e.new_vertices.size() < e.remove_vertices.size() || e.new_faces.size() < e.remove_faces.size()) return false;
+    mesh::TopologyEdit& t = edits[k];
+    t.vertices_before = vertices;
+    t.faces_before = faces;
+    t.removed_vertices = e.remove_vertices;
+    t.removed_faces = e.remove_faces;
+    std::sort(t.removed_vertices.begin(), t.removed_vertices.end());
+    std::sort(t.removed_faces.begin(), t.removed_faces.end());
+    // As ControlMesh::replace_region places them: the freed slots in order, then the end.
+    for (std::size_t i = 0; i < e.new_vertices.size(); ++i)
+      t.added_vertices.push_back(i < t.removed_vertices.size() ? t.removed_vertices[i]
+                                                               : static_cast<int32_t>(vertices - t.removed_vertices.size() + i));
+    for (std::size_t i = 0; i < e.new_faces.size(); ++i)
+      t.added_faces.push_back(i < t.removed_faces.size() ? t.removed_faces[i]
+                                                         : static_cast<int32_t>(faces - t.removed_faces.size() + i));
+    vertices += e.new_vertices.size() - e.remove_vertices.size();
+    faces += e.new_faces.size() - e.remove_faces.size();
+    t.vertices_after = vertices;
+    t.faces_after = faces;
+  }
+  // Every new element of every member, by the slot it takes.
+  struct Element {
+    int32_t slot;
+    std::size_t member, index;
+  };
+  std::vector<Element> new_vertices, new_faces;
+  for (std::size_t k = 0; k < built.size(); ++k) {
+    for (std::size_t i = 0; i < edits[k].added_vertices.size(); ++i) new_vertices.push_back({edits[k].added_vertices[i], k, i});
+    for (std::size_t i = 0; i < edits[k].added_faces.size(); ++i) new_faces.push_back({edits[k].added_faces[i], k, i});
+  }
+  auto by_slot = [](const Element& a, const Element& b) { return a.slot < b.slot; };
+  std::sort(new_vertices.begin(), new_vertices.end(), by_slot);
+  std::sort(new_faces.begin(), new_faces.end(), by_slot);
+  std::vector<std::vector<int32_t>> combined_index(built.size());  // member's new vertex i -> combined index
+  for (std::size_t k = 0; k < built.size(); ++k) combined_index[k].resize(built[k].feature.edit.new_vertices.size());
+  mesh::RegionEdit all;
+  for (std::size_t t = 0; t < new_vertices.size(); ++t) {
+    const Element& v = new_vertices[t];
+    combined_index[v.member][v.index] = static_cast<int32_t>(original_vertices + t);
+    all.new_vertices.push_back(built[v.member].feature.edit.new_vertices[v.index]);
+  }
+  auto rename = [&](std::size_t member, int32_t v) {
+    return v < static_cast<int32_t>(original_vertices) ? v : combined_index[member][static_cast<std::size_t>(v) - original_vertices];
+  };
+  for (const Element& f : new_faces) {
+    std::vector<int32_t> loop = built[f.member].feature.edit.new_faces[f.index];
+    for (int32_t& v : loop) v = rename(f.member, v);
+    all.new_faces.push_back(std::move(loop));
+  }
+  for (std::size_t k = 0; k < built.size(); ++k) {
+    const mesh::RegionEdit& e = built[k].feature.edit;
+    all.remove_vertices.insert(all.remove_vertices.end(), e.remove_vertices.begin(), e.remove_vertices.end());
+    all.remove_faces.insert(all.remove_faces.end(), e.remove_faces.begin(), e.remove_faces.end());
+    for (const auto& c : e.new_creases) all.new_creases.push_back({rename(k, c.v0), rename(k, c.v1), c.sharpness});
+  }
+  std::vector<InsertionResult> insertions(built.size());
+  for (std::size_t k = 0; k < built.size(); ++k) {
+    insertions[k].edit = std::move(edits[k]);
+    insertions[k].influence_faces = built[k].feature.influence_faces;
+    insertions[k].directrix = built[k].path;
+    insertions[k].insert_ms = built[k].ms;
+  }
+  surface.replace_region(all);  // the commit: nothing below allocates
+  result.insertions = std::move(insertions);
+  return true;
+}
+
 void add_prefixed(std::vector<Diagnostic>& out, std::size_t member, std::vector<Diagnostic> found) {
   for (auto& d : found) {
     d.parameter = "selections[" + std::to_string(member) + "]." + d.parameter;
@@ -58,14 +150,18 @@ PatternResult insert_pattern(subdiv::Surface& surface, const FeatureParams& para
       if (list.empty() || list.back() != k) list.push_back(k);
     }
   }
+  std::vector<Built> built(selections.size());
   for (std::size_t k = 0; k < selections.size(); ++k) {
     FeatureParams member = params;
     member.directrix = selections[k];
     std::vector<Diagnostic> found = check_feature(member, mesh);
     if (found.empty()) {
+      const auto start = std::chrono::steady_clock::now();
       try {
-        const DirectrixPath path = normalise_directrix(member.directrix);
-        build_feature_edit(mesh, member, surface.vertex_limit_normals(path.vertices));
+        Built& b = built[k];
+        b.path = normalise_directrix(member.directrix).vertices;
+        b.feature = build_feature_edit(mesh, member, surface.vertex_limit_normals(b.path));
+        b.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       } catch (const FeatureBuildError& error) {
         found.push_back(error.diagnostic());
       }
@@ -84,6 +180,8 @@ PatternResult insert_pattern(subdiv::Surface& surface, const FeatureParams& para
     add_prefixed(result.diagnostics, k, std::move(found));
   }
   if (!result.diagnostics.empty()) return result;
+  if (params.insertion_level <= 0 && !sweeps_region(params.feature_class) && commit_at_once(surface, built, result))
+    return result;
   // Later selections follow any vertex an earlier insertion moved (features
   // add more than they remove, so in practice none moves).
   std::vector<DirectrixParams> pending = selections;

@@ -17,8 +17,10 @@ struct PatternResult {
 // ignored). All or nothing: every member is checked and built on the
 // surface as it is before anything changes, and members whose
 // neighbourhoods (the faces their insertion reads or replaces) overlap are
-// refused, so that inserting one cannot change another. Diagnostics name
-// the member: "selections[2].directrix[0]".
+// refused, so that inserting one cannot change another. The members then go
+// in as one edit of the control mesh, giving what inserting them in turn
+// gives, so that running out of memory leaves the surface as it was.
+// Diagnostics name the member: "selections[2].directrix[0]".
 PatternResult insert_pattern(subdiv::Surface& surface, const FeatureParams& params,
                              const std::vector<DirectrixParams>& selections);
 
