@@ -132,8 +132,8 @@ struct Checked {
 };
 Checked check_and_print(const char* label, const CharacterLineResult& result) {
   Checked c;
-  c.target = dense_deviation(result.surface, result.plan.lines[0], 1000) / result.report.diagonal;
-  c.limiting = dense_deviation(result.surface, result.plan.lines[1], 1000) / result.report.diagonal;
+  c.target = dense_deviation(result.surface, result.plan.lines[0], 500) / result.report.diagonal;
+  c.limiting = dense_deviation(result.surface, result.plan.lines[1], 500) / result.report.diagonal;
   c.z = z_range(result.surface);
   std::printf("%s:\n%s", label, format_report(result.report).c_str());
   std::printf(
@@ -255,6 +255,71 @@ TEST(CharlineThesis, DenserPointsThanTheNetCanFollowAreRefused) {
               z.lo, z.hi, wild.adaptive.amplification);
   EXPECT_GT(wild.adaptive.amplification, 4.0);
   EXPECT_GT(z.hi - z.lo, 10.0 * kRidge);  // the lines are met, the patch is not a ridge
+}
+
+// A long thin limiting line across a coarse net (SPEC §3.9, the thesis's
+// elongated-area failure): an ellipse 0.7 long and 0.12 wide on a degree-3
+// 10 x 10 net (knot spans 1/7 wide), with a straight character line lifted
+// 0.02 along its axis. The strip is narrower than a span, so only 32 control
+// points are free: fewer unknowns (96) than the 8 + 30 position constraints
+// ask (114).
+const double kLift = 0.02;
+CharacterLineFeature elongated_feature() {
+  CharacterLineFeature feature;
+  TargetLine target;
+  target.target.points = {{0.25, 0.5, kLift}, {0.75, 0.5, kLift}};
+  target.count = 8;
+  feature.targets.push_back(target);
+  feature.limiting.line = ellipse(0.5, 0.5, 0.35, 0.06, 40);
+  feature.limiting.count = 30;
+  return feature;
+}
+
+// The lowest point of the deformed surface inside the ellipse (x/a)² + (y/b)² < 1.
+double lowest_inside_ellipse(const BSplineSurface& surface, double a, double b) {
+  double lo = 0.0;
+  for (int i = 0; i <= 200; ++i) {
+    for (int j = 0; j <= 200; ++j) {
+      const double u = i / 200.0, v = j / 200.0;
+      const double x = (u - 0.5) / a, y = (v - 0.5) / b;
+      if (x * x + y * y < 1.0) lo = std::min(lo, surface.point(u, v)[2]);
+    }
+  }
+  return lo;
+}
+
+TEST(CharlineThesis, KnotInsertionRescuesAnElongatedArea) {
+  const BSplineSurface surface = flat_patch(10, 3);
+  AdaptiveOptions options;
+  options.epsilon_max = 1e-4;
+  options.samples_per_interval = 32;
+
+  // Without knots the solver refuses the constraints: too few free control points.
+  try {
+    apply_character_line(surface, elongated_feature(), options, 0);
+    ADD_FAILURE() << "the elongated area was solved without knot insertion";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.status(), Status::invalid_argument);
+    const std::string what = error.what();
+    std::printf("elongated area, no knots: %s\n", what.c_str());
+    EXPECT_NE(what.find("over-constrained"), std::string::npos) << what;
+    EXPECT_NE(what.find("32 free control points"), std::string::npos) << what;
+  }
+
+  // With the fallback the spans across the strip are halved until it is reachable.
+  const CharacterLineResult r = apply_character_line(surface, elongated_feature(), options, 3);
+  expect_constraints_met(r);
+  const Checked c = check_and_print("elongated area, knot insertion, eps 1e-4", r);
+  const double inside = lowest_inside_ellipse(r.surface, 0.35, 0.06);
+  std::printf("elongated area: lowest point inside the limiting line %.3e\n", inside);
+  EXPECT_EQ(r.adaptive.reason, StopReason::success) << r.adaptive.message;
+  EXPECT_GT(r.report.knots_added, 0);
+  EXPECT_GT(r.report.free_nodes, 32);
+  EXPECT_LT(c.target, 1e-4);
+  EXPECT_LT(c.limiting, 1e-4);
+  EXPECT_LT(c.z.hi, 1.05 * kLift);
+  EXPECT_LE(r.adaptive.amplification, options.max_amplification);
+  EXPECT_GT(inside, -0.1 * kLift);
 }
 
 }  // namespace

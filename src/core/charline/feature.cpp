@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -28,6 +29,26 @@ double largest(const AdaptiveResult& adaptive) {
   double d = 0.0;
   for (const LineDeviation& x : adaptive.deviations) d = std::max(d, x.max_distance);
   return d;
+}
+
+// The solver's refusals of a constraint set ("constraints: over-constrained
+// ...", dependent rows, rows only fixed nodes reach).
+bool is_refusal(const Error& error) {
+  return error.status() == Status::invalid_argument &&
+         std::string(error.what()).rfind("constraints: ", 0) == 0;
+}
+
+// refine_area over the (u, v) box of a polygon.
+bspline::BSplineSurface refine_box_of(const bspline::BSplineSurface& surface,
+                                    const std::vector<fdm::ParamPoint>& area, int& added) {
+  double u0 = area[0][0], u1 = u0, v0 = area[0][1], v1 = v0;
+  for (const fdm::ParamPoint& p : area) {
+    u0 = std::min(u0, p[0]);
+    u1 = std::max(u1, p[0]);
+    v0 = std::min(v0, p[1]);
+    v1 = std::max(v1, p[1]);
+  }
+  return refine_area(surface, u0, u1, v0, v1, added);
 }
 
 bool wild(const AdaptiveResult& adaptive, const AdaptiveOptions& options) {
@@ -59,7 +80,25 @@ CharacterLineResult apply_character_line(const bspline::BSplineSurface& surface,
   for (int refinement = 0;; ++refinement) {
     FeaturePlan plan = plan_feature(current, feature);
     const fdm::Equilibrium equilibrium(build_network(current, feature, plan));
-    AdaptiveResult adaptive = solve_adaptive(equilibrium, current, plan, options);
+    AdaptiveResult adaptive;
+    try {
+      adaptive = solve_adaptive(equilibrium, current, plan, options);
+    } catch (const Error& error) {
+      // The first solve refused as over-constrained or rank deficient: the
+      // area has too few free control points for the constraints, which is
+      // what knot insertion remedies. Anything else, or no refinement left
+      // and no earlier attempt, is the caller's error.
+      if (!is_refusal(error) || (refinement >= max_refinements && !best)) throw;
+      if (refinement >= max_refinements) break;
+      int added = 0;
+      current = refine_box_of(current, plan.area, added);
+      if (added == 0) {
+        if (!best) throw;
+        break;
+      }
+      knots_added += added;
+      continue;
+    }
     bspline::BSplineSurface deformed = current.with_control_points(adaptive.solve.control_points);
     FeatureReport report = make_report(deformed, plan, equilibrium, adaptive, 0.0);
     report.knots_added = knots_added;
@@ -76,15 +115,8 @@ CharacterLineResult apply_character_line(const bspline::BSplineSurface& surface,
                                  std::move(report)};
     }
     if (reason != StopReason::no_progress || refinement >= max_refinements) break;
-    double u0 = area[0][0], u1 = u0, v0 = area[0][1], v1 = v0;
-    for (const fdm::ParamPoint& p : area) {
-      u0 = std::min(u0, p[0]);
-      u1 = std::max(u1, p[0]);
-      v0 = std::min(v0, p[1]);
-      v1 = std::max(v1, p[1]);
-    }
     int added = 0;
-    current = refine_area(current, u0, u1, v0, v1, added);
+    current = refine_box_of(current, area, added);
     if (added == 0) break;
     knots_added += added;
   }
