@@ -875,8 +875,24 @@ typedef enum linea_charline_stop {
   LINEA_CHARLINE_STOP_MAX_STEPS = 2    /**< The step budget ran out first. */
 } linea_charline_stop;
 
+/** One more target line of a character line (linea_charline_params::extra_targets):
+ * the same meaning as linea_charline_params' target and initial. This struct
+ * is used in arrays and does not grow; later per-line settings get a new struct. */
+typedef struct linea_charline_target {
+  const double* points;  /**< Target polyline (open): count by 3 coordinates. */
+  size_t count;          /**< Points of the target polyline (≥ 2). */
+  const double* initial; /**< NULL (the target is projected onto the surface) or the
+                              surface line moved onto the target, initial_count by 3. */
+  size_t initial_count;  /**< Points of the initial polyline (≥ 2, or 0 when NULL). */
+} linea_charline_target;
+
 /** A character line; fill with linea_charline_params_init(). The arrays are
- * borrowed for the duration of the call. */
+ * borrowed for the duration of the call. A struct from an older, smaller
+ * header is accepted: the members it lacks keep their defaults.
+ *
+ * Several target lines are met at once: @c target (with @c initial) is the
+ * first, @c extra_targets the others, in order. The distribution, count,
+ * tangency, sliding and twist settings apply to every target line. */
 typedef struct linea_charline_params {
   size_t struct_size;               /**< sizeof(linea_charline_params), set by init. */
   const double* target;             /**< Target polyline (open): target_count by 3 coordinates. */
@@ -888,7 +904,8 @@ typedef struct linea_charline_params {
                                          the first; limiting_count by 3 coordinates. */
   size_t limiting_count;            /**< Points of the limiting polyline (≥ 4 with the repeat). */
   linea_charline_law law;           /**< Distribution law of both lines (default arc length). */
-  int32_t target_points;            /**< Constraint points on the target (default 8, ≥ 2). */
+  int32_t target_points;            /**< Constraint points on each target (default 8, ≥ 2; not
+                                         used when target_accuracy > 0). */
   int32_t limiting_points;          /**< Constraint points on the limiting line (default 30, ≥ 3). */
   linea_charline_tangency tangency; /**< Default ::LINEA_CHARLINE_TANGENCY_NONE. */
   double relaxation;                /**< No tangency on this fraction of the target's points at
@@ -898,19 +915,52 @@ typedef struct linea_charline_params {
   int32_t max_steps;                /**< Adaptive insertion steps at most (default 20, ≥ 0). */
   int32_t knots_auto;               /**< Non-zero (default): insert knots in the area when it has
                                          too few control points. */
+  const linea_charline_target* extra_targets; /**< NULL (default) or extra_target_count more
+                                         target lines, met together with @c target. */
+  size_t extra_target_count;        /**< Lines in extra_targets (0 when NULL, at most 1000). */
+  int32_t sliding;                  /**< Zero (default): fixed parametric points, each target point
+                                         goes to the surface point the initial line (or the
+                                         projection) pairs it with. Non-zero: sliding points, the
+                                         surface only has to pass through every target point,
+                                         anywhere near its starting surface point (usually a
+                                         smaller change); solved again with re-projected points
+                                         until the targets lie on the surface. */
+  double target_accuracy;           /**< 0 (default): target_points points on each target. > 0:
+                                         the count follows from this accuracy instead: intervals
+                                         are bisected (in the law's measure) until the chord
+                                         between consecutive points is within target_accuracy x
+                                         the control net's diagonal of the target. Finite, ≥ 0. */
+  double twist_start;               /**< Tangent-plane evolution law: the angle, in degrees in
+                                         (-90, 90), by which the tangency plane at each target's
+                                         first point turns about the target's tangent (default 0;
+                                         positive leans the normal towards tangent x normal). */
+  double twist_end;                 /**< The same at the last point, linear in arc length between
+                                         (default 0). A non-zero angle needs
+                                         ::LINEA_CHARLINE_TANGENCY_TARGET or _BOTH. */
 } linea_charline_params;
 
 /** Fills @p params with defaults and sets struct_size.
  * @param params the struct to fill. */
 LINEA_API linea_status linea_charline_params_init(linea_charline_params* params);
 
+/** One line of a linea_charline_report (linea_charline_report::lines). */
+typedef struct linea_charline_line_report {
+  double relative_deviation;    /**< Largest distance of the line to the deformed surface,
+                                     relative to the control net's diagonal. */
+  int32_t position_constraints; /**< Position constraints on the line (a sliding point's
+                                     "passes through" counts as one), the adaptive ones included. */
+  int32_t tangency_constraints; /**< Tangency constraints on the line. */
+} linea_charline_line_report;
+
 /** The quality report of linea_bspline_apply_character_line(). */
 typedef struct linea_charline_report {
   size_t struct_size;                   /**< sizeof(linea_charline_report): set it before the call. */
-  double target_relative_deviation;     /**< Largest distance of the target line to the surface,
-                                             relative to the control net's diagonal. */
+  double target_relative_deviation;     /**< Largest distance of a target line to the surface,
+                                             relative to the control net's diagonal: the
+                                             largest over all target lines. */
   double limiting_relative_deviation;   /**< The same for the limiting line. */
-  int32_t target_constraints;           /**< Constraints (positions and tangencies) of the target. */
+  int32_t target_constraints;           /**< Constraints (positions and tangencies) of all the
+                                             target lines together. */
   int32_t limiting_constraints;         /**< Constraints of the limiting line. */
   int32_t iterations;                   /**< Solver iterations over all solves. */
   int32_t knots_added;                  /**< Knots inserted in the area. */
@@ -919,9 +969,16 @@ typedef struct linea_charline_report {
   double gaussian_max;                  /**< Largest Gaussian curvature over the area. */
   double solve_ms;                      /**< Wall time of the whole call, in milliseconds. */
   int32_t stop_reason;                  /**< A ::linea_charline_stop value. */
+  int32_t line_count;                   /**< Lines reported: the target lines, then the limiting line. */
+  linea_charline_line_report* lines;    /**< Set before the call (kept by it): NULL, or receives
+                                             line_count entries, the target lines in order
+                                             (target, then extra_targets), then the limiting line. */
+  size_t line_capacity;                 /**< Set before the call: entries @c lines holds (at least
+                                             1 + extra_target_count + 1, else
+                                             ::LINEA_ERROR_BUFFER_TOO_SMALL and nothing changes). */
 } linea_charline_report;
 
-/** Deforms the surface so that it contains the target line while the area
+/** Deforms the surface so that it contains the target lines while the area
  * outside the limiting line stays as it is. On success the handle holds the
  * deformed surface (with more control points when knots were inserted); on
  * failure nothing changes.

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "capi/handles.h"
-#include "core/charline/feature.h"
+#include "core/charline/sliding.h"
 
 using linea::Error;
 using linea::Status;
@@ -22,20 +23,52 @@ namespace curves = linea::curves;
 
 namespace {
 
-// `count` points of 3 finite coordinates as an open polyline.
-curves::Polyline polyline_of(const double* points, std::size_t count, const std::string& name) {
+constexpr std::size_t max_points = std::size_t{1} << 26;  // per polyline
+constexpr std::size_t max_extra_targets = 1000;
+constexpr std::size_t max_struct_size = std::size_t{1} << 16;
+// The first linea_charline_params ended with knots_auto.
+constexpr std::size_t first_params_size =
+    offsetof(linea_charline_params, knots_auto) + sizeof(int32_t);
+// The first linea_charline_report ended with stop_reason; lines and
+// line_capacity are read only from a struct that has them.
+constexpr std::size_t first_report_size =
+    offsetof(linea_charline_report, stop_reason) + sizeof(int32_t);
+constexpr std::size_t report_size_with_lines =
+    offsetof(linea_charline_report, line_capacity) + sizeof(size_t);
+
+[[noreturn]] void bad(const std::string& parameter, const std::string& what) {
+  throw Error(Status::invalid_argument, parameter + ": " + what);
+}
+
+// `count` points of 3 finite coordinates as an open polyline; `points` and
+// `count` are checked first, named `name` and `count_name`.
+curves::Polyline polyline_of(const double* points, std::size_t count, const std::string& name,
+                             const std::string& count_name, std::size_t min_count,
+                             const std::string& what) {
+  if (points == nullptr) bad(name, "must not be NULL");
+  if (count > max_points) bad(count_name, std::to_string(count) + " points is too many");
+  if (count < min_count) bad(count_name, what);
   curves::Polyline line;
   line.points.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
     for (std::size_t c = 0; c < 3; ++c) {
       const double x = points[3 * k + c];
-      if (!std::isfinite(x))
-        throw Error(Status::invalid_argument,
-                    name + "[" + std::to_string(3 * k + c) + "]: must be a finite number");
+      if (!std::isfinite(x)) bad(name + "[" + std::to_string(3 * k + c) + "]", "must be a finite number");
       line.points[k][c] = x;
     }
   }
   return line;
+}
+
+// An optional initial line: NULL with a zero count, or at least 2 points.
+std::optional<curves::Polyline> initial_of(const double* points, std::size_t count,
+                                           const std::string& name,
+                                           const std::string& count_name) {
+  if (points == nullptr) {
+    if (count != 0) bad(count_name, "must be 0 when " + name + " is NULL");
+    return std::nullopt;
+  }
+  return polyline_of(points, count, name, count_name, 2, "an initial line needs at least 2 points");
 }
 
 charline::DistributionLaw law_of(int32_t law) {
@@ -45,8 +78,17 @@ charline::DistributionLaw law_of(int32_t law) {
     case LINEA_CHARLINE_LAW_CURVATURE: return charline::DistributionLaw::curvature;
     default: break;
   }
-  throw Error(Status::invalid_argument,
-              "params.law: " + std::to_string(law) + " is not a linea_charline_law");
+  bad("params.law", std::to_string(law) + " is not a linea_charline_law");
+}
+
+double twist_of(double degrees, const char* parameter, bool tangency) {
+  if (!std::isfinite(degrees) || degrees <= -90.0 || degrees >= 90.0)
+    bad(parameter, "must be a finite angle in (-90, 90) degrees");
+  if (degrees != 0.0 && !tangency)
+    bad(parameter,
+        "turning the tangent plane needs tangency on the target (LINEA_CHARLINE_TANGENCY_TARGET "
+        "or LINEA_CHARLINE_TANGENCY_BOTH)");
+  return degrees * std::acos(-1.0) / 180.0;
 }
 
 // The caller's params, checked, as the core's feature and adaptive options.
@@ -56,58 +98,78 @@ struct Request {
   int max_refinements = 2;
 };
 
-Request request_of(const linea_charline_params* params) {
+linea_charline_params defaults();
+
+// The caller's struct over the defaults: an older header's smaller struct
+// keeps the defaults of the members it lacks.
+linea_charline_params copy_in(const linea_charline_params* params) {
   require(params, "params");
-  if (params->struct_size < sizeof(linea_charline_params) ||
-      params->struct_size > (std::size_t{1} << 16)) {
-    throw Error(Status::invalid_argument,
-                "params.struct_size: set it with linea_charline_params_init()");
-  }
-  const linea_charline_params& p = *params;
-  require(p.target, "params.target");
-  require(p.limiting, "params.limiting");
-  if (p.target_count < 2)
-    throw Error(Status::invalid_argument, "params.target_count: a target line needs at least 2 points");
-  if (p.limiting_count < 4)
-    throw Error(Status::invalid_argument,
-                "params.limiting_count: a closed limiting line needs at least 3 points and the "
-                "repeated first point");
-  if (p.initial == nullptr && p.initial_count != 0)
-    throw Error(Status::invalid_argument, "params.initial_count: must be 0 when initial is NULL");
+  const std::size_t size = params->struct_size;
+  if (size < first_params_size || size > max_struct_size)
+    bad("params.struct_size", "set it with linea_charline_params_init()");
+  linea_charline_params p = defaults();
+  std::memcpy(static_cast<void*>(&p), params, std::min(size, sizeof(p)));
+  p.struct_size = sizeof(p);
+  return p;
+}
+
+Request request_of(const linea_charline_params* params) {
+  const linea_charline_params p = copy_in(params);
   const int32_t law = linea::capi::enum_value(p.law);
   const int32_t tangency = linea::capi::enum_value(p.tangency);
   if (tangency < LINEA_CHARLINE_TANGENCY_NONE || tangency > LINEA_CHARLINE_TANGENCY_BOTH)
-    throw Error(Status::invalid_argument,
-                "params.tangency: " + std::to_string(tangency) + " is not a linea_charline_tangency");
+    bad("params.tangency", std::to_string(tangency) + " is not a linea_charline_tangency");
   if (!std::isfinite(p.relaxation) || p.relaxation < 0.0 || p.relaxation >= 0.5)
-    throw Error(Status::invalid_argument, "params.relaxation: must be in [0, 0.5)");
+    bad("params.relaxation", "must be in [0, 0.5)");
   if (!std::isfinite(p.adaptive_epsilon) || p.adaptive_epsilon < 0.0)
-    throw Error(Status::invalid_argument, "params.adaptive_epsilon: must be a finite number >= 0");
-  if (p.max_steps < 0 || p.max_steps > 1000)
-    throw Error(Status::invalid_argument, "params.max_steps: must be in 0..1000");
+    bad("params.adaptive_epsilon", "must be a finite number >= 0");
+  if (p.max_steps < 0 || p.max_steps > 1000) bad("params.max_steps", "must be in 0..1000");
   if (p.target_points < 2 || p.target_points > 100000)
-    throw Error(Status::invalid_argument, "params.target_points: must be in 2..100000");
+    bad("params.target_points", "must be in 2..100000");
   if (p.limiting_points < 3 || p.limiting_points > 100000)
-    throw Error(Status::invalid_argument, "params.limiting_points: must be in 3..100000");
+    bad("params.limiting_points", "must be in 3..100000");
+  if (!std::isfinite(p.target_accuracy) || p.target_accuracy < 0.0)
+    bad("params.target_accuracy", "must be a finite number >= 0 (0: use target_points)");
+  const bool target_tangency =
+      tangency == LINEA_CHARLINE_TANGENCY_TARGET || tangency == LINEA_CHARLINE_TANGENCY_BOTH;
+  const double twist_start = twist_of(p.twist_start, "params.twist_start", target_tangency);
+  const double twist_end = twist_of(p.twist_end, "params.twist_end", target_tangency);
+  if (p.extra_target_count > max_extra_targets)
+    bad("params.extra_target_count",
+        std::to_string(p.extra_target_count) + " lines is too many (at most 1000)");
+  if (p.extra_targets == nullptr && p.extra_target_count != 0)
+    bad("params.extra_targets", "NULL with a non-zero extra_target_count");
+
+  // Every target line has the same settings; only the geometry differs.
+  charline::TargetLine settings;
+  settings.law = law_of(law);
+  settings.count = p.target_points;
+  settings.accuracy = p.target_accuracy;
+  settings.condition = target_tangency ? charline::Condition::position_tangency
+                                       : charline::Condition::position;
+  settings.relaxation = p.relaxation;
+  settings.sliding = p.sliding != 0;
+  settings.twist_start = twist_start;
+  settings.twist_end = twist_end;
 
   Request r;
-  charline::TargetLine target;
-  target.target = polyline_of(p.target, p.target_count, "params.target");
-  if (p.initial != nullptr) {
-    if (p.initial_count < 2)
-      throw Error(Status::invalid_argument,
-                  "params.initial_count: an initial line needs at least 2 points");
-    target.initial = polyline_of(p.initial, p.initial_count, "params.initial");
+  charline::TargetLine first = settings;
+  first.target = polyline_of(p.target, p.target_count, "params.target", "params.target_count", 2,
+                             "a target line needs at least 2 points");
+  first.initial = initial_of(p.initial, p.initial_count, "params.initial", "params.initial_count");
+  r.feature.targets.push_back(std::move(first));
+  for (std::size_t k = 0; k < p.extra_target_count; ++k) {
+    const linea_charline_target& t = p.extra_targets[k];
+    const std::string name = "params.extra_targets[" + std::to_string(k) + "]";
+    charline::TargetLine line = settings;
+    line.target = polyline_of(t.points, t.count, name + ".points", name + ".count", 2,
+                              "a target line needs at least 2 points");
+    line.initial = initial_of(t.initial, t.initial_count, name + ".initial", name + ".initial_count");
+    r.feature.targets.push_back(std::move(line));
   }
-  target.law = law_of(law);
-  target.count = p.target_points;
-  target.condition = (tangency == LINEA_CHARLINE_TANGENCY_TARGET ||
-                      tangency == LINEA_CHARLINE_TANGENCY_BOTH)
-                         ? charline::Condition::position_tangency
-                         : charline::Condition::position;
-  target.relaxation = p.relaxation;
-  r.feature.targets.push_back(std::move(target));
-  r.feature.limiting.line = polyline_of(p.limiting, p.limiting_count, "params.limiting");
+  r.feature.limiting.line =
+      polyline_of(p.limiting, p.limiting_count, "params.limiting", "params.limiting_count", 4,
+                  "a closed limiting line needs at least 3 points and the repeated first point");
   r.feature.limiting.law = law_of(law);
   r.feature.limiting.count = p.limiting_points;
   r.feature.limiting.tangency =
@@ -122,6 +184,30 @@ Request request_of(const linea_charline_params* params) {
   return r;
 }
 
+// The core names a target line's settings "targets[K].field"; the host
+// knows them as params fields (line 0 is params.target, line K the extra
+// target K - 1).
+std::string host_message(const std::string& message) {
+  if (message.rfind("targets[", 0) != 0) return message;
+  const std::size_t close = message.find("].");
+  const std::size_t colon = message.find(": ");
+  if (close == std::string::npos || colon == std::string::npos || colon < close) return message;
+  const std::string index_text = message.substr(8, close - 8);
+  if (index_text.empty() || index_text.find_first_not_of("0123456789") != std::string::npos)
+    return message;
+  const std::size_t index = std::stoul(index_text);
+  const std::string field = message.substr(close + 2, colon - close - 2);
+  const std::string rest = message.substr(colon);
+  const std::string line = index == 0 ? "" : "params.extra_targets[" + std::to_string(index - 1) + "]";
+  if (field == "target") return (index == 0 ? "params.target" : line + ".points") + rest;
+  if (field == "initial") return (index == 0 ? "params.initial" : line + ".initial") + rest;
+  if (field == "count") return "params.target_points" + rest;
+  if (field == "accuracy") return "params.target_accuracy" + rest;
+  if (field == "relaxation" || field == "twist_start" || field == "twist_end")
+    return "params." + field + rest;
+  return message;
+}
+
 int32_t stop_code(charline::StopReason reason) {
   switch (reason) {
     case charline::StopReason::success: return LINEA_CHARLINE_STOP_SUCCESS;
@@ -131,6 +217,26 @@ int32_t stop_code(charline::StopReason reason) {
   return LINEA_CHARLINE_STOP_NO_PROGRESS;
 }
 
+linea_charline_params defaults() {
+  linea_charline_params params;
+  std::memset(static_cast<void*>(&params), 0, sizeof(params));
+  const charline::TargetLine target;
+  const charline::LimitingLine limiting;
+  const charline::AdaptiveOptions options;
+  params.struct_size = sizeof(params);
+  params.law = LINEA_CHARLINE_LAW_ARC_LENGTH;
+  params.target_points = target.count;
+  params.limiting_points = limiting.count;
+  params.tangency = LINEA_CHARLINE_TANGENCY_NONE;
+  params.relaxation = target.relaxation;
+  params.adaptive_epsilon = options.epsilon_max;
+  params.max_steps = options.max_steps;
+  params.knots_auto = 1;
+  params.sliding = target.sliding ? 1 : 0;
+  params.target_accuracy = target.accuracy;
+  return params;
+}
+
 }  // namespace
 
 extern "C" {
@@ -138,19 +244,7 @@ extern "C" {
 LINEA_API linea_status linea_charline_params_init(linea_charline_params* params) {
   return guarded([&] {
     require(params, "params");
-    std::memset(static_cast<void*>(params), 0, sizeof(*params));
-    const charline::TargetLine target;
-    const charline::LimitingLine limiting;
-    const charline::AdaptiveOptions options;
-    params->struct_size = sizeof(*params);
-    params->law = LINEA_CHARLINE_LAW_ARC_LENGTH;
-    params->target_points = target.count;
-    params->limiting_points = limiting.count;
-    params->tangency = LINEA_CHARLINE_TANGENCY_NONE;
-    params->relaxation = target.relaxation;
-    params->adaptive_epsilon = options.epsilon_max;
-    params->max_steps = options.max_steps;
-    params->knots_auto = 1;
+    *params = defaults();
   });
 }
 
@@ -159,18 +253,37 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
                                                           linea_charline_report* report) {
   return guarded([&] {
     linea_bspline_t& handle = bspline_of(surface);
-    if (report != nullptr && (report->struct_size < sizeof(size_t) ||
-                              report->struct_size > (std::size_t{1} << 16)))
-      throw Error(Status::invalid_argument,
-                  "report.struct_size: set it to sizeof(linea_charline_report)");
+    linea_charline_line_report* lines = nullptr;
+    std::size_t line_capacity = 0;
+    if (report != nullptr) {
+      if (report->struct_size < first_report_size || report->struct_size > max_struct_size)
+        bad("report.struct_size", "set it to sizeof(linea_charline_report)");
+      if (report->struct_size >= report_size_with_lines) {
+        lines = report->lines;
+        line_capacity = report->line_capacity;
+        if (lines == nullptr && line_capacity != 0)
+          bad("report.lines", "NULL with a non-zero line_capacity");
+      }
+    }
     const Request request = request_of(params);
-    charline::CharacterLineResult result = charline::apply_character_line(
-        handle.surface, request.feature, request.options, request.max_refinements);
+    const std::size_t line_count = request.feature.targets.size() + 1;
+    if (lines != nullptr)
+      linea::capi::require_capacity(line_capacity, line_count, "report.line_capacity", "lines");
+    charline::SlidingResult slid = [&] {
+      try {
+        return charline::apply_sliding_character_line(handle.surface, request.feature,
+                                                      request.options, request.max_refinements);
+      } catch (const Error& error) {
+        throw Error(error.status(), host_message(error.what()));
+      }
+    }();
+    charline::CharacterLineResult& result = slid.result;
 
     linea_charline_report filled;
     std::memset(static_cast<void*>(&filled), 0, sizeof(filled));
     filled.struct_size = sizeof(filled);
     const charline::FeatureReport& r = result.report;
+    std::vector<linea_charline_line_report> per_line;
     for (const charline::LineReport& line : r.lines) {
       const int32_t constraints = line.position_constraints + line.tangency_constraints;
       if (line.limiting) {
@@ -182,6 +295,8 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
             std::max(filled.target_relative_deviation, line.relative_deviation);
         filled.target_constraints += constraints;
       }
+      per_line.push_back({line.relative_deviation, line.position_constraints,
+                          line.tangency_constraints});
     }
     filled.iterations = r.solve_iterations;
     filled.knots_added = r.knots_added;
@@ -190,10 +305,16 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
     filled.gaussian_max = r.gaussian_max;
     filled.solve_ms = r.seconds * 1000.0;
     filled.stop_reason = stop_code(r.stop);
+    filled.line_count = static_cast<int32_t>(per_line.size());
+    filled.lines = lines;
+    filled.line_capacity = line_capacity;
 
     // Nothing below can throw: the surface is swapped in, the report copied out.
     handle.surface = std::move(result.surface);
-    if (report != nullptr) linea::capi::copy_out(report, filled);
+    if (report != nullptr) {
+      if (lines != nullptr) std::copy(per_line.begin(), per_line.end(), lines);
+      linea::capi::copy_out(report, filled);
+    }
   });
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -161,6 +162,7 @@ TEST(BadInputCharline, ApplyCharacterLine) {
   good.limiting = limiting.data();
   good.limiting_count = limiting.size() / 3;
   linea_charline_report report;
+  std::memset(&report, 0, sizeof(report));
   report.struct_size = sizeof(report);
   expect_handles_refused(h, h.not_bsplines(), "surface", [&](linea_bspline s) {
     return linea_bspline_apply_character_line(s, &good, &report);
@@ -169,6 +171,16 @@ TEST(BadInputCharline, ApplyCharacterLine) {
   expect_refused(linea_bspline_apply_character_line(h.bspline, nullptr, &report), LINEA_ERROR_INVALID_ARGUMENT,
                  "params");
   static const double nan_target[] = {1.5, 2.0, 0.5, 2.5, nan, 0.5};
+  // Extra target lines, each with one thing wrong (the good one is index 0).
+  static const double extra_points[] = {1.5, 1.6, 0.3, 2.5, 1.6, 0.3};
+  static const linea_charline_target extra_good[] = {{extra_points, 2, nullptr, 0}};
+  static const linea_charline_target extra_null[] = {{nullptr, 2, nullptr, 0}};
+  static const linea_charline_target extra_short[] = {{extra_points, 1, nullptr, 0}};
+  static const linea_charline_target extra_huge[] = {{extra_points, huge, nullptr, 0}};
+  static const linea_charline_target extra_nan[] = {{nan_target, 2, nullptr, 0}};
+  static const linea_charline_target extra_no_initial[] = {{extra_points, 2, nullptr, 3}};
+  static const linea_charline_target extra_short_initial[] = {{extra_points, 2, extra_points, 1}};
+  static const linea_charline_target extra_nan_initial[] = {{extra_points, 2, nan_target, 2}};
   struct Bad {
     const char* field;
     void (*change)(linea_charline_params&);
@@ -189,6 +201,29 @@ TEST(BadInputCharline, ApplyCharacterLine) {
       {"max_steps", [](linea_charline_params& p) { p.max_steps = -1; }},
       {"target_points", [](linea_charline_params& p) { p.target_points = std::numeric_limits<int32_t>::max(); }},
       {"limiting_points", [](linea_charline_params& p) { p.limiting_points = 2; }},
+      {"target_count", [](linea_charline_params& p) { p.target_count = huge; }},
+      {"limiting_count", [](linea_charline_params& p) { p.limiting_count = huge; }},
+      {"initial_count", [](linea_charline_params& p) { p.initial = nan_target; p.initial_count = huge; }},
+      {"initial_count", [](linea_charline_params& p) { p.initial = nan_target; p.initial_count = 1; }},
+      {"initial[4]", [](linea_charline_params& p) { p.initial = nan_target; p.initial_count = 2; }},
+      {"extra_targets", [](linea_charline_params& p) { p.extra_target_count = 1; }},
+      {"extra_target_count", [](linea_charline_params& p) { p.extra_targets = extra_good; p.extra_target_count = huge; }},
+      {"extra_target_count", [](linea_charline_params& p) { p.extra_targets = extra_good; p.extra_target_count = 1001; }},
+      {"extra_targets[0].points", [](linea_charline_params& p) { p.extra_targets = extra_null; p.extra_target_count = 1; }},
+      {"extra_targets[0].count", [](linea_charline_params& p) { p.extra_targets = extra_short; p.extra_target_count = 1; }},
+      {"extra_targets[0].count", [](linea_charline_params& p) { p.extra_targets = extra_huge; p.extra_target_count = 1; }},
+      {"extra_targets[0].points[4]", [](linea_charline_params& p) { p.extra_targets = extra_nan; p.extra_target_count = 1; }},
+      {"extra_targets[0].initial_count", [](linea_charline_params& p) { p.extra_targets = extra_no_initial; p.extra_target_count = 1; }},
+      {"extra_targets[0].initial_count", [](linea_charline_params& p) { p.extra_targets = extra_short_initial; p.extra_target_count = 1; }},
+      {"extra_targets[0].initial[4]", [](linea_charline_params& p) { p.extra_targets = extra_nan_initial; p.extra_target_count = 1; }},
+      {"target_accuracy", [](linea_charline_params& p) { p.target_accuracy = nan; }},
+      {"target_accuracy", [](linea_charline_params& p) { p.target_accuracy = -1e-3; }},
+      {"target_accuracy", [](linea_charline_params& p) { p.target_accuracy = inf; }},
+      {"twist_start", [](linea_charline_params& p) { p.tangency = LINEA_CHARLINE_TANGENCY_TARGET; p.twist_start = nan; }},
+      {"twist_start", [](linea_charline_params& p) { p.tangency = LINEA_CHARLINE_TANGENCY_BOTH; p.twist_start = 90.0; }},
+      {"twist_end", [](linea_charline_params& p) { p.tangency = LINEA_CHARLINE_TANGENCY_TARGET; p.twist_end = -inf; }},
+      {"twist_end", [](linea_charline_params& p) { p.twist_end = 10.0; }},  // no tangency to turn
+      {"twist_start", [](linea_charline_params& p) { p.tangency = LINEA_CHARLINE_TANGENCY_LIMITING; p.twist_start = 5.0; }},
   };
   for (const Bad& b : bad) {
     SCOPED_TRACE(b.field);
@@ -197,9 +232,31 @@ TEST(BadInputCharline, ApplyCharacterLine) {
     expect_refused(linea_bspline_apply_character_line(h.bspline, &p, &report), LINEA_ERROR_INVALID_ARGUMENT,
                    b.field);
   }
+  // The sliding flag has no bad value: any non-zero value slides.
+  // The per-line report array: NULL with a capacity, or too small.
+  linea_charline_line_report lines[2];
+  report.lines = nullptr;
+  report.line_capacity = 2;
+  expect_refused(linea_bspline_apply_character_line(h.bspline, &good, &report), LINEA_ERROR_INVALID_ARGUMENT,
+                 "report.lines");
+  report.lines = lines;
+  report.line_capacity = 1;
+  expect_refused(linea_bspline_apply_character_line(h.bspline, &good, &report), LINEA_ERROR_BUFFER_TOO_SMALL,
+                 "report.line_capacity");
+  {
+    linea_charline_params p = good;
+    p.extra_targets = extra_good;
+    p.extra_target_count = 1;
+    report.line_capacity = 2;  // three lines now
+    expect_refused(linea_bspline_apply_character_line(h.bspline, &p, &report), LINEA_ERROR_BUFFER_TOO_SMALL,
+                   "3 lines");
+  }
   report.struct_size = 0;
   expect_refused(linea_bspline_apply_character_line(h.bspline, &good, &report), LINEA_ERROR_INVALID_ARGUMENT,
                  "struct_size");
+  report.struct_size = offsetof(linea_charline_report, stop_reason);
+  expect_refused(linea_bspline_apply_character_line(h.bspline, &good, &report), LINEA_ERROR_INVALID_ARGUMENT,
+                 "report.struct_size");
   EXPECT_EQ(h.hash(), before);
 }
 

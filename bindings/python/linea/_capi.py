@@ -199,6 +199,15 @@ class linea_field_statistics(Structure):
 
 
 # ---------------------------------------------------------------- B-splines and character lines
+class linea_charline_target(Structure):
+    _fields_ = [
+        ("points", c_double_p),
+        ("count", c_size_t),
+        ("initial", c_double_p),
+        ("initial_count", c_size_t),
+    ]
+
+
 class linea_charline_params(Structure):
     _fields_ = [
         ("struct_size", c_size_t),
@@ -216,6 +225,20 @@ class linea_charline_params(Structure):
         ("adaptive_epsilon", c_double),
         ("max_steps", c_int32),
         ("knots_auto", c_int32),
+        ("extra_targets", POINTER(linea_charline_target)),
+        ("extra_target_count", c_size_t),
+        ("sliding", c_int32),
+        ("target_accuracy", c_double),
+        ("twist_start", c_double),
+        ("twist_end", c_double),
+    ]
+
+
+class linea_charline_line_report(Structure):
+    _fields_ = [
+        ("relative_deviation", c_double),
+        ("position_constraints", c_int32),
+        ("tangency_constraints", c_int32),
     ]
 
 
@@ -233,6 +256,9 @@ class linea_charline_report(Structure):
         ("gaussian_max", c_double),
         ("solve_ms", c_double),
         ("stop_reason", c_int32),
+        ("line_count", c_int32),
+        ("lines", POINTER(linea_charline_line_report)),
+        ("line_capacity", c_size_t),
     ]
 
 
@@ -411,8 +437,8 @@ FUNCTIONS = {
 STRUCTS = {cls.__name__: cls for cls in (
     linea_surface_options, linea_surface_info, linea_portion, linea_sweep_params,
     linea_edit_summary, linea_pattern_transform, linea_render_options, linea_field_options,
-    linea_field_statistics, linea_charline_params,
-    linea_charline_report, linea_feature_info)}
+    linea_field_statistics, linea_charline_target, linea_charline_params,
+    linea_charline_line_report, linea_charline_report, linea_feature_info)}
 
 
 def _declare():

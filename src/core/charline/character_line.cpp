@@ -1,7 +1,7 @@
 // The character-line feature: target and limiting lines as FDM constraints and fixed nodes.
-// nodes.
 #include "core/charline/character_line.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -23,16 +23,60 @@ using curves::sub;
 
 // The distribution's own errors ("polyline: ...", "count: ...") renamed to
 // the feature's parameter.
-std::vector<LinePoint> distribute_named(const curves::Polyline& polyline, DistributionLaw law,
-                                        int count, const std::string& line_name,
-                                        const std::string& count_name) {
+template <typename Distribute>
+std::vector<LinePoint> renamed(Distribute&& run, const std::string& line_name,
+                               const std::string& count_name) {
   try {
-    return distribute(polyline, law, count);
+    return run();
   } catch (const Error& error) {
     std::string what = error.what();
     if (what.rfind("count: ", 0) == 0) fail(count_name + ": " + what.substr(7));
+    if (what.rfind("tolerance: ", 0) == 0) fail(count_name + ": " + what.substr(11));
     if (what.rfind("polyline: ", 0) == 0) fail(line_name + ": " + what.substr(10));
     throw;
+  }
+}
+
+std::vector<LinePoint> distribute_named(const curves::Polyline& polyline, DistributionLaw law,
+                                        int count, const std::string& line_name,
+                                        const std::string& count_name) {
+  return renamed([&] { return distribute(polyline, law, count); }, line_name, count_name);
+}
+
+// The (u, v) a sliding line's previous solve gave at `fraction`: linear
+// between the neighbouring settled points, the nearest one beyond the ends.
+fdm::ParamPoint slid_at(const std::vector<SlidPoint>& slid, double fraction) {
+  auto after = std::lower_bound(slid.begin(), slid.end(), fraction,
+                                [](const SlidPoint& p, double f) { return p.fraction < f; });
+  if (after == slid.begin()) return {after->u, after->v};
+  if (after == slid.end()) return {slid.back().u, slid.back().v};
+  const SlidPoint& before = *(after - 1);
+  const double width = after->fraction - before.fraction;
+  const double t = width > 0.0 ? (fraction - before.fraction) / width : 0.0;
+  return {before.u + t * (after->u - before.u), before.v + t * (after->v - before.v)};
+}
+
+void check_target_settings(const TargetLine& t, const std::string& prefix) {
+  if (!(t.relaxation >= 0.0 && t.relaxation < 0.5))
+    fail(prefix + "relaxation: must be in [0, 0.5)");
+  if (t.target.closed) fail(prefix + "target: must be an open polyline");
+  if (!(std::isfinite(t.accuracy) && t.accuracy >= 0.0))
+    fail(prefix + "accuracy: must be finite and >= 0 (0: use count)");
+  const double right = 0.5 * std::acos(-1.0);
+  for (const auto& [angle, name] : {std::pair<double, const char*>{t.twist_start, "twist_start"},
+                                    std::pair<double, const char*>{t.twist_end, "twist_end"}}) {
+    if (!(std::isfinite(angle) && std::abs(angle) < right))
+      fail(prefix + name + ": must be a finite angle in (-pi/2, pi/2) radians");
+    if (angle != 0.0 && t.condition != Condition::position_tangency)
+      fail(prefix + name +
+           ": a tangent-plane evolution law needs tangency on the target (position_tangency)");
+  }
+  for (std::size_t k = 0; k < t.slid.size(); ++k) {
+    const SlidPoint& p = t.slid[k];
+    if (!(std::isfinite(p.fraction) && std::isfinite(p.u) && std::isfinite(p.v)))
+      fail(prefix + "slid: point " + std::to_string(k) + " is not finite");
+    if (k > 0 && !(p.fraction >= t.slid[k - 1].fraction))
+      fail(prefix + "slid: the points are not sorted by fraction");
   }
 }
 
@@ -43,6 +87,10 @@ std::string uv_text(double u, double v) {
 }
 
 }  // namespace
+
+double twist_at(const PlannedLine& line, double fraction) {
+  return line.twist_start + std::clamp(fraction, 0.0, 1.0) * (line.twist_end - line.twist_start);
+}
 
 bool inside_polygon(const std::vector<fdm::ParamPoint>& polygon, double u, double v) {
   bool inside = false;
@@ -62,13 +110,26 @@ PlannedPoint plan_point(const bspline::BSplineSurface& surface, const PlannedLin
   result.fraction = lp.fraction;
   result.tangent = lp.tangent;
   SurfaceProjection projection;
-  if (line.initial) {
+  if (!line.slid.empty()) {
+    const fdm::ParamPoint uv = slid_at(line.slid, lp.fraction);
+    projection.u = std::clamp(uv[0], surface.u_start(), surface.u_end());
+    projection.v = std::clamp(uv[1], surface.v_start(), surface.v_end());
+    projection.point = surface.point(projection.u, projection.v);
+  } else if (line.initial) {
     projection = project_point(surface, point_at_fraction(*line.initial, fraction).point);
   } else {
     projection = project_point(surface, lp.point);
   }
   result.u = projection.u;
   result.v = projection.v;
+  if (line.sliding) {
+    const std::optional<Vec3> n = surface.try_normal(result.u, result.v);
+    if (!n) {
+      fail(line.name + ": the surface has no tangent plane at (u, v) = " +
+           uv_text(result.u, result.v) + " where a sliding point starts");
+    }
+    result.slide_normal = *n;
+  }
   // A limiting line's points must stay exactly where the original surface
   // is, so their target is the surface point itself, not the (nearby) input.
   result.target = line.limiting ? projection.point : lp.point;
@@ -85,7 +146,12 @@ PlannedPoint plan_point(const bspline::BSplineSurface& surface, const PlannedLin
         fail(line.name + ": the target's tangent at fraction " + std::to_string(fraction) +
              " is along the surface normal; no tangent plane can contain it");
       }
-      result.normal = curves::normalized(n);
+      // The evolution law: the plane turns about the tangent (n is unit and
+      // orthogonal to it, so Rodrigues' rotation keeps only two terms).
+      const double angle = twist_at(line, result.fraction);
+      const Vec3 unit = curves::normalized(n);
+      result.normal = curves::normalized(curves::add_scaled(
+          curves::scale(unit, std::cos(angle)), curves::cross(lp.tangent, unit), std::sin(angle)));
     }
   }
   return result;
@@ -102,11 +168,7 @@ FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
   }
   if (feature.border_rows < 0) fail("border_rows: must be >= 0");
   for (std::size_t k = 0; k < feature.targets.size(); ++k) {
-    const TargetLine& t = feature.targets[k];
-    const std::string prefix = "targets[" + std::to_string(k) + "].";
-    if (!(t.relaxation >= 0.0 && t.relaxation < 0.5))
-      fail(prefix + "relaxation: must be in [0, 0.5)");
-    if (t.target.closed) fail(prefix + "target: must be an open polyline");
+    check_target_settings(feature.targets[k], "targets[" + std::to_string(k) + "].");
   }
 
   // The limiting line: closed, deduplicated closing point.
@@ -151,18 +213,32 @@ FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
     line.name = "target " + std::to_string(k);
     line.geometry = t.target;
     line.condition = t.condition;
+    line.sliding = t.sliding;
+    line.slid = t.slid;
+    line.twist_start = t.twist_start;
+    line.twist_end = t.twist_end;
     const std::vector<LinePoint> points =
-        distribute_named(t.target, t.law, t.count, prefix + "target", prefix + "count");
+        t.accuracy > 0.0
+            ? renamed(
+                  [&] {
+                    return distribute_to_accuracy(
+                        t.target, t.law,
+                        t.accuracy * curves::bounding_box_diagonal(surface.control_points()),
+                        max_accuracy_points);
+                  },
+                  prefix + "target", prefix + "accuracy")
+            : distribute_named(t.target, t.law, t.count, prefix + "target", prefix + "count");
+    const int count = static_cast<int>(points.size());
     if (t.initial) {
       if (t.initial->closed) fail(prefix + "initial: must be an open polyline");
       // Validates the initial line the same way (its count is the target's).
-      distribute_named(*t.initial, t.law, t.count, prefix + "initial", prefix + "count");
+      distribute_named(*t.initial, t.law, 2, prefix + "initial", prefix + "count");
       line.initial = t.initial;
     }
-    const int relaxed = static_cast<int>(std::floor(t.relaxation * t.count + 0.5));
-    for (int j = 0; j < t.count; ++j) {
+    const int relaxed = static_cast<int>(std::floor(t.relaxation * count + 0.5));
+    for (int j = 0; j < count; ++j) {
       const bool tangency =
-          t.condition == Condition::position_tangency && j >= relaxed && j < t.count - relaxed;
+          t.condition == Condition::position_tangency && j >= relaxed && j < count - relaxed;
       PlannedPoint p =
           plan_point(surface, line, points[static_cast<std::size_t>(j)].fraction, tangency);
       if (!inside_polygon(plan.area, p.u, p.v)) {
@@ -201,7 +277,11 @@ fdm::ConstraintSet build_constraints(const FeaturePlan& plan) {
     for (std::size_t j = 0; j < line.points.size(); ++j) {
       const PlannedPoint& p = line.points[j];
       const std::string name = line.name + ", point " + std::to_string(j);
-      constraints.add_position(p.u, p.v, p.target, name);
+      if (line.sliding) {
+        constraints.add_on_plane(p.u, p.v, fdm::Plane{p.target, p.slide_normal}, name);
+      } else {
+        constraints.add_position(p.u, p.v, p.target, name);
+      }
       if (p.tangency) constraints.add_tangency(p.u, p.v, fdm::Plane{p.target, p.normal}, name);
     }
   }

@@ -1,10 +1,11 @@
 // Constraint points along a polyline: uniform in vertex parameter, in arc length, or by curvature.
-// curvature.
 #include "core/charline/distribution.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/curves/vec3_ops.h"
 #include "core/error.h"
@@ -68,20 +69,14 @@ LinePoint point_at_fraction(const curves::Polyline& polyline, double fraction) {
   return result;
 }
 
-std::vector<LinePoint> distribute(const curves::Polyline& polyline, DistributionLaw law,
-                                  int count) {
-  if (count < (polyline.closed ? 3 : 2)) {
-    throw Error(Status::invalid_argument, std::string("count: needs at least ") +
-                                              (polyline.closed ? "3" : "2") + " points, got " +
-                                              std::to_string(count));
-  }
-  check_polyline(polyline);
+namespace {
+
+// Per-segment weights of the law's measure (see distribute).
+std::vector<double> law_weights(const curves::Polyline& polyline, DistributionLaw law,
+                                const std::vector<double>& cum) {
   const std::size_t n = polyline.points.size();
   const std::size_t segments = polyline.segment_count();
-  std::vector<double> cum = curves::cumulative_lengths(polyline);  // segments + 1 entries
   const double total = cum[segments];
-
-  // Per-segment weights of the law's measure.
   std::vector<double> weight(segments, 0.0);
   for (std::size_t j = 0; j < segments; ++j) weight[j] = cum[j + 1] - cum[j];
   if (law == DistributionLaw::parameter) {
@@ -103,6 +98,30 @@ std::vector<LinePoint> distribute(const curves::Polyline& polyline, Distribution
       weight[j] += total / pi * 0.5 * (turning[j] + turning[(j + 1) % n]);
     }
   }
+  return weight;
+}
+
+double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = sub(b, a);
+  const double length2 = dot(ab, ab);
+  const double t = length2 > 0.0 ? std::clamp(dot(sub(p, a), ab) / length2, 0.0, 1.0) : 0.0;
+  return norm(sub(p, curves::add_scaled(a, ab, t)));
+}
+
+}  // namespace
+
+std::vector<LinePoint> distribute(const curves::Polyline& polyline, DistributionLaw law,
+                                  int count) {
+  if (count < (polyline.closed ? 3 : 2)) {
+    throw Error(Status::invalid_argument, std::string("count: needs at least ") +
+                                              (polyline.closed ? "3" : "2") + " points, got " +
+                                              std::to_string(count));
+  }
+  check_polyline(polyline);
+  const std::size_t segments = polyline.segment_count();
+  std::vector<double> cum = curves::cumulative_lengths(polyline);  // segments + 1 entries
+  const double total = cum[segments];
+  const std::vector<double> weight = law_weights(polyline, law, cum);
   double measure = 0.0;
   for (double w : weight) measure += w;
 
@@ -119,6 +138,67 @@ std::vector<LinePoint> distribute(const curves::Polyline& polyline, Distribution
     result.push_back(point_at_fraction(polyline, s / total));
     if (!polyline.closed && k == count - 1) result.back().fraction = 1.0;
   }
+  return result;
+}
+
+double chord_deviation(const curves::Polyline& polyline, double a, double b) {
+  check_polyline(polyline);
+  const std::vector<double> cum = curves::cumulative_lengths(polyline);
+  const double total = cum.back();
+  const Vec3 pa = point_at_fraction(polyline, a).point;
+  const Vec3 pb = point_at_fraction(polyline, b).point;
+  double largest = 0.0;
+  for (std::size_t k = 0; k < polyline.points.size() && k < cum.size(); ++k) {
+    const double f = cum[k] / total;
+    if (f > a && f < b) largest = std::max(largest, distance_to_segment(polyline.points[k], pa, pb));
+  }
+  return largest;
+}
+
+std::vector<LinePoint> distribute_to_accuracy(const curves::Polyline& polyline,
+                                              DistributionLaw law, double tolerance,
+                                              int max_count) {
+  if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
+    throw Error(Status::invalid_argument, "tolerance: must be finite and > 0");
+  }
+  if (polyline.closed) {
+    throw Error(Status::invalid_argument, "polyline: must be open");
+  }
+  check_polyline(polyline);
+  const std::vector<double> cum = curves::cumulative_lengths(polyline);
+  const double total = cum.back();
+  const std::vector<double> weight = law_weights(polyline, law, cum);
+  double measure = 0.0;
+  for (double w : weight) measure += w;
+  auto fraction_at = [&](double m) { return invert(cum, weight, m * measure) / total; };
+
+  // Depth-first over the intervals of the measure [0, 1], left to right, so
+  // the points come out in order.
+  std::vector<double> fractions{0.0};
+  std::vector<std::pair<double, double>> pending{{0.0, 1.0}};  // a stack: the top is leftmost
+  while (!pending.empty()) {
+    const auto [m0, m1] = pending.back();
+    pending.pop_back();
+    const double f0 = m0 == 0.0 ? 0.0 : fraction_at(m0);
+    const double f1 = m1 == 1.0 ? 1.0 : fraction_at(m1);
+    const double mid = 0.5 * (m0 + m1);
+    // An interval the measure can no longer split has reached round-off.
+    if (chord_deviation(polyline, f0, f1) > tolerance && mid > m0 && mid < m1) {
+      if (static_cast<int>(fractions.size() + pending.size()) + 2 > max_count) {
+        throw Error(Status::invalid_argument,
+                    "count: more than " + std::to_string(max_count) +
+                        " points would be needed for this accuracy");
+      }
+      pending.push_back({mid, m1});
+      pending.push_back({m0, mid});
+    } else {
+      fractions.push_back(f1);
+    }
+  }
+  std::vector<LinePoint> result;
+  result.reserve(fractions.size());
+  for (double f : fractions) result.push_back(point_at_fraction(polyline, f));
+  result.back().fraction = 1.0;
   return result;
 }
 

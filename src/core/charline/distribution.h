@@ -1,5 +1,4 @@
 // Constraint points along a polyline: uniform in vertex parameter, in arc length, or by curvature.
-// curvature.
 #pragma once
 
 #include <vector>
@@ -39,5 +38,23 @@ LinePoint point_at_fraction(const curves::Polyline& polyline, double fraction);
 // "count: ..." (< 2, or < 3 closed), "polyline: ..." (fewer than 2 points,
 // non-finite points, zero length).
 std::vector<LinePoint> distribute(const curves::Polyline& polyline, DistributionLaw law, int count);
+
+// The largest distance from the part of an open polyline between arc-length
+// fractions a < b to the chord joining its points at a and b (exact: the
+// distance to a segment is convex along each polyline segment, so the
+// largest is at a vertex or an end).
+double chord_deviation(const curves::Polyline& polyline, double a, double b);
+
+// The count given as an accuracy (SPEC §3.5): starting from the two ends of
+// an open polyline, every interval whose chord_deviation exceeds
+// `tolerance` (absolute) is bisected in the law's measure (the measure
+// distribute spaces uniformly: vertex parameter, arc length or the
+// curvature-weighted length), until every chord is within it. A straight
+// polyline keeps its two ends. Errors: Error(invalid_argument)
+// "tolerance: ..." (not finite or <= 0), "count: ..." (more than max_count
+// points would be needed), "polyline: ..." as distribute.
+std::vector<LinePoint> distribute_to_accuracy(const curves::Polyline& polyline,
+                                              DistributionLaw law, double tolerance,
+                                              int max_count);
 
 }  // namespace linea::charline
