@@ -142,11 +142,14 @@ int run_make(const MakeOptions& o) {
 
 struct CharlineOptions {
   std::string input;
-  std::string target;
-  std::string initial;
+  std::vector<std::string> targets;   // repeatable: several lines at once
+  std::vector<std::string> initials;  // paired with the targets in order
   std::string limiting;
   std::string law = "arclength";
   int32_t points = 8;
+  double accuracy = 0.0;  // > 0: the count follows from it (instead of --points)
+  bool sliding = false;
+  std::string twist;      // "A0,A1" in degrees; empty: no evolution law
   int32_t limiting_points = 30;
   std::string tangency = "none";
   double relax = 0.0;
@@ -204,43 +207,65 @@ nlohmann::ordered_json failure_diagnostic(const LineaError& e) {
 }
 
 void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
-  std::vector<double> target, initial, limiting;
-  parse_points(o.target, target);
-  if (!o.initial.empty()) parse_points(o.initial, initial);
+  // Target k, and its initial line when the k-th --initial was given.
+  std::vector<std::vector<double>> targets(o.targets.size()), initials(o.initials.size());
+  for (std::size_t k = 0; k < o.targets.size(); ++k) parse_points(o.targets[k], targets[k]);
+  for (std::size_t k = 0; k < o.initials.size(); ++k) parse_points(o.initials[k], initials[k]);
+  std::vector<double> limiting;
   parse_points(o.limiting, limiting);
+  std::vector<linea_charline_target> extra;
+  for (std::size_t k = 1; k < targets.size(); ++k) {
+    linea_charline_target t{};
+    t.points = targets[k].data();
+    t.count = targets[k].size() / 3;
+    if (k < initials.size()) {
+      t.initial = initials[k].data();
+      t.initial_count = initials[k].size() / 3;
+    }
+    extra.push_back(t);
+  }
 
   BSplineHandle s;
   check(linea_bspline_create_from_file(o.input.c_str(), s.out()), o.input);
   linea_charline_params params;
   check(linea_charline_params_init(&params));
-  params.target = target.data();
-  params.target_count = target.size() / 3;
-  if (!initial.empty()) {
-    params.initial = initial.data();
-    params.initial_count = initial.size() / 3;
+  params.target = targets[0].data();
+  params.target_count = targets[0].size() / 3;
+  if (!initials.empty()) {
+    params.initial = initials[0].data();
+    params.initial_count = initials[0].size() / 3;
   }
+  params.extra_targets = extra.empty() ? nullptr : extra.data();
+  params.extra_target_count = extra.size();
   params.limiting = limiting.data();
   params.limiting_count = limiting.size() / 3;
   params.law = law_names().at(o.law);
   params.target_points = o.points;
+  params.target_accuracy = o.accuracy;
+  params.sliding = o.sliding ? 1 : 0;
+  if (!o.twist.empty()) parse_pair(o.twist, params.twist_start, params.twist_end);
   params.limiting_points = o.limiting_points;
   params.tangency = tangency_names().at(o.tangency);
   params.relaxation = o.relax;
   params.adaptive_epsilon = o.adaptive;
   params.max_steps = o.max_steps;
   params.knots_auto = o.knots == "auto" ? 1 : 0;
+  std::vector<linea_charline_line_report> lines(targets.size() + 1);
   linea_charline_report r;
   std::memset(&r, 0, sizeof(r));
   r.struct_size = sizeof(r);
+  r.lines = lines.data();
+  r.line_capacity = lines.size();
   check(linea_bspline_apply_character_line(s.get(), &params, &r));
 
-  report["lines"] = nlohmann::ordered_json::array(
-      {{{"kind", "target"},
-        {"max_relative_deviation", r.target_relative_deviation},
-        {"constraints", r.target_constraints}},
-       {{"kind", "limiting"},
-        {"max_relative_deviation", r.limiting_relative_deviation},
-        {"constraints", r.limiting_constraints}}});
+  report["lines"] = nlohmann::ordered_json::array();
+  for (int32_t k = 0; k < r.line_count; ++k) {
+    const linea_charline_line_report& line = lines[static_cast<std::size_t>(k)];
+    report["lines"].push_back(
+        {{"kind", k + 1 == r.line_count ? "limiting" : "target"},
+         {"max_relative_deviation", line.relative_deviation},
+         {"constraints", line.position_constraints + line.tangency_constraints}});
+  }
   report["iterations"] = r.iterations;
   report["knots_added"] = r.knots_added;
   report["free_nodes"] = r.free_nodes;
@@ -327,10 +352,13 @@ Command register_charline_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "charline", "Apply a character line to a B-spline surface (.bspline)");
   app->add_option("--input", o->input, "Input surface (.bspline)")->required();
-  app->add_option("--target", o->target, "Target polyline \"x,y,z;x,y,z;...\"")
+  app->add_option("--target", o->targets,
+                  "Target polyline \"x,y,z;x,y,z;...\"; repeat for several lines at once")
       ->required()
       ->check(points_validator());
-  app->add_option("--initial", o->initial, "Initial polyline on the surface (default: projected)")
+  app->add_option("--initial", o->initials,
+                  "Initial polyline on the surface (default: projected); the k-th --initial "
+                  "belongs to the k-th --target")
       ->check(points_validator());
   app->add_option("--limiting", o->limiting,
                   "Closed limiting polyline \"x,y,z;...\" (the last point repeats the first)")
@@ -339,9 +367,29 @@ Command register_charline_command(CLI::App& parent) {
   app->add_option("--law", o->law, "Distribution of the constraint points")
       ->transform(one_of(keys(law_names())))
       ->capture_default_str();
-  app->add_option("--points", o->points, "Constraint points on the target")
-      ->check(CLI::Range(2, 100000))
-      ->capture_default_str();
+  CLI::Option* points = app->add_option("--points", o->points, "Constraint points on each target")
+                            ->check(CLI::Range(2, 100000))
+                            ->capture_default_str();
+  app->add_option("--accuracy", o->accuracy,
+                  "Instead of --points: bisect until every chord between constraint points is "
+                  "within this fraction of the control net's diagonal of the target")
+      ->check(CLI::PositiveNumber)
+      ->excludes(points);
+  app->add_flag("--sliding", o->sliding,
+                "The target points slide: the surface passes through them anywhere, no fixed "
+                "(u, v) is moved onto them");
+  CLI::Option* twist =
+      app->add_option("--twist", o->twist,
+                      "Tangent-plane evolution law A0,A1: the plane turns about the target's "
+                      "tangent from A0 to A1 degrees (needs --tangency target or both)")
+          ->check(CLI::Validator(
+              [](std::string& value) -> std::string {
+                double a = 0, b = 0;
+                return parse_pair(value, a, b) && std::abs(a) < 90.0 && std::abs(b) < 90.0
+                           ? std::string()
+                           : "'" + value + "' is not A0,A1 (two angles in degrees, in (-90, 90))";
+              },
+              "A0,A1"));
   app->add_option("--limiting-points", o->limiting_points, "Constraint points on the limiting line")
       ->check(CLI::Range(3, 100000))
       ->capture_default_str();
@@ -371,6 +419,16 @@ Command register_charline_command(CLI::App& parent) {
   app->add_option("--iges", o->iges, "Also write IGES (.igs)")
       ->check(extension_in({".igs", ".iges"}, "FILE"));
   app->add_option("--report", o->report, "Write a JSON report");
+  // Checked while parsing, so that these are usage errors.
+  app->callback([o, twist] {
+    if (o->initials.size() > o->targets.size())
+      throw CLI::ValidationError(
+          "--initial", std::to_string(o->initials.size()) + " initial lines for " +
+                           std::to_string(o->targets.size()) +
+                           " target lines: the k-th --initial belongs to the k-th --target");
+    if (twist->count() > 0 && o->tangency != "target" && o->tangency != "both")
+      throw CLI::ValidationError("--twist", "turns the tangent plane: needs --tangency target or both");
+  });
   return Command{app, [o] { return run_charline(*o); }};
 }
 

@@ -76,6 +76,112 @@ foreach(file open.bspline open.obj)
   endif()
 endforeach()
 
+# Several target lines at once, the first with an initial line: the report lists each target,
+# then the limiting line.
+set(second_line "4,6.5,-0.2;5,6.5,-0.2;6,6.5,-0.2")
+execute_process(COMMAND "${LINEA}" charline --input flat.bspline --target "${target_line}"
+                        --initial "4,5,0;6,5,0" --target "${second_line}" --limiting "${circle}"
+                        --points 5 --output two.bspline --report two.json
+  WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+  TIMEOUT 60)
+if(NOT status EQUAL 0)
+  linea_check_fail(two_targets "exit status ${status}: ${err}")
+elseif(EXISTS "${WORK_DIR}/two.json")
+  file(READ "${WORK_DIR}/two.json" json)
+  string(JSON count ERROR_VARIABLE json_error LENGTH "${json}" lines)
+  string(JSON kind0 ERROR_VARIABLE json_error GET "${json}" lines 0 kind)
+  string(JSON kind1 ERROR_VARIABLE json_error GET "${json}" lines 1 kind)
+  string(JSON kind2 ERROR_VARIABLE json_error GET "${json}" lines 2 kind)
+  string(JSON constraints1 ERROR_VARIABLE json_error GET "${json}" lines 1 constraints)
+  string(JSON deviation1 ERROR_VARIABLE json_error GET "${json}" lines 1 max_relative_deviation)
+  if(NOT count EQUAL 3 OR NOT kind0 STREQUAL "target" OR NOT kind1 STREQUAL "target"
+     OR NOT kind2 STREQUAL "limiting" OR constraints1 LESS 5 OR deviation1 GREATER 0.01)
+    linea_check_fail(two_targets_report
+      "lines: ${count} (${kind0}, ${kind1}, ${kind2}), lines[1]: ${constraints1} constraints, deviation ${deviation1}")
+  else()
+    message(STATUS "ok   two_targets")
+  endif()
+else()
+  linea_check_fail(two_targets "two.json was not written")
+endif()
+
+# Sliding points with a turning tangent plane.
+execute_process(COMMAND "${LINEA}" charline --input flat.bspline --target "${target_line}"
+                        --initial "4,4.8,0;6,4.8,0" --sliding --tangency target --twist 0,10
+                        --limiting "${circle}" --points 5 --output slide.bspline --report slide.json
+  WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+  TIMEOUT 60)
+if(NOT status EQUAL 0 OR NOT EXISTS "${WORK_DIR}/slide.json")
+  linea_check_fail(sliding_twist "exit status ${status}: ${err}")
+else()
+  file(READ "${WORK_DIR}/slide.json" json)
+  string(JSON report_status ERROR_VARIABLE json_error GET "${json}" status)
+  string(JSON constraints ERROR_VARIABLE json_error GET "${json}" lines 0 constraints)
+  # Tangency at every point: each brings a position and a tangency constraint.
+  if(NOT report_status STREQUAL "ok" OR constraints LESS 10)
+    linea_check_fail(sliding_twist_report "status ${report_status}, ${constraints} constraints")
+  else()
+    message(STATUS "ok   sliding_twist")
+  endif()
+endif()
+
+# The point count from an accuracy: a smaller accuracy gives a curved target more points.
+set(arc_line "3.5,5,0.3;4,5.4,0.3;4.5,5.6,0.3;5,5.7,0.3;5.5,5.6,0.3;6,5.4,0.3;6.5,5,0.3")
+set(accuracy_counts "")
+foreach(accuracy 0.01 0.001)
+  execute_process(COMMAND "${LINEA}" charline --input flat.bspline --target "${arc_line}"
+                          --limiting "${circle}" --accuracy ${accuracy} --adaptive 0
+                          --output accuracy.bspline --report accuracy.json
+    WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+    TIMEOUT 60)
+  if(NOT status EQUAL 0 OR NOT EXISTS "${WORK_DIR}/accuracy.json")
+    linea_check_fail(accuracy_${accuracy} "exit status ${status}: ${err}")
+  else()
+    file(READ "${WORK_DIR}/accuracy.json" json)
+    string(JSON constraints ERROR_VARIABLE json_error GET "${json}" lines 0 constraints)
+    list(APPEND accuracy_counts ${constraints})
+  endif()
+endforeach()
+list(LENGTH accuracy_counts count)
+if(count EQUAL 2)
+  list(GET accuracy_counts 0 coarse)
+  list(GET accuracy_counts 1 fine)
+  if(coarse LESS 3 OR NOT fine GREATER coarse)
+    linea_check_fail(accuracy_counts "accuracy 0.01: ${coarse} points, 0.001: ${fine} points")
+  else()
+    message(STATUS "ok   accuracy_counts (${coarse} < ${fine})")
+  endif()
+endif()
+
+# An initial line the library refuses is named by its host field; nothing is written.
+execute_process(COMMAND "${LINEA}" charline --input flat.bspline --target "${target_line}"
+                        --target "${target_line}" --initial "4,5,0;6,5,0" --initial "1,1,0"
+                        --limiting "${circle}" --output refused.bspline
+  WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+  TIMEOUT 60)
+if(status EQUAL 0 OR NOT err MATCHES "params.extra_targets\\[0\\].initial_count")
+  linea_check_fail(short_initial "exit status ${status}, stderr: ${err}")
+else()
+  message(STATUS "ok   short_initial")
+endif()
+if(EXISTS "${WORK_DIR}/refused.bspline")
+  linea_check_fail(short_initial_file "a refused command wrote refused.bspline")
+endif()
+
+# Usage errors of the line options: exit 2, one error line, nothing written.
+linea_check(points_and_accuracy ARGS charline --input flat.bspline --target 4,5,0 --limiting 1,1,1
+  --points 5 --accuracy 0.001 --output bad.bspline EXIT 2 ONE_ERROR_LINE STDERR "accuracy")
+linea_check(negative_accuracy ARGS charline --input flat.bspline --target 4,5,0 --limiting 1,1,1
+  --accuracy -1 --output bad.bspline EXIT 2 ONE_ERROR_LINE STDERR "accuracy")
+linea_check(twist_without_tangency ARGS charline --input flat.bspline --target 4,5,0
+  --limiting 1,1,1 --twist 0,10 --output bad.bspline EXIT 2 ONE_ERROR_LINE STDERR "--twist")
+linea_check(twist_too_large ARGS charline --input flat.bspline --target 4,5,0 --limiting 1,1,1
+  --tangency target --twist 0,95 --output bad.bspline EXIT 2 ONE_ERROR_LINE STDERR "0,95")
+linea_check(twist_not_a_pair ARGS charline --input flat.bspline --target 4,5,0 --limiting 1,1,1
+  --tangency target --twist 10 --output bad.bspline EXIT 2 ONE_ERROR_LINE STDERR "A0,A1")
+linea_check(more_initials ARGS charline --input flat.bspline --target 4,5,0 --initial 1,1,0
+  --initial 2,2,0 --limiting 1,1,1 --output bad.bspline EXIT 2 ONE_ERROR_LINE STDERR "--initial")
+
 # Usage errors: exit 2, one error line, nothing written.
 linea_check(bad_target ARGS charline --input flat.bspline --target 4,5 --limiting 1,1,1
   --output bad.bspline EXIT 2 ONE_ERROR_LINE STDERR "4,5")
