@@ -178,6 +178,51 @@ TEST(OutOfMemory, InsertSweep) {
   linea_surface_release(s);
 }
 
+// Every allocation of the call, each on a fresh copy of the surface, also those
+// after the first one the feature model absorbs: a call that answers
+// OUT_OF_MEMORY must have changed nothing. Disabled: the edit and diagnostics
+// handles (src/capi/sweep_api.cpp) are copied, made and registered after the
+// surface has changed, so failing one of those allocations answers
+// OUT_OF_MEMORY with the rib inserted. Enable when they are made before the commit.
+TEST(OutOfMemory, DISABLED_InsertSweepEveryAllocationOnAFreshCopy) {
+  linea_surface base = create(grid(6, 4, [](int i, int j) { return 0.05 * i * j; }));
+  const double section[] = {-0.3, 0, 0, 0, 0, 0.3, 0.3, 0, 0};
+  const int32_t path[] = {15, 16, 17};
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = section;
+  p.section_point_count = 3;
+  p.directrix = path;
+  p.directrix_count = 3;
+  auto insert_into_copy = [&](long fail, linea_status& status, uint64_t& before, uint64_t& after) {
+    linea_surface s = nullptr;
+    EXPECT_EQ(linea_surface_clone(base, &s), LINEA_OK);
+    before = surface_hash(s);
+    linea_edit edit = nullptr;
+    linea_diagnostics d = nullptr;
+    allocations = 0;
+    fail_at = fail;
+    status = linea_surface_insert_sweep(s, &p, &edit, &d);
+    fail_at = 0;
+    after = surface_hash(s);
+    linea_edit_release(edit);
+    linea_diagnostics_release(d);
+    linea_surface_release(s);
+  };
+  linea_status status = LINEA_OK;
+  uint64_t before = 0, after = 0;
+  insert_into_copy(1L << 40, status, before, after);  // counts the call's allocations
+  ASSERT_EQ(status, LINEA_OK);
+  const long total = allocations;
+  for (long n = 1; n <= total; ++n) {
+    insert_into_copy(n, status, before, after);
+    if (status == LINEA_OK) continue;  // absorbed after the commit
+    ASSERT_EQ(status, LINEA_ERROR_OUT_OF_MEMORY) << "allocation " << n << " of " << total;
+    ASSERT_EQ(after, before) << "allocation " << n << " of " << total << " failed and the surface changed";
+  }
+  linea_surface_release(base);
+}
+
 // A pattern's members go in as one edit of the control mesh: all or none.
 // The two ribs stand on row 2, columns 1-3 and 7-9, clear of each other's faces.
 TEST(OutOfMemory, InsertSweepPattern) {
