@@ -340,6 +340,14 @@ TEST(CharlineFeature, BadInput) {
   }
   {
     AdaptiveOptions options;
+    options.max_amplification = -1.0;
+    const std::string m =
+        error_message([&] { apply_character_line(surface, fig10_feature(), options); },
+                      Status::invalid_argument);
+    EXPECT_TRUE(contains(m, "max_amplification")) << m;
+  }
+  {
+    AdaptiveOptions options;
     options.epsilon_max = -1.0;
     EXPECT_TRUE(
         contains(error_message([&] { apply_character_line(surface, fig10_feature(), options); },

@@ -1,5 +1,4 @@
 // The quality report of a character-line deformation (SPEC §3.8): deviations, counts, curvature.
-// time.
 #include "core/charline/report.h"
 
 #include <algorithm>
@@ -24,6 +23,7 @@ FeatureReport make_report(const bspline::BSplineSurface& deformed, const Feature
   report.free_nodes = equilibrium.free_count();
   report.fixed_nodes = equilibrium.fixed_count();
   report.seconds = seconds;
+  report.amplification = adaptive.amplification;
   for (std::size_t i = 0; i < plan.lines.size(); ++i) {
     const PlannedLine& line = plan.lines[i];
     LineReport r;
@@ -61,7 +61,7 @@ std::string format_report(const FeatureReport& report) {
   out << "free nodes " << report.free_nodes << ", fixed " << report.fixed_nodes
       << "; solver iterations " << report.solve_iterations << ", adaptive steps "
       << report.adaptive_steps << " (+" << report.constraints_added << " points), knots added "
-      << report.knots_added << "\n";
+      << report.knots_added << ", amplification " << report.amplification << "\n";
   out << "Gaussian curvature in the area: [" << std::scientific << report.gaussian_min << ", "
       << report.gaussian_max << "]" << std::defaultfloat << "; time " << report.seconds << " s\n";
   out << "stop: " << stop_reason_name(report.stop) << " - " << report.stop_message << "\n";

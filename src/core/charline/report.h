@@ -1,5 +1,4 @@
 // The quality report of a character-line deformation (SPEC §3.8): deviations, counts, curvature.
-// time.
 #pragma once
 
 #include <string>
@@ -37,6 +36,9 @@ struct FeatureReport {
   double gaussian_max = 0.0;
   double seconds = 0.0;  // wall time the caller measured
   int knots_added = 0;   // by apply_character_line's knot-insertion fallback (SPEC §3.9)
+  // AdaptiveResult::amplification: how far the control points moved over
+  // how far the constraint points had to (about 1 to 2 on a sane deformation).
+  double amplification = 0.0;
 };
 
 // Collects the report; `samples_per_span` is sample_polygon's density for
