@@ -3,6 +3,7 @@
 #include "core/bspline/bspline_surface.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -137,37 +138,75 @@ BSplineSurface BSplineSurface::with_control_points(std::vector<Vec3> control_poi
 }
 
 Vec3 BSplineSurface::point(double u, double v) const {
-  return derivatives(u, v, 0)[0][0];
+  Vec3 p;
+  derivatives_into(u, v, 0, &p);
+  return p;
 }
 
 SurfacePoint BSplineSurface::evaluate(double u, double v) const {
-  const auto d = derivatives(u, v, 2);
+  std::array<Vec3, 9> d;
+  derivatives_into(u, v, 2, d.data());
   SurfacePoint s;
-  s.position = d[0][0];
-  s.du = d[1][0];
-  s.dv = d[0][1];
-  s.duu = d[2][0];
-  s.duv = d[1][1];
-  s.dvv = d[0][2];
+  s.position = d[0];
+  s.du = d[3];
+  s.dv = d[1];
+  s.duu = d[6];
+  s.duv = d[4];
+  s.dvv = d[2];
   return s;
 }
 
 std::vector<std::vector<Vec3>> BSplineSurface::derivatives(double u, double v, int order) const {
   if (order < 0) throw_invalid("order", std::to_string(order) + " is negative");
+  const auto size = static_cast<std::size_t>(order + 1);
+  std::vector<Vec3> flat(size * size);
+  derivatives_into(u, v, order, flat.data());
+  std::vector<std::vector<Vec3>> skl(size, std::vector<Vec3>(size));
+  for (std::size_t k = 0; k < size; ++k)
+    for (std::size_t l = 0; l < size; ++l) skl[k][l] = flat[k * size + l];
+  return skl;
+}
+
+namespace {
+
+// Up to order 2 in fixed storage, above it on the heap (nothing asks for that
+// but the general derivatives()).
+template <class T>
+class Table {
+ public:
+  explicit Table(int order) : size_(static_cast<std::size_t>(order + 1)) {
+    if (size_ * size_ > fixed_.size()) heap_.resize(size_ * size_);
+    std::fill(data(), data() + size_ * size_, T::Zero());
+  }
+  T& operator()(int k, int l) { return data()[static_cast<std::size_t>(k) * size_ + static_cast<std::size_t>(l)]; }
+
+ private:
+  T* data() { return heap_.empty() ? fixed_.data() : heap_.data(); }
+  std::size_t size_;
+  std::array<T, 9> fixed_;
+  std::vector<T> heap_;
+};
+
+}  // namespace
+
+void BSplineSurface::derivatives_into(double u, double v, int order, Vec3* skl) const {
   const int span_u = knots_u_.find_span(u, "u");
   const int span_v = knots_v_.find_span(v, "v");
   const int p = degree_u();
   const int q = degree_v();
-  const Eigen::MatrixXd nu = knots_u_.basis_function_derivatives(span_u, u, order);
-  const Eigen::MatrixXd nv = knots_v_.basis_function_derivatives(span_v, v, order);
+  KnotVector::BasisTable nu;
+  KnotVector::BasisTable nv;
+  knots_u_.basis_function_derivatives(span_u, u, order, nu);
+  knots_v_.basis_function_derivatives(span_v, v, order, nv);
   const bool rational = is_rational();
+  const auto size = static_cast<std::size_t>(order + 1);
+  std::fill(skl, skl + size * size, Vec3{0.0, 0.0, 0.0});
 
   // Derivatives of the homogeneous surface (w x, w y, w z, w), A3.6; for a
-  // polynomial surface the fourth coordinate is unused.
-  std::vector<std::vector<Eigen::Vector4d>> a(
-      static_cast<std::size_t>(order + 1),
-      std::vector<Eigen::Vector4d>(static_cast<std::size_t>(order + 1), Eigen::Vector4d::Zero()));
-  std::vector<Eigen::Vector4d> row(static_cast<std::size_t>(q + 1));
+  // polynomial surface the fourth coordinate is unused. Basis derivatives
+  // above the degree are zero (not stored in nu, nv).
+  Table<Eigen::Vector4d> a(order);
+  std::array<Eigen::Vector4d, max_degree + 1> row;
   for (int k = 0; k <= order; ++k) {
     for (int s = 0; s <= q; ++s) {
       Eigen::Vector4d sum = Eigen::Vector4d::Zero();
@@ -176,55 +215,51 @@ std::vector<std::vector<Vec3>> BSplineSurface::derivatives(double u, double v, i
         const int i = span_u - p + r;
         const Vec3& c = points_[static_cast<std::size_t>(index(i, j))];
         const double w = rational ? weights_[static_cast<std::size_t>(index(i, j))] : 1.0;
-        const double b = nu(k, r);
+        const double b = k < nu.rows() ? nu(k, r) : 0.0;
         sum += b * Eigen::Vector4d(w * c[0], w * c[1], w * c[2], w);
       }
       row[static_cast<std::size_t>(s)] = sum;
     }
     for (int l = 0; k + l <= order; ++l) {
       Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-      for (int s = 0; s <= q; ++s) sum += nv(l, s) * row[static_cast<std::size_t>(s)];
-      a[k][l] = sum;
+      for (int s = 0; s <= q; ++s) sum += (l < nv.rows() ? nv(l, s) : 0.0) * row[static_cast<std::size_t>(s)];
+      a(k, l) = sum;
     }
   }
 
-  std::vector<std::vector<Vec3>> skl(
-      static_cast<std::size_t>(order + 1),
-      std::vector<Vec3>(static_cast<std::size_t>(order + 1), Vec3{0.0, 0.0, 0.0}));
   if (!rational) {
     // Weights are all 1 and their derivatives exactly 0: skip the quotient
     // rule, whose rounding would spoil exact polynomial results.
     for (int k = 0; k <= order; ++k) {
-      for (int l = 0; k + l <= order; ++l) skl[k][l] = to_vec3(a[k][l].head<3>());
+      for (int l = 0; k + l <= order; ++l)
+        skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(l)] = to_vec3(a(k, l).head<3>());
     }
-    return skl;
+    return;
   }
   // Quotient rule for S = A / w (A4.4).
-  std::vector<std::vector<Eigen::Vector3d>> s(
-      static_cast<std::size_t>(order + 1),
-      std::vector<Eigen::Vector3d>(static_cast<std::size_t>(order + 1), Eigen::Vector3d::Zero()));
-  const double w00 = a[0][0][3];
+  Table<Eigen::Vector3d> s(order);
+  const double w00 = a(0, 0)[3];
   for (int k = 0; k <= order; ++k) {
     for (int l = 0; k + l <= order; ++l) {
-      Eigen::Vector3d v3 = a[k][l].head<3>();
-      for (int j = 1; j <= l; ++j) v3 -= binomial(l, j) * a[0][j][3] * s[k][l - j];
+      Eigen::Vector3d v3 = a(k, l).head<3>();
+      for (int j = 1; j <= l; ++j) v3 -= binomial(l, j) * a(0, j)[3] * s(k, l - j);
       for (int i = 1; i <= k; ++i) {
-        v3 -= binomial(k, i) * a[i][0][3] * s[k - i][l];
+        v3 -= binomial(k, i) * a(i, 0)[3] * s(k - i, l);
         Eigen::Vector3d v2 = Eigen::Vector3d::Zero();
-        for (int j = 1; j <= l; ++j) v2 += binomial(l, j) * a[i][j][3] * s[k - i][l - j];
+        for (int j = 1; j <= l; ++j) v2 += binomial(l, j) * a(i, j)[3] * s(k - i, l - j);
         v3 -= binomial(k, i) * v2;
       }
-      s[k][l] = v3 / w00;
-      skl[k][l] = to_vec3(s[k][l]);
+      s(k, l) = v3 / w00;
+      skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(l)] = to_vec3(s(k, l));
     }
   }
-  return skl;
 }
 
 std::optional<Vec3> BSplineSurface::try_normal(double u, double v) const {
-  const auto d = derivatives(u, v, 1);
-  const Eigen::Vector3d pu = to_eigen(d[1][0]);
-  const Eigen::Vector3d pv = to_eigen(d[0][1]);
+  std::array<Vec3, 4> d;
+  derivatives_into(u, v, 1, d.data());
+  const Eigen::Vector3d pu = to_eigen(d[2]);
+  const Eigen::Vector3d pv = to_eigen(d[1]);
   const Eigen::Vector3d n = pu.cross(pv);
   const double length = n.norm();
   if (degenerate(pu, pv, length)) return std::nullopt;
@@ -292,8 +327,10 @@ BasisWeights BSplineSurface::basis_weights(double u, double v) const {
   const int span_v = knots_v_.find_span(v, "v");
   const int p = degree_u();
   const int q = degree_v();
-  const Eigen::MatrixXd nu = knots_u_.basis_function_derivatives(span_u, u, 1);
-  const Eigen::MatrixXd nv = knots_v_.basis_function_derivatives(span_v, v, 1);
+  KnotVector::BasisTable nu;
+  KnotVector::BasisTable nv;
+  knots_u_.basis_function_derivatives(span_u, u, 1, nu);
+  knots_v_.basis_function_derivatives(span_v, v, 1, nv);
 
   BasisWeights b;
   const std::size_t count = static_cast<std::size_t>((p + 1) * (q + 1));

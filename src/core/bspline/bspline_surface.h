@@ -124,6 +124,11 @@ class BSplineSurface {
   BasisWeights basis_weights(double u, double v) const;
 
  private:
+  // derivatives() into skl[k * (order + 1) + l] (order + 1)^2 entries, the
+  // intermediate tables on the stack up to order 2 (what point(), evaluate()
+  // and normals need), so a sample costs no heap allocation.
+  void derivatives_into(double u, double v, int order, Vec3* skl) const;
+
   KnotVector knots_u_;
   KnotVector knots_v_;
   std::vector<Vec3> points_;

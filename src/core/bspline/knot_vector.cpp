@@ -2,6 +2,7 @@
 #include "core/bspline/knot_vector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/bspline/messages.h"
@@ -137,13 +138,22 @@ std::vector<double> KnotVector::basis_functions(int span, double t) const {
 }
 
 Eigen::MatrixXd KnotVector::basis_function_derivatives(int span, double t, int order) const {
+  BasisTable table;
+  basis_function_derivatives(span, t, order, table);
+  Eigen::MatrixXd ders = Eigen::MatrixXd::Zero(order + 1, degree_ + 1);
+  ders.topRows(table.rows()) = table;
+  return ders;
+}
+
+void KnotVector::basis_function_derivatives(int span, double t, int order, BasisTable& ders) const {
   const int p = degree_;
-  Eigen::MatrixXd ders = Eigen::MatrixXd::Zero(order + 1, p + 1);
+  const int top = std::min(order, p);
+  ders.setZero(top + 1, p + 1);
   // ndu holds the basis functions (upper triangle) and the knot differences
   // (lower triangle) of the triangular scheme.
-  Eigen::MatrixXd ndu(p + 1, p + 1);
-  std::vector<double> left(static_cast<std::size_t>(p + 1), 0.0);
-  std::vector<double> right(static_cast<std::size_t>(p + 1), 0.0);
+  BasisTable ndu(p + 1, p + 1);
+  std::array<double, max_degree + 1> left{};
+  std::array<double, max_degree + 1> right{};
   ndu(0, 0) = 1.0;
   for (int j = 1; j <= p; ++j) {
     left[j] = t - knots_[span + 1 - j];
@@ -159,8 +169,7 @@ Eigen::MatrixXd KnotVector::basis_function_derivatives(int span, double t, int o
   }
   for (int j = 0; j <= p; ++j) ders(0, j) = ndu(j, p);
 
-  const int top = std::min(order, p);
-  Eigen::MatrixXd a(2, p + 1);
+  Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::ColMajor, 2, max_degree + 1> a(2, p + 1);
   for (int r = 0; r <= p; ++r) {
     int s1 = 0;
     int s2 = 1;
@@ -192,7 +201,6 @@ Eigen::MatrixXd KnotVector::basis_function_derivatives(int span, double t, int o
     ders.row(k) *= factor;
     factor *= p - k;
   }
-  return ders;
 }
 
 }  // namespace linea::bspline

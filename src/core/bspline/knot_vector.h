@@ -55,6 +55,13 @@ class KnotVector {
   // at t (A2.3); rows beyond the degree are zero.
   Eigen::MatrixXd basis_function_derivatives(int span, double t, int order) const;
 
+  // The same without touching the heap (surface evaluation runs it for every
+  // sample): rows 0..min(order, degree), p + 1 columns; derivatives of a
+  // higher order are zero and not stored.
+  using BasisTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                   max_degree + 1, max_degree + 1>;
+  void basis_function_derivatives(int span, double t, int order, BasisTable& ders) const;
+
  private:
   int degree_;
   std::vector<double> knots_;
