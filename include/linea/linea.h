@@ -934,6 +934,30 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
 /** @} */
 
 /* ------------------------------------------------------------------------ */
+/** @name Character lines on subdivision surfaces
+ * The same curve-driven deformation on the limit surface of a Catmull-Clark
+ * control mesh: the bar network is the control mesh's edges, the
+ * constraints sit on the limit surface through OpenSubdiv's limit stencils.
+ * @{ */
+
+/** Deforms the control mesh so that its limit surface contains the target
+ * line while the limit surface outside the limiting line stays as it is.
+ * Only control-vertex positions change: vertex and face indices, creases
+ * and holes stay, so a host can update its positions in place. The change
+ * is recorded in the surface's history (one control-point move per moved
+ * vertex) when it keeps one; the refined level is refined again. The
+ * params are those of linea_bspline_apply_character_line(); knots_auto has
+ * no meaning on a mesh and the report's knots_added is 0. On failure nothing
+ * changes; ::LINEA_ERROR_UNSUPPORTED for a scheme other than Catmull-Clark.
+ * @param surface the Catmull-Clark surface to deform.
+ * @param params the character line, initialised by linea_charline_params_init().
+ * @param report NULL, or receives the report (set its struct_size first). */
+LINEA_API linea_status linea_surface_apply_character_line(linea_surface surface,
+                                                          const linea_charline_params* params,
+                                                          linea_charline_report* report);
+/** @} */
+
+/* ------------------------------------------------------------------------ */
 /** @name B-spline surface analysis and pictures
  * Exact curvature and light-line fields of B-spline surfaces (from their
  * derivatives, not from a tessellation), light lines as polylines, and

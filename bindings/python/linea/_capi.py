@@ -368,6 +368,10 @@ FUNCTIONS = {
     "linea_bspline_apply_character_line": (linea_status, [linea_bspline,
                                                           POINTER(linea_charline_params),
                                                           POINTER(linea_charline_report)]),
+    # Character lines on subdivision surfaces
+    "linea_surface_apply_character_line": (linea_status, [linea_surface,
+                                                          POINTER(linea_charline_params),
+                                                          POINTER(linea_charline_report)]),
     # B-spline surface analysis and pictures
     "linea_bspline_curvature": (linea_status, [linea_bspline, c_double, c_double, c_double_p,
                                                c_double_p, c_double_p, c_double_p]),

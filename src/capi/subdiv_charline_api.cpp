@@ -1,0 +1,87 @@
+// C entry point for character lines on Catmull-Clark surfaces (the core's subdiv_charline).
+#include <linea/linea.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "capi/charline_request.h"
+#include "capi/handles.h"
+#include "core/model/vertex_move.h"
+#include "core/subdiv_charline/subdiv_character_line.h"
+
+using linea::Error;
+using linea::Status;
+
+namespace {
+
+// The core names the feature's parts ("limiting.line: ..."); the caller
+// knows them as fields of params.
+[[noreturn]] void rethrow_as_params(const Error& error) {
+  static const std::pair<const char*, const char*> names[] = {
+      {"targets[0].target", "params.target"},     {"targets[0].initial", "params.initial"},
+      {"targets[0].count", "params.target_points"}, {"targets[0].relaxation", "params.relaxation"},
+      {"limiting.line", "params.limiting"},       {"limiting.count", "params.limiting_points"},
+  };
+  const std::string what = error.what();
+  for (const auto& [core, field] : names) {
+    const std::string prefix = std::string(core) + ":";
+    if (what.rfind(prefix, 0) == 0) throw Error(error.status(), field + what.substr(std::string(core).size()));
+  }
+  throw error;
+}
+
+}  // namespace
+
+extern "C" {
+
+LINEA_API linea_status linea_surface_apply_character_line(linea_surface surface,
+                                                          const linea_charline_params* params,
+                                                          linea_charline_report* report) {
+  return linea::capi::guarded([&] {
+    linea_surface_t& handle = linea::capi::surface_of(surface);
+    linea::capi::check_charline_report(report);
+    const linea::capi::CharlineRequest request = linea::capi::charline_request_of(params);
+    const linea::subdiv::Surface& current = handle.surface;
+    if (current.options().scheme != linea::mesh::Scheme::catmull_clark)
+      throw Error(Status::unsupported,
+                  "surface: character lines need a Catmull-Clark surface (this one uses another scheme)");
+
+    const linea::mesh::MeshData data = current.control_mesh().to_mesh_data();
+    linea::subdiv_charline::SubdivCharacterLineResult result;
+    try {
+      result = linea::subdiv_charline::apply_subdiv_character_line(data, current.options(),
+                                                                   request.feature, request.options);
+    } catch (const Error& error) {
+      rethrow_as_params(error);
+    }
+
+    // Built aside, swapped in: the moved vertices keep their indices.
+    std::vector<int32_t> moved;
+    std::vector<linea::mesh::Point3> positions;
+    for (std::size_t v = 0; v < data.vertex_count(); ++v) {
+      const linea::mesh::Point3 p{result.positions[3 * v], result.positions[3 * v + 1],
+                                  result.positions[3 * v + 2]};
+      if (p != current.control_mesh().position(static_cast<int32_t>(v))) {
+        moved.push_back(static_cast<int32_t>(v));
+        positions.push_back(p);
+      }
+    }
+    linea::subdiv::Surface deformed(current);
+    linea::model::FeatureModel model = handle.model;
+    if (model.recording()) {
+      for (std::size_t k = 0; k < moved.size(); ++k) model.move_vertex(deformed, moved[k], positions[k]);
+    } else if (!moved.empty()) {
+      linea::model::move_control_vertices(deformed, moved, positions);
+    }
+    deformed.refine(current.refined_level());
+    const linea_charline_report filled = linea::capi::charline_report_of(result.report);
+
+    // Nothing below can throw.
+    handle.surface = std::move(deformed);
+    handle.model = std::move(model);
+    if (report != nullptr) linea::capi::copy_out(report, filled);
+  });
+}
+
+}  // extern "C"
