@@ -18,6 +18,7 @@
 #include "command.h"
 #include "json_file.h"
 #include "bspline_handle.h"
+#include "charline_subdiv.h"
 #include "option_checks.h"
 #include "surface_handle.h"
 
@@ -209,8 +210,6 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
   if (!o.initial.empty()) parse_points(o.initial, initial);
   parse_points(o.limiting, limiting);
 
-  BSplineHandle s;
-  check(linea_bspline_create_from_file(o.input.c_str(), s.out()), o.input);
   linea_charline_params params;
   check(linea_charline_params_init(&params));
   params.target = target.data();
@@ -229,6 +228,12 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
   params.adaptive_epsilon = o.adaptive;
   params.max_steps = o.max_steps;
   params.knots_auto = o.knots == "auto" ? 1 : 0;
+  if (is_control_mesh_file(o.input))
+    return apply_subdiv_charline(o.input, params, {o.output, o.obj, o.tessellate, o.iges}, report);
+  if (is_control_mesh_file(o.output))
+    throw LineaError(LINEA_ERROR_INVALID_ARGUMENT, "--output: a B-spline surface is written as .bspline");
+  BSplineHandle s;
+  check(linea_bspline_create_from_file(o.input.c_str(), s.out()), o.input);
   linea_charline_report r;
   std::memset(&r, 0, sizeof(r));
   r.struct_size = sizeof(r);
@@ -326,7 +331,7 @@ Command register_charline_command(CLI::App& parent) {
   auto o = std::make_shared<CharlineOptions>();
   CLI::App* app = parent.add_subcommand(
       "charline", "Apply a character line to a B-spline surface (.bspline)");
-  app->add_option("--input", o->input, "Input surface (.bspline)")->required();
+  app->add_option("--input", o->input, "Input surface (.bspline, or an .obj control mesh)")->required();
   app->add_option("--target", o->target, "Target polyline \"x,y,z;x,y,z;...\"")
       ->required()
       ->check(points_validator());
@@ -360,9 +365,9 @@ Command register_charline_command(CLI::App& parent) {
   app->add_option("--knots", o->knots, "Insert knots when the area has too few control points")
       ->transform(one_of({"auto", "off"}))
       ->capture_default_str();
-  app->add_option("-o,--output", o->output, "Output surface (.bspline)")
+  app->add_option("-o,--output", o->output, "Output surface (.bspline; .obj for a mesh)")
       ->required()
-      ->check(extension_in({".bspline"}, "FILE"));
+      ->check(extension_in({".bspline", ".obj"}, "FILE"));
   app->add_option("--obj", o->obj, "Also write a tessellation (.obj)")
       ->check(extension_in({".obj"}, "FILE"));
   app->add_option("--tessellate", o->tessellate, "Samples per direction of the tessellation")
