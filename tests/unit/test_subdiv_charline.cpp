@@ -302,6 +302,35 @@ TEST(SubdivCharline, SymmetricCaseGivesASymmetricResult) {
   EXPECT_LE(r.report.lines[0].relative_deviation, 1e-4) << r.report.stop_message;
 }
 
+TEST(SubdivCharline, PositionAndTangencyHoldAtTheConstraintPoints) {
+  const FlatCase c;
+  auto f = feature(c.target, c.limiting);
+  f.targets[0].condition = charline::Condition::position_tangency;
+  f.limiting.tangency = true;
+  charline::AdaptiveOptions options;
+  options.max_steps = 0;  // the planned points only: each must hold to round-off
+  const SubdivCharacterLineResult r = apply_subdiv_character_line(c.data, {}, f, options);
+  const linea::subdiv::Surface deformed(with_positions(c.data, r.positions), {});
+  int tangencies = 0;
+  for (const SubdivLine& line : r.plan.lines) {
+    for (const SubdivPoint& p : line.points) {
+      const auto l = deformed.evaluate_limit(p.where.face, p.where.s, p.where.t);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(l.position[static_cast<std::size_t>(k)], p.target[static_cast<std::size_t>(k)], 1e-10);
+      if (!p.tangency) continue;
+      ++tangencies;
+      double du = 0.0, dv = 0.0;
+      for (std::size_t k = 0; k < 3; ++k) {
+        du += l.du[k] * p.normal[k];
+        dv += l.dv[k] * p.normal[k];
+      }
+      EXPECT_NEAR(du, 0.0, 1e-10);
+      EXPECT_NEAR(dv, 0.0, 1e-10);
+    }
+  }
+  EXPECT_EQ(tangencies, 8 + 30);
+  EXPECT_EQ(r.report.lines[0].tangency_constraints, 8);
+}
+
 TEST(SubdivCharline, BadInputNamesTheParameter) {
   const FlatCase c;
   auto message = [&](charline::CharacterLineFeature f) {
