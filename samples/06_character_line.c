@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define TRY(call)                                                                   \
   do {                                                                              \
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
   params.limiting_count = LIMITING_POINTS + 1;
   params.target_points = 5; /* a short line over three spans: more would be dependent */
   params.knots_auto = 0;
+  memset(&report, 0, sizeof(report)); /* no per-line array: lines = NULL */
   report.struct_size = sizeof(report);
   TRY(linea_bspline_control_points(surface, before, N * N));
   TRY(linea_bspline_apply_character_line(surface, &params, &report));

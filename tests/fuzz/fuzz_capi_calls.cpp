@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -523,6 +524,7 @@ class Driver {
     params.max_steps = in_.ConsumeIntegralInRange(-1, 3);
     params.knots_auto = in_.ConsumeBool();
     linea_charline_report report;
+    std::memset(&report, 0, sizeof(report));
     report.struct_size = in_.ConsumeIntegralInRange(0, 9) ? sizeof(report) : in_.ConsumeIntegral<uint8_t>();
     const uint64_t before = linea::test::bspline_hash(b);
     const linea_status status =
