@@ -498,18 +498,38 @@ class Driver {
     if (bsplines_.size() >= 2) linea_bspline_release(b); else bsplines_.push_back(b);
   }
 
+  // A character line on a B-spline patch or, on a surface, around one of its
+  // control vertices (where it may or may not fit), with random settings,
+  // extra target lines and a per-line report buffer of random capacity.
   void charline() {
-    if (bsplines_.empty()) return;
-    linea_bspline b = bsplines_[in_.ConsumeIntegralInRange<size_t>(0, bsplines_.size() - 1)];
+    const bool on_surface = !surfaces_.empty() && (bsplines_.empty() || in_.ConsumeBool());
+    if (!on_surface && bsplines_.empty()) return;
+    linea_surface s = on_surface ? surface() : nullptr;
+    linea_bspline b =
+        on_surface ? nullptr : bsplines_[in_.ConsumeIntegralInRange<size_t>(0, bsplines_.size() - 1)];
+    double centre[3] = {5.0, 5.0, 0.0};
+    double lift = 0.3;
+    if (on_surface) {
+      size_t nv = 0, nf = 0, nfv = 0;
+      linea_surface_level_counts(s, 0, &nv, &nf, &nfv);
+      std::vector<double> positions(3 * nv);
+      if (nv == 0 || linea_surface_level_positions(s, 0, positions.data(), nv) != LINEA_OK) return;
+      const size_t v = in_.ConsumeIntegralInRange<size_t>(0, nv - 1);
+      for (int c = 0; c < 3; ++c) centre[c] = positions[3 * v + static_cast<size_t>(c)];
+      lift = 0.05;
+    }
     linea_charline_params params;
     linea_charline_params_init(&params);
     std::vector<double> target, limiting;
     const int nt = in_.ConsumeIntegralInRange(0, 4);
-    for (int i = 0; i < nt; ++i) target.insert(target.end(), {4.0 + i * 0.7, 5.0, any_double(in_, 0.3)});
+    for (int i = 0; i < nt; ++i)
+      target.insert(target.end(), {centre[0] - 0.3 + i * 0.2, centre[1], centre[2] + any_double(in_, lift)});
     const int nl = in_.ConsumeIntegralInRange(0, 24);
-    const double r = in_.ConsumeFloatingPointInRange<double>(0.5, 6.0);
+    const double r = on_surface ? in_.ConsumeFloatingPointInRange<double>(0.1, 1.0)
+                                : in_.ConsumeFloatingPointInRange<double>(0.5, 6.0);
     for (int i = 0; i < nl; ++i)
-      limiting.insert(limiting.end(), {5 + r * std::cos(6.283185307 * i / nl), 5 + r * std::sin(6.283185307 * i / nl), 0.0});
+      limiting.insert(limiting.end(), {centre[0] + r * std::cos(6.283185307 * i / nl),
+                                       centre[1] + r * std::sin(6.283185307 * i / nl), centre[2]});
     if (nl > 0 && in_.ConsumeIntegralInRange(0, 7)) limiting.insert(limiting.end(), {limiting[0], limiting[1], limiting[2]});
     params.target = target.data();
     params.target_count = in_.ConsumeIntegralInRange(0, 9) ? target.size() / 3 : any_count(in_, target.size() / 3);
@@ -523,12 +543,43 @@ class Driver {
     if (in_.ConsumeBool()) params.adaptive_epsilon = any_double(in_, 1e-3);
     params.max_steps = in_.ConsumeIntegralInRange(-1, 3);
     params.knots_auto = in_.ConsumeBool();
+    params.sliding = in_.ConsumeIntegralInRange(0, 3) == 0;
+    if (in_.ConsumeIntegralInRange(0, 3) == 0) params.target_accuracy = any_double(in_, 1e-3);
+    if (in_.ConsumeIntegralInRange(0, 3) == 0) {
+      params.twist_start = any_double(in_, 30.0);
+      params.twist_end = any_double(in_, 30.0);
+    }
+    // Extra target lines: shifted copies of the first, or NULL with a count.
+    std::vector<std::vector<double>> extra_points(static_cast<size_t>(in_.ConsumeIntegralInRange(0, 2)));
+    std::vector<linea_charline_target> extra(extra_points.size());
+    for (size_t k = 0; k < extra.size(); ++k) {
+      extra_points[k] = target;
+      for (size_t i = 1; i < extra_points[k].size(); i += 3) extra_points[k][i] += 0.15 * static_cast<double>(k + 1);
+      extra[k].points = in_.ConsumeIntegralInRange(0, 9) ? extra_points[k].data() : nullptr;
+      extra[k].count = in_.ConsumeIntegralInRange(0, 9) ? extra_points[k].size() / 3 : any_count(in_, extra_points[k].size() / 3);
+    }
+    params.extra_targets = extra.empty() && in_.ConsumeBool() ? nullptr : extra.data();
+    params.extra_target_count = in_.ConsumeIntegralInRange(0, 9) ? extra.size() : any_count(in_, extra.size());
+    if (params.extra_targets != nullptr && params.extra_target_count > extra.size()) params.extra_target_count = extra.size();
     linea_charline_report report;
     std::memset(&report, 0, sizeof(report));
     report.struct_size = in_.ConsumeIntegralInRange(0, 9) ? sizeof(report) : in_.ConsumeIntegral<uint8_t>();
+    std::vector<linea_charline_line_report> lines(static_cast<size_t>(in_.ConsumeIntegralInRange(0, 4)));
+    if (in_.ConsumeBool()) {
+      report.lines = lines.empty() ? nullptr : lines.data();
+      report.line_capacity = in_.ConsumeIntegralInRange(0, 9) ? lines.size() : any_count(in_, lines.size());
+      if (report.lines != nullptr && report.line_capacity > lines.size()) report.line_capacity = lines.size();
+    }
+    linea_charline_report* out = in_.ConsumeBool() ? &report : nullptr;
+    if (on_surface) {
+      const uint64_t before = linea::test::surface_hash(s);
+      const linea_status status = linea_surface_apply_character_line(s, &params, out);
+      require_message(status);
+      if (status != LINEA_OK) require(linea::test::surface_hash(s) == before);
+      return;
+    }
     const uint64_t before = linea::test::bspline_hash(b);
-    const linea_status status =
-        linea_bspline_apply_character_line(b, &params, in_.ConsumeBool() ? &report : nullptr);
+    const linea_status status = linea_bspline_apply_character_line(b, &params, out);
     require_message(status);
     if (status != LINEA_OK) require(linea::test::bspline_hash(b) == before);
   }
