@@ -91,6 +91,43 @@ void publish(std::unique_ptr<T> object, HandleKind kind, Handle* out) {
   *out = object.release();
 }
 
+// A handle made and registered before the operation it reports changes
+// anything, and handed out after it without allocating (so that running out
+// of memory cannot leave a changed surface with no handle to show for it);
+// unregistered and deleted when never handed out.
+template <typename T>
+class PendingHandle {
+ public:
+  PendingHandle() = default;
+  PendingHandle(std::unique_ptr<T> object, HandleKind kind) {
+    if (!object) return;
+    register_handle(object.get(), kind);
+    object_ = std::move(object);
+  }
+  PendingHandle(PendingHandle&& other) noexcept : object_(std::move(other.object_)) {}
+  PendingHandle& operator=(PendingHandle&& other) noexcept {
+    if (this != &other) {
+      drop();
+      object_ = std::move(other.object_);
+    }
+    return *this;
+  }
+  ~PendingHandle() { drop(); }
+  T* get() const noexcept { return object_.get(); }
+  template <typename Handle>
+  void publish(Handle* out) noexcept {
+    if (object_ && out) *out = object_.release();
+  }
+
+ private:
+  void drop() noexcept {
+    if (object_) unregister_handle(object_.get());
+    object_.reset();
+  }
+
+  std::unique_ptr<T> object_;
+};
+
 // Copy into the thread-local buffer without allocating: they run in the
 // firewall's handlers, where a bad_alloc would escape a noexcept function.
 void set_error_message(const char* message) noexcept;

@@ -18,6 +18,7 @@ using linea::Status;
 using linea::capi::diagnostics_of;
 using linea::capi::guarded;
 using linea::capi::HandleKind;
+using linea::capi::PendingHandle;
 using linea::capi::require;
 using linea::capi::surface_of;
 namespace sweep = linea::sweep;
@@ -30,13 +31,14 @@ void publish_diagnostics(std::vector<sweep::Diagnostic> items, linea_diagnostics
   linea::capi::publish(std::move(list), HandleKind::diagnostics, out);
 }
 
-// The edit handle of one insertion, with the added positions and loops read off the surface.
-std::unique_ptr<linea_edit_t> make_edit(const linea::subdiv::Surface& s, sweep::InsertionResult result) {
+// The edit handle of one insertion, made from the prepared insertion before
+// the surface changes: the edit as it will be, with the positions and loops
+// of what it adds. The commit only sets the time.
+std::unique_ptr<linea_edit_t> make_edit(const sweep::InsertionResult& result, sweep::AddedGeometry added) {
   auto edit = std::make_unique<linea_edit_t>();
-  const auto& mesh = s.control_mesh();
-  for (int32_t v : result.edit.added_vertices) edit->added_positions.push_back(mesh.position(v));
-  for (int32_t f : result.edit.added_faces) edit->added_loops.push_back(mesh.face(f));
-  edit->edit = std::move(result.edit);
+  edit->edit = result.edit;
+  edit->added_positions = std::move(added.positions);
+  edit->added_loops = std::move(added.loops);
   edit->influence_faces = result.influence_faces;
   edit->insert_ms = result.insert_ms;
   return edit;
@@ -50,27 +52,31 @@ std::string failure_message(const std::vector<sweep::Diagnostic>& items) {
   return message;
 }
 
-// Inserts a pattern; publishes one edit per member, or every failure.
+// Inserts a pattern; publishes one edit per member, or every failure. Every
+// handle is made and registered before the surface changes, and the commit
+// after which nothing may fail is the one edit of the control mesh.
 void insert_and_publish_pattern(linea_surface_t& handle, const sweep::FeatureParams& feature,
                                 const std::vector<sweep::DirectrixParams>& selections, linea_edit* edits,
                                 linea_diagnostics* diagnostics) {
   linea::subdiv::Surface& s = handle.surface;
   // The history entries are made on the surface before the pattern.
-  linea::model::FeatureModel::PreparedPattern prepared = handle.model.prepare_pattern(s, feature, selections);
-  sweep::PatternResult result = sweep::insert_pattern(s, feature, selections);
-  if (!result.diagnostics.empty()) {
-    const std::string message = failure_message(result.diagnostics);
-    if (diagnostics) publish_diagnostics(std::move(result.diagnostics), diagnostics);
+  linea::model::FeatureModel::PreparedPattern entries = handle.model.prepare_pattern(s, feature, selections);
+  sweep::PreparedPattern prepared = sweep::prepare_pattern_insertion(s, feature, selections);
+  std::vector<sweep::InsertionResult>& insertions = prepared.result.insertions;
+  if (!prepared.result.diagnostics.empty()) {
+    const std::string message = failure_message(prepared.result.diagnostics);
+    if (diagnostics) publish_diagnostics(std::move(prepared.result.diagnostics), diagnostics);
     throw Error(Status::invalid_argument, message);
   }
-  handle.model.commit_pattern(std::move(prepared), result.insertions);  // one entry per member, with its edit
-  if (edits) {
-    const std::size_t first = handle.model.size() - selections.size();
-    for (std::size_t k = 0; k < selections.size(); ++k) result.insertions[k].edit = handle.model.applied(first + k).edit;
-    for (std::size_t k = 0; k < selections.size(); ++k)
-      linea::capi::publish(make_edit(s, std::move(result.insertions[k])), HandleKind::edit, &edits[k]);
-  }
-  if (diagnostics) publish_diagnostics({}, diagnostics);
+  std::vector<PendingHandle<linea_edit_t>> edit_handles(edits ? selections.size() : 0);
+  for (std::size_t k = 0; k < edit_handles.size(); ++k)
+    edit_handles[k] = PendingHandle<linea_edit_t>(make_edit(insertions[k], std::move(prepared.added[k])), HandleKind::edit);
+  PendingHandle<linea_diagnostics_t> list(diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr,
+                                          HandleKind::diagnostics);
+  sweep::commit_pattern_insertion(s, prepared);  // throws only before the surface changes
+  handle.model.commit_pattern(std::move(entries), insertions);  // one entry per member, with its edit
+  for (std::size_t k = 0; k < edit_handles.size(); ++k) edit_handles[k].publish(&edits[k]);
+  list.publish(diagnostics);
 }
 
 }  // namespace
@@ -118,21 +124,23 @@ LINEA_API linea_status linea_surface_insert_sweep(linea_surface surface,
     auto& handle = surface_of(surface);
     auto& s = handle.surface;
     const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
-    auto result_list = diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr;
-    sweep::InsertionResult result = handle.model.insert_sweep(s, feature);  // recorded in the history
+    linea::model::FeatureModel::PreparedSweep prepared = handle.model.prepare_sweep(s, feature);
+    sweep::InsertionResult& result = prepared.insertion.result;
     if (!result.diagnostics.empty()) {
       const std::string message = failure_message(result.diagnostics);
-      if (result_list) {
-        result_list->items = std::move(result.diagnostics);
-        linea::capi::publish(std::move(result_list), HandleKind::diagnostics, diagnostics);
-      }
+      if (diagnostics) publish_diagnostics(std::move(result.diagnostics), diagnostics);
       throw Error(Status::invalid_argument, message);
     }
-    if (edit) {
-      result.edit = handle.model.applied(handle.model.size() - 1).edit;  // the history keeps the edit
-      linea::capi::publish(make_edit(s, std::move(result)), HandleKind::edit, edit);
-    }
-    if (result_list) linea::capi::publish(std::move(result_list), HandleKind::diagnostics, diagnostics);
+    // The outputs are made and registered before the surface changes; after
+    // the commit nothing allocates.
+    PendingHandle<linea_edit_t> edit_handle(
+        edit ? make_edit(result, sweep::added_geometry(prepared.insertion)) : nullptr, HandleKind::edit);
+    PendingHandle<linea_diagnostics_t> list(diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr,
+                                            HandleKind::diagnostics);
+    handle.model.commit_sweep(s, prepared);  // recorded in the history; throws only before any change
+    if (edit_handle.get()) edit_handle.get()->insert_ms = prepared.insertion.result.insert_ms;
+    edit_handle.publish(edit);
+    list.publish(diagnostics);
   });
 }
 

@@ -84,6 +84,54 @@ int fail_every_allocation(Call call, Hash hash, bool osd_leaks = false) {
   return -1;
 }
 
+// The surface and its history (features, undo and redo steps): what a failed
+// call must leave as it was.
+uint64_t surface_and_history_hash(linea_surface s) {
+  size_t features = 0, undo = 0, redo = 0;
+  linea_surface_feature_count(s, &features);
+  linea_surface_undo_count(s, &undo, &redo);
+  return surface_hash(s) ^ (features * 0x9e3779b97f4a7c15ULL) ^ (undo << 20) ^ (redo << 40);
+}
+
+// The edit handle's added positions and loops, made before the surface
+// changed, must be what the surface holds at those indices after it. A
+// pattern member's counts after it are those before the next member (`last`: none).
+void expect_edit_matches_surface(linea_edit edit, linea_surface s, bool last = true) {
+  linea_edit_summary summary;
+  summary.struct_size = sizeof(summary);
+  ASSERT_EQ(linea_edit_get_summary(edit, &summary), LINEA_OK);
+  ASSERT_GT(summary.added_vertex_count, 0u);
+  std::vector<int32_t> added(summary.added_vertex_count), faces(summary.added_face_count),
+      sizes(summary.added_face_count), loops(summary.added_face_vertex_count);
+  std::vector<double> positions(3 * summary.added_vertex_count);
+  ASSERT_EQ(linea_edit_added_vertices(edit, added.data(), positions.data(), added.size()), LINEA_OK);
+  ASSERT_EQ(linea_edit_added_faces(edit, faces.data(), sizes.data(), faces.size(), loops.data(), loops.size()),
+            LINEA_OK);
+  size_t nv = 0, nf = 0, nfv = 0;
+  ASSERT_EQ(linea_surface_level_counts(s, 0, &nv, &nf, &nfv), LINEA_OK);
+  if (last) {
+    ASSERT_EQ(nv, summary.vertices_after);
+    ASSERT_EQ(nf, summary.faces_after);
+  }
+  for (int32_t v : added) ASSERT_LT(static_cast<size_t>(v), nv);
+  for (int32_t f : faces) ASSERT_LT(static_cast<size_t>(f), nf);
+  std::vector<double> mesh_positions(3 * nv);
+  std::vector<int32_t> mesh_sizes(nf), mesh_loops(nfv);
+  ASSERT_EQ(linea_surface_level_positions(s, 0, mesh_positions.data(), nv), LINEA_OK);
+  ASSERT_EQ(linea_surface_level_faces(s, 0, mesh_sizes.data(), nf, mesh_loops.data(), nfv), LINEA_OK);
+  for (size_t t = 0; t < added.size(); ++t)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(positions[3 * t + c], mesh_positions[3 * static_cast<size_t>(added[t]) + c]);
+  std::vector<size_t> first(nf + 1, 0);
+  for (size_t f = 0; f < nf; ++f) first[f + 1] = first[f] + static_cast<size_t>(mesh_sizes[f]);
+  size_t at = 0;
+  for (size_t t = 0; t < faces.size(); ++t) {
+    const auto f = static_cast<size_t>(faces[t]);
+    ASSERT_EQ(sizes[t], mesh_sizes[f]) << "added face " << t;
+    for (int32_t k = 0; k < sizes[t]; ++k) EXPECT_EQ(loops[at + k], mesh_loops[first[f] + k]) << "added face " << t;
+    at += static_cast<size_t>(sizes[t]);
+  }
+}
+
 TEST(OutOfMemory, TheInjectionReachesTheLibrary) {
   linea_surface s = create(cube());
   allocations = 0;
@@ -168,23 +216,87 @@ TEST(OutOfMemory, InsertSweep) {
   linea_diagnostics d = nullptr;
   const int reached = fail_every_allocation(
       [&] { return linea_surface_insert_sweep(s, &p, &edit, &d); },
-      [&] { return surface_hash(s) ^ reinterpret_cast<uintptr_t>(edit) ^ reinterpret_cast<uintptr_t>(d); });
+      [&] { return surface_and_history_hash(s) ^ reinterpret_cast<uintptr_t>(edit) ^ reinterpret_cast<uintptr_t>(d); });
   EXPECT_GT(reached, 10);
-  linea_edit_summary summary;
-  summary.struct_size = sizeof(summary);
-  EXPECT_EQ(linea_edit_get_summary(edit, &summary), LINEA_OK);
+  expect_edit_matches_surface(edit, s);
   linea_edit_release(edit);
   linea_diagnostics_release(d);
   linea_surface_release(s);
 }
 
 // Every allocation of the call, each on a fresh copy of the surface, also those
-// after the first one the feature model absorbs: a call that answers
-// OUT_OF_MEMORY must have changed nothing. Disabled: the edit and diagnostics
-// handles (src/capi/sweep_api.cpp) are copied, made and registered after the
-// surface has changed, so failing one of those allocations answers
-// OUT_OF_MEMORY with the rib inserted. Enable when they are made before the commit.
-TEST(OutOfMemory, DISABLED_InsertSweepEveryAllocationOnAFreshCopy) {
+// after the first one the feature model absorbs (its id table, rebuilt when
+// next needed): a call that answers OUT_OF_MEMORY must have changed nothing,
+// and one that answers OK must hand out its edit and diagnostics. The edit
+// and diagnostics handles are made and registered before the surface changes.
+// `call` inserts into the copy it is given and returns its status; `check`
+// looks at the edits of a successful call.
+template <typename Call, typename Check>
+void fail_every_allocation_on_a_fresh_copy(linea_surface base, int members, Call call, Check check) {
+  auto attempt = [&](long fail, bool checked) {
+    linea_surface s = nullptr;
+    EXPECT_EQ(linea_surface_clone(base, &s), LINEA_OK);
+    const uint64_t before = surface_and_history_hash(s);
+    allocations = 0;
+    fail_at = fail;
+    const linea_status status = call(s);
+    fail_at = 0;
+    if (status == LINEA_OK) {
+      EXPECT_NE(surface_and_history_hash(s), before) << "allocation " << fail;
+      if (checked) check(s);
+    } else {
+      EXPECT_EQ(status, LINEA_ERROR_OUT_OF_MEMORY) << "allocation " << fail << ": " << linea_last_error_message();
+      EXPECT_EQ(surface_and_history_hash(s), before) << "allocation " << fail << " failed and the surface changed";
+    }
+    linea_surface_release(s);
+    return status;
+  };
+  ASSERT_EQ(attempt(1L << 40, true), LINEA_OK);  // counts the call's allocations
+  const long total = allocations;
+  ASSERT_GT(total, 100);
+  long succeeded = 0;
+  for (long n = 1; n <= total && !::testing::Test::HasFailure(); ++n)
+    if (attempt(n, true) == LINEA_OK) ++succeeded;
+  // Only the id table's update may be absorbed: a handful of allocations a member.
+  EXPECT_LE(succeeded, 12 * members) << "of " << total;
+}
+
+TEST(OutOfMemory, InsertSweepEveryAllocationOnAFreshCopy) {
+  linea_surface base = create(grid(6, 4, [](int i, int j) { return 0.05 * i * j; }));
+  // A recorded history first, so that the id table is in use.
+  const double moved[] = {0.0, 0.0, 0.01};
+  ASSERT_EQ(linea_surface_move_vertex(base, 0, moved), LINEA_OK);
+  const double section[] = {-0.3, 0, 0, 0, 0, 0.3, 0.3, 0, 0};
+  const int32_t path[] = {15, 16, 17};
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = section;
+  p.section_point_count = 3;
+  p.directrix = path;
+  p.directrix_count = 3;
+  linea_edit edit = nullptr;
+  linea_diagnostics d = nullptr;
+  fail_every_allocation_on_a_fresh_copy(
+      base, 1,
+      [&](linea_surface s) {
+        edit = nullptr;
+        d = nullptr;
+        return linea_surface_insert_sweep(s, &p, &edit, &d);
+      },
+      [&](linea_surface s) {
+        expect_edit_matches_surface(edit, s);
+        size_t count = 1;
+        EXPECT_EQ(linea_diagnostics_count(d, &count), LINEA_OK);
+        EXPECT_EQ(count, 0u);
+        linea_edit_release(edit);
+        linea_diagnostics_release(d);
+      });
+  linea_surface_release(base);
+}
+
+// The first insertion of a surface starts its history (the base is kept):
+// every allocation of that too.
+TEST(OutOfMemory, FirstInsertSweepEveryAllocationOnAFreshCopy) {
   linea_surface base = create(grid(6, 4, [](int i, int j) { return 0.05 * i * j; }));
   const double section[] = {-0.3, 0, 0, 0, 0, 0.3, 0.3, 0, 0};
   const int32_t path[] = {15, 16, 17};
@@ -194,32 +306,80 @@ TEST(OutOfMemory, DISABLED_InsertSweepEveryAllocationOnAFreshCopy) {
   p.section_point_count = 3;
   p.directrix = path;
   p.directrix_count = 3;
-  auto insert_into_copy = [&](long fail, linea_status& status, uint64_t& before, uint64_t& after) {
-    linea_surface s = nullptr;
-    EXPECT_EQ(linea_surface_clone(base, &s), LINEA_OK);
-    before = surface_hash(s);
-    linea_edit edit = nullptr;
-    linea_diagnostics d = nullptr;
-    allocations = 0;
-    fail_at = fail;
-    status = linea_surface_insert_sweep(s, &p, &edit, &d);
-    fail_at = 0;
-    after = surface_hash(s);
-    linea_edit_release(edit);
-    linea_diagnostics_release(d);
-    linea_surface_release(s);
-  };
-  linea_status status = LINEA_OK;
-  uint64_t before = 0, after = 0;
-  insert_into_copy(1L << 40, status, before, after);  // counts the call's allocations
-  ASSERT_EQ(status, LINEA_OK);
-  const long total = allocations;
-  for (long n = 1; n <= total; ++n) {
-    insert_into_copy(n, status, before, after);
-    if (status == LINEA_OK) continue;  // absorbed after the commit
-    ASSERT_EQ(status, LINEA_ERROR_OUT_OF_MEMORY) << "allocation " << n << " of " << total;
-    ASSERT_EQ(after, before) << "allocation " << n << " of " << total << " failed and the surface changed";
-  }
+  linea_edit edit = nullptr;
+  fail_every_allocation_on_a_fresh_copy(
+      base, 1,
+      [&](linea_surface s) {
+        edit = nullptr;
+        return linea_surface_insert_sweep(s, &p, &edit, nullptr);
+      },
+      [&](linea_surface s) {
+        expect_edit_matches_surface(edit, s);
+        linea_edit_release(edit);
+      });
+  linea_surface_release(base);
+}
+
+// The same for a pattern (two ribs as one edit) and a generated pattern.
+TEST(OutOfMemory, InsertSweepPatternEveryAllocationOnAFreshCopy) {
+  linea_surface base = create(grid(10, 4, [](int i, int j) { return 0.05 * i * j; }));
+  const double moved[] = {0.0, 0.0, 0.01};
+  ASSERT_EQ(linea_surface_move_vertex(base, 0, moved), LINEA_OK);
+  const double section[] = {-0.3, 0, 0, 0, 0, 0.3, 0.3, 0, 0};
+  const int32_t paths[] = {23, 24, 25, 29, 30, 31};
+  const size_t counts[] = {3, 3};
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = section;
+  p.section_point_count = 3;
+  linea_edit edits[2] = {nullptr, nullptr};
+  linea_diagnostics d = nullptr;
+  fail_every_allocation_on_a_fresh_copy(
+      base, 2,
+      [&](linea_surface s) {
+        edits[0] = edits[1] = nullptr;
+        d = nullptr;
+        return linea_surface_insert_sweep_pattern(s, &p, paths, counts, nullptr, 2, edits, &d);
+      },
+      [&](linea_surface s) {
+        expect_edit_matches_surface(edits[0], s, false);
+        expect_edit_matches_surface(edits[1], s);
+        size_t features = 0;
+        EXPECT_EQ(linea_surface_feature_count(s, &features), LINEA_OK);
+        EXPECT_EQ(features, 3u);  // the move and the two ribs
+        linea_edit_release(edits[0]);
+        linea_edit_release(edits[1]);
+        linea_diagnostics_release(d);
+      });
+  linea_surface_release(base);
+}
+
+TEST(OutOfMemory, InsertSweepGeneratedPatternEveryAllocationOnAFreshCopy) {
+  linea_surface base = create(grid(10, 4, [](int i, int j) { return 0.05 * i * j; }));
+  const double section[] = {-0.3, 0, 0, 0, 0, 0.3, 0.3, 0, 0};
+  const int32_t path[] = {23, 24, 25};
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = section;
+  p.section_point_count = 3;
+  p.directrix = path;
+  p.directrix_count = 3;
+  linea_pattern_transform t;
+  linea_pattern_transform_init(&t);
+  t.step[0] = 6.0;  // the grid's vertices are one unit apart: columns 1-3, then 7-9
+  linea_edit edits[2] = {nullptr, nullptr};
+  fail_every_allocation_on_a_fresh_copy(
+      base, 2,
+      [&](linea_surface s) {
+        edits[0] = edits[1] = nullptr;
+        return linea_surface_insert_sweep_generated_pattern(s, &p, 2, &t, edits, nullptr);
+      },
+      [&](linea_surface s) {
+        expect_edit_matches_surface(edits[0], s, false);
+        expect_edit_matches_surface(edits[1], s);
+        linea_edit_release(edits[0]);
+        linea_edit_release(edits[1]);
+      });
   linea_surface_release(base);
 }
 
@@ -237,26 +397,31 @@ TEST(OutOfMemory, InsertSweepPattern) {
   linea_edit edits[2] = {nullptr, nullptr};
   const int reached = fail_every_allocation(
       [&] { return linea_surface_insert_sweep_pattern(s, &p, paths, counts, nullptr, 2, edits, nullptr); },
-      [&] { return surface_hash(s) ^ reinterpret_cast<uintptr_t>(edits[0]) ^ reinterpret_cast<uintptr_t>(edits[1]); });
+      [&] {
+        return surface_and_history_hash(s) ^ reinterpret_cast<uintptr_t>(edits[0]) ^
+               reinterpret_cast<uintptr_t>(edits[1]);
+      });
   EXPECT_GT(reached, 10);
   linea_edit_release(edits[0]);
   linea_edit_release(edits[1]);
   linea_surface_release(s);
 }
 
-// Disabled: with a failing allocation this character line is refused by
-// charline::plan_feature instead of answering OUT_OF_MEMORY (to be looked at).
 // It first found that a failed call's message allocated in the firewall
 // (std::terminate under memory exhaustion; see AFailedCallsMessageNeedsNoMemory).
-TEST(OutOfMemory, DISABLED_ApplyCharacterLine) {
+TEST(OutOfMemory, ApplyCharacterLine) {
   std::vector<double> points;
-  for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < 8; ++j) points.insert(points.end(), {10.0 * i / 7, 10.0 * j / 7, 0.0});
+  // 12 x 12 control points: enough of them stay outside the limiting circle to
+  // be fixed (on an 8 x 8 net every one reaches into it and the net has no fixed node).
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) points.insert(points.end(), {10.0 * i / 11, 10.0 * j / 11, 0.0});
   linea_bspline b = nullptr;
-  ASSERT_EQ(linea_bspline_create(3, 3, 8, 8, nullptr, 0, nullptr, 0, points.data(), nullptr, &b), LINEA_OK);
+  ASSERT_EQ(linea_bspline_create(3, 3, 12, 12, nullptr, 0, nullptr, 0, points.data(), nullptr, &b), LINEA_OK);
   std::vector<double> limiting;
+  // k % 32: the last point repeats the first exactly (sin(2 pi) is not 0 in doubles).
   for (int k = 0; k <= 32; ++k)
-    limiting.insert(limiting.end(), {5 + 3.5 * std::cos(k * M_PI / 16), 5 + 3.5 * std::sin(k * M_PI / 16), 0.0});
+    limiting.insert(limiting.end(),
+                    {5 + 3.5 * std::cos((k % 32) * M_PI / 16), 5 + 3.5 * std::sin((k % 32) * M_PI / 16), 0.0});
   const double target[] = {4.0, 5.0, 0.3, 6.0, 5.0, 0.3};
   linea_charline_params params;
   linea_charline_params_init(&params);
@@ -265,6 +430,7 @@ TEST(OutOfMemory, DISABLED_ApplyCharacterLine) {
   params.limiting = limiting.data();
   params.limiting_count = limiting.size() / 3;
   params.target_points = 4;
+  params.limiting_points = 12;  // fewer allocations: the loop runs the call once per allocation
   params.adaptive_epsilon = 0;
   EXPECT_GT(fail_every_allocation([&] { return linea_bspline_apply_character_line(b, &params, nullptr); },
                                   [&] { return bspline_hash(b); }),

@@ -88,6 +88,8 @@ class ControlMesh {
   // element); the new faces must join the rest into a 2-manifold again.
   // Strong guarantee, out of memory included: a throwing call changes nothing.
   TopologyEdit replace_region(const RegionEdit& edit);
+  // What replace_region(edit) will report, for an edit it accepts; changes nothing.
+  TopologyEdit plan_region(const RegionEdit& edit) const;
 
  private:
   void check_region(const RegionEdit& edit) const;

@@ -140,14 +140,9 @@ void ControlMesh::check_region(const RegionEdit& edit) const {
   }
 }
 
-// Strong guarantee: everything that allocates (the checks, the slot plans, the
-// new loops, the new face lists of every vertex the edit touches, the new
-// creases, and room in every container) happens before the first change; the
-// changes themselves are swaps, moves, assignments within reserved capacity
-// and node moves in the sharpness map, none of which can throw. No step walks
-// the whole mesh: the cost follows the edit.
-TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
-  check_region(edit);
+// The report replace_region gives for `edit`, without changing anything: the
+// slots the added elements take and the kept elements that move.
+TopologyEdit ControlMesh::plan_region(const RegionEdit& edit) const {
   TopologyEdit report;
   report.vertices_before = positions_.size();
   report.faces_before = faces_.size();
@@ -157,8 +152,26 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
   std::sort(report.removed_vertices.begin(), report.removed_vertices.end());
   SlotPlan face_plan = plan_slots(faces_.size(), edit.remove_faces, edit.new_faces.size());
   SlotPlan vertex_plan = plan_slots(positions_.size(), edit.remove_vertices, edit.new_vertices.size());
+  report.vertices_after = vertex_plan.new_count;
+  report.faces_after = face_plan.new_count;
+  report.added_vertices = std::move(vertex_plan.added);
+  report.added_faces = std::move(face_plan.added);
+  report.moved_vertices = std::move(vertex_plan.moves);
+  report.moved_faces = std::move(face_plan.moves);
+  return report;
+}
+
+// Strong guarantee: everything that allocates (the checks, the slot plans, the
+// new loops, the new face lists of every vertex the edit touches, the new
+// creases, and room in every container) happens before the first change; the
+// changes themselves are swaps, moves, assignments within reserved capacity
+// and node moves in the sharpness map, none of which can throw. No step walks
+// the whole mesh: the cost follows the edit.
+TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
+  check_region(edit);
+  TopologyEdit report = plan_region(edit);
   const auto old_vertex_count = static_cast<int32_t>(positions_.size());
-  auto resolve = [&](int32_t v) { return v < old_vertex_count ? v : vertex_plan.added[v - old_vertex_count]; };
+  auto resolve = [&](int32_t v) { return v < old_vertex_count ? v : report.added_vertices[v - old_vertex_count]; };
 
   // The new loops in final vertex slots (before the moves).
   std::vector<std::vector<int32_t>> loops(edit.new_faces.size());
@@ -179,9 +192,9 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
   };
   for (int32_t f : edit.remove_faces)
     for (int32_t v : face(f)) list_of(v);
-  for (std::size_t t = 0; t < edit.new_vertices.size(); ++t) lists[vertex_plan.added[t]].clear();
+  for (std::size_t t = 0; t < edit.new_vertices.size(); ++t) lists[report.added_vertices[t]].clear();
   for (std::size_t t = 0; t < loops.size(); ++t)
-    for (int32_t v : loops[t]) list_of(v).push_back(face_plan.added[t]);
+    for (int32_t v : loops[t]) list_of(v).push_back(report.added_faces[t]);
 
   // Sharpness: edges of removed faces that no face keeps lose theirs; the new
   // creases are staged in a map of their own and moved over node by node.
@@ -213,8 +226,8 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
     if (crease.sharpness > 0.0) staged_creases[undirected_edge_key(resolve(crease.v0), resolve(crease.v1))] = crease.sharpness;
 
   // Room for everything, last: a failed reserve changes nothing either.
-  const std::size_t vertex_room = std::max(positions_.size(), vertex_plan.new_count);
-  const std::size_t face_room = std::max(faces_.size(), face_plan.new_count);
+  const std::size_t vertex_room = std::max(positions_.size(), report.vertices_after);
+  const std::size_t face_room = std::max(faces_.size(), report.faces_after);
   positions_.reserve(vertex_room);
   vertex_faces_.reserve(vertex_room);
   vertex_sharpness_.reserve(vertex_room);
@@ -233,7 +246,7 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
   vertex_faces_.resize(vertex_room);
   vertex_sharpness_.resize(vertex_room, 0.0);
   for (std::size_t t = 0; t < edit.new_vertices.size(); ++t) {
-    const int32_t slot = vertex_plan.added[t];
+    const int32_t slot = report.added_vertices[t];
     positions_[slot] = edit.new_vertices[t];
     vertex_sharpness_[slot] = 0.0;
   }
@@ -241,7 +254,7 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
   faces_.resize(face_room);
   hole_.resize(face_room, 0);
   for (std::size_t t = 0; t < loops.size(); ++t) {
-    const int32_t slot = face_plan.added[t];
+    const int32_t slot = report.added_faces[t];
     faces_[slot].swap(loops[t]);
     hole_[slot] = 0;
     face_vertex_count_ += faces_[slot].size();
@@ -257,20 +270,13 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
     }
   }
 
-  for (const auto& [from, to] : face_plan.moves) move_face(from, to);
-  faces_.resize(face_plan.new_count);
-  hole_.resize(face_plan.new_count);
-  for (const auto& [from, to] : vertex_plan.moves) move_vertex(from, to);
-  positions_.resize(vertex_plan.new_count);
-  vertex_faces_.resize(vertex_plan.new_count);
-  vertex_sharpness_.resize(vertex_plan.new_count);
-
-  report.vertices_after = positions_.size();
-  report.faces_after = faces_.size();
-  report.added_vertices = std::move(vertex_plan.added);
-  report.added_faces = std::move(face_plan.added);
-  report.moved_vertices = std::move(vertex_plan.moves);
-  report.moved_faces = std::move(face_plan.moves);
+  for (const auto& [from, to] : report.moved_faces) move_face(from, to);
+  faces_.resize(report.faces_after);
+  hole_.resize(report.faces_after);
+  for (const auto& [from, to] : report.moved_vertices) move_vertex(from, to);
+  positions_.resize(report.vertices_after);
+  vertex_faces_.resize(report.vertices_after);
+  vertex_sharpness_.resize(report.vertices_after);
   return report;
 }
 

@@ -59,13 +59,6 @@ void FeatureModel::start_recording(const subdiv::Surface& current) {
   ids_ = std::move(ids);
 }
 
-std::vector<VertexId> FeatureModel::ids_of(const std::vector<int32_t>& vertices) const {
-  std::vector<VertexId> ids;
-  ids.reserve(vertices.size());
-  for (int32_t v : vertices) ids.push_back(ids_.id(v));
-  return ids;
-}
-
 void FeatureModel::reserve_append(std::size_t count) {
   entries_.reserve(entries_.size() + count);
   applied_.reserve(applied_.size() + count);
@@ -107,62 +100,81 @@ void FeatureModel::refresh_ids() {
 }
 
 sweep::InsertionResult FeatureModel::insert_sweep(subdiv::Surface& current, const sweep::FeatureParams& params) {
-  const bool was_recording = recording();
-  sweep::InsertionResult result;
-  Entry entry, undo_copy;
-  Applied applied;
-  try {
-    start_recording(current);
+  PreparedSweep prepared = prepare_sweep(current, params);
+  if (prepared.insertion.result.diagnostics.empty()) commit_sweep(current, prepared);
+  return std::move(prepared.insertion.result);
+}
+
+// The base of a first recording is made here but kept only by the commit,
+// so that an insertion refused or abandoned in between leaves the model
+// not recording, as it was.
+FeatureModel::PreparedSweep FeatureModel::prepare_sweep(const subdiv::Surface& current,
+                                                        const sweep::FeatureParams& params) {
+  PreparedSweep prepared;
+  if (!recording()) {
+    prepared.base = std::make_shared<const subdiv::Surface>(current.control_mesh().to_mesh_data(), current.options());
+    prepared.base_ids = VertexIds::identity(current.control_mesh().vertex_count());
+  } else {
     refresh_ids();
-    entry.id = next_id_;
-    entry.kind = EntryKind::sweep;
-    entry.params = params;
-    // A curve directrix is kept as the curve (snapped again at regeneration);
-    // a vertex path as persistent ids of the mesh before the insertion. A
-    // vertex beyond the mesh is left to the checks, which refuse it.
-    bool in_range = true;
-    for (int32_t v : params.directrix.vertices)
-      in_range = in_range && v >= 0 && static_cast<std::size_t>(v) < ids_.size();
-    if (in_range && !params.directrix.vertices.empty()) {
-      entry.vertices = ids_of(params.directrix.vertices);
-      applied.vertices = params.directrix.vertices;
-      applied.patch = capture_patch(current, ids_, params.directrix.vertices);
-    }
-    entry.params.directrix.vertices.clear();
-    undo_copy = entry;
-    reserve_append(1);
-    result = sweep::insert_feature(current, params);
-  } catch (...) {
-    if (!was_recording) *this = FeatureModel();
-    throw;
   }
-  if (!result.diagnostics.empty()) {
-    if (!was_recording) *this = FeatureModel();  // nothing recorded: stay as before
-    return result;
+  const VertexIds& ids = recording() ? ids_ : prepared.base_ids;
+  Entry& entry = prepared.entry;
+  Applied& applied = prepared.applied;
+  entry.id = next_id_;
+  entry.kind = EntryKind::sweep;
+  entry.params = params;
+  // A curve directrix is kept as the curve (snapped again at regeneration);
+  // a vertex path as persistent ids of the mesh before the insertion. A
+  // vertex beyond the mesh is left to the checks, which refuse it.
+  bool in_range = true;
+  for (int32_t v : params.directrix.vertices) in_range = in_range && v >= 0 && static_cast<std::size_t>(v) < ids.size();
+  if (in_range && !params.directrix.vertices.empty()) {
+    entry.vertices.reserve(params.directrix.vertices.size());
+    for (int32_t v : params.directrix.vertices) entry.vertices.push_back(ids.id(v));
+    applied.vertices = params.directrix.vertices;
+    applied.patch = capture_patch(current, ids, params.directrix.vertices);
   }
-  applied.edit = std::move(result.edit);  // the caller reads it back with applied()
-  append(std::move(entry), std::move(applied), std::move(undo_copy));
-  return result;
+  entry.params.directrix.vertices.clear();
+  prepared.undo_copy = entry;
+  reserve_append(1);
+  prepared.insertion = sweep::prepare_insertion(current, params);
+  return prepared;
+}
+
+void FeatureModel::commit_sweep(subdiv::Surface& current, PreparedSweep& prepared) {
+  sweep::commit_insertion(current, prepared.insertion);  // throws only before the surface changes
+  if (prepared.base) {
+    base_ = std::move(prepared.base);
+    ids_ = std::move(prepared.base_ids);
+  }
+  prepared.applied.edit = std::move(prepared.insertion.result.edit);  // the caller reads it back with applied()
+  append(std::move(prepared.entry), std::move(prepared.applied), std::move(prepared.undo_copy));
 }
 
 FeatureModel::PreparedPattern FeatureModel::prepare_pattern(const subdiv::Surface& current,
                                                            const sweep::FeatureParams& params,
                                                            const std::vector<sweep::DirectrixParams>& selections) {
-  start_recording(current);
-  refresh_ids();
   PreparedPattern prepared;
+  if (!recording()) {
+    prepared.base = std::make_shared<const subdiv::Surface>(current.control_mesh().to_mesh_data(), current.options());
+    prepared.base_ids = VertexIds::identity(current.control_mesh().vertex_count());
+  } else {
+    refresh_ids();
+  }
+  const VertexIds& ids = recording() ? ids_ : prepared.base_ids;
   for (const sweep::DirectrixParams& selection : selections) {
     for (int32_t v : selection.vertices)
-      if (v < 0 || static_cast<std::size_t>(v) >= ids_.size()) return PreparedPattern{};  // refused by the checks
+      if (v < 0 || static_cast<std::size_t>(v) >= ids.size()) return PreparedPattern{};  // refused by the checks
     Entry entry;
     entry.params = params;
     entry.params.directrix = selection;
     entry.params.directrix.vertices.clear();
     // A moved vertex keeps its id, so the ids taken here hold for every member.
-    entry.vertices = ids_of(selection.vertices);
+    entry.vertices.reserve(selection.vertices.size());
+    for (int32_t v : selection.vertices) entry.vertices.push_back(ids.id(v));
     Applied applied;
     applied.vertices = selection.vertices;
-    applied.patch = capture_patch(current, ids_, selection.vertices);
+    applied.patch = capture_patch(current, ids, selection.vertices);
     prepared.entries.push_back(std::move(entry));
     prepared.applied.push_back(std::move(applied));
   }
@@ -173,6 +185,10 @@ FeatureModel::PreparedPattern FeatureModel::prepare_pattern(const subdiv::Surfac
 
 void FeatureModel::commit_pattern(PreparedPattern prepared, std::vector<sweep::InsertionResult>& insertions) noexcept {
   if (prepared.entries.size() != insertions.size()) return;  // nothing was inserted
+  if (prepared.base) {
+    base_ = std::move(prepared.base);
+    ids_ = std::move(prepared.base_ids);
+  }
   for (std::size_t k = 0; k < insertions.size(); ++k) {
     prepared.entries[k].id = prepared.undo_copies[k].id = next_id_;
     prepared.applied[k].edit = std::move(insertions[k].edit);

@@ -34,15 +34,33 @@ class FeatureModel {
   // Appending; `current` is the surface this model describes. The edit of
   // the insertion is moved into the history (read it with applied()).
   sweep::InsertionResult insert_sweep(subdiv::Surface& current, const sweep::FeatureParams& params);
+  // insert_sweep in two steps, for a caller that makes its own outputs from
+  // the prepared insertion before the surface changes. prepare_sweep changes
+  // nothing that can be seen (it may make room in the history); when its
+  // insertion holds diagnostics the call is over. commit_sweep applies it and
+  // records the entry; it throws (out of memory) only before the surface
+  // changes, and then leaves the model as it was.
+  struct PreparedSweep {
+    sweep::PreparedInsertion insertion;
+    Entry entry, undo_copy;
+    Applied applied;
+    std::shared_ptr<const subdiv::Surface> base;  // the first recording: the base and its ids
+    VertexIds base_ids;
+  };
+  PreparedSweep prepare_sweep(const subdiv::Surface& current, const sweep::FeatureParams& params);
+  void commit_sweep(subdiv::Surface& current, PreparedSweep& prepared);
   // Makes `current` the base if nothing is recorded yet (before an edit the
   // model records afterwards, such as a pattern).
   void start_recording(const subdiv::Surface& current);
   // A pattern is recorded in two steps around sweep::insert_pattern: the
-  // entries are made on the surface before it, and committed (without
-  // failing) with the members' edits, which are moved into the history.
+  // entries are made on the surface before it (changing nothing that can be
+  // seen), and committed (without failing) with the members' edits, which
+  // are moved into the history.
   struct PreparedPattern {
     std::vector<Entry> entries, undo_copies;
     std::vector<Applied> applied;
+    std::shared_ptr<const subdiv::Surface> base;  // the first recording: the base and its ids
+    VertexIds base_ids;
   };
   PreparedPattern prepare_pattern(const subdiv::Surface& current, const sweep::FeatureParams& params,
                                   const std::vector<sweep::DirectrixParams>& selections);
@@ -95,7 +113,6 @@ class FeatureModel {
     std::vector<Applied> applied;
   };
 
-  std::vector<VertexId> ids_of(const std::vector<int32_t>& vertices) const;
   void reserve_append(std::size_t count);
   void append(Entry entry, Applied applied, Entry undo_copy) noexcept;
   void refresh_ids();

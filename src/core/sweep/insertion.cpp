@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <string>
+#include <unordered_map>
 
 #include "core/error.h"
 #include "core/sweep/checks.h"
@@ -36,18 +37,25 @@ mesh::RegionEdit whole_replacement(const subdiv::Surface& surface, const mesh::M
   return edit;
 }
 
+double elapsed_ms(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 // SPEC 2.4: the feature goes into level k of the refined surface, which
 // becomes the surface's control mesh, refined back to the density the caller
 // worked at (level n - k of the new control mesh, when it had been refined to n).
-InsertionResult insert_at_level(subdiv::Surface& surface, const FeatureParams& params) {
+// The new surface is made aside (the whole control mesh is replaced anyway, so
+// this costs no more): the commit only moves it in.
+PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const FeatureParams& params) {
   const int32_t k = params.insertion_level;
   const auto start = std::chrono::steady_clock::now();
-  InsertionResult result;
+  PreparedInsertion prepared;
+  InsertionResult& result = prepared.result;
   if (k > subdiv::Surface::max_level) {
     result.diagnostics.push_back({DiagnosticCode::insertion_level_invalid, "insertion_level",
                                   "the insertion level is " + std::to_string(k) + "; the surface refines to level " +
                                       std::to_string(subdiv::Surface::max_level) + " at most"});
-    return result;
+    return prepared;
   }
   const int32_t working = surface.refined_level();
   subdiv::Surface refined(surface);
@@ -57,31 +65,31 @@ InsertionResult insert_at_level(subdiv::Surface& surface, const FeatureParams& p
   FeatureParams at_level = params;
   at_level.insertion_level = 0;
   InsertionResult inner = insert_feature(level, at_level);
-  if (!inner.diagnostics.empty()) return inner;
+  if (!inner.diagnostics.empty()) {
+    prepared.result = std::move(inner);
+    return prepared;
+  }
   const mesh::MeshData edited = level.control_mesh().to_mesh_data();
-  // The new surface is made aside (the whole control mesh is replaced anyway, so
-  // this costs no more) and moved in only once refined: a failure on the way,
-  // out of memory included, leaves `surface` as it was.
-  subdiv::Surface next(surface.control_mesh().to_mesh_data(), surface.options());
-  result.edit = next.replace_region(whole_replacement(next, edited));
+  auto next = std::make_unique<subdiv::Surface>(surface.control_mesh().to_mesh_data(), surface.options());
+  result.edit = next->replace_region(whole_replacement(*next, edited));
   for (const auto& corner : edited.corners)
-    next.set_vertex_sharpness(result.edit.added_vertices[static_cast<std::size_t>(corner.vertex)], corner.sharpness);
-  if (working > k) next.refine(working - k);
-  surface = std::move(next);
+    next->set_vertex_sharpness(result.edit.added_vertices[static_cast<std::size_t>(corner.vertex)], corner.sharpness);
+  if (working > k) next->refine(working - k);
+  prepared.replacement = std::move(next);
   result.influence_faces = inner.influence_faces;
-  result.directrix = std::move(inner.directrix);  // moves: nothing may allocate after the commit
+  result.directrix = std::move(inner.directrix);
   result.section_loop = std::move(inner.section_loop);
-  result.insert_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  prepared.prepare_ms = elapsed_ms(start);
+  return prepared;
 }
 
 }  // namespace
 
-InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& given) {
-  InsertionResult result;
+PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& given) {
+  if (given.insertion_level > 0) return prepare_at_level(surface, given);
   const auto start = std::chrono::steady_clock::now();
-  if (given.insertion_level > 0) return insert_at_level(surface, given);
+  PreparedInsertion prepared;
+  InsertionResult& result = prepared.result;
   FeatureParams params = given;
   if (!sweeps_region(params.feature_class) && params.directrix.vertices.empty() &&
       !params.directrix.snap_curve.empty()) {
@@ -95,11 +103,11 @@ InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& gi
       const std::string text = error.what();
       result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "directrix_curve",
                                     text.substr(text.find(": ") + 2)});
-      return result;
+      return prepared;
     }
   }
   result.diagnostics = check_feature(params, surface.control_mesh());
-  if (!result.diagnostics.empty()) return result;
+  if (!result.diagnostics.empty()) return prepared;
   try {
     FeatureEdit feature;
     if (sweeps_region(params.feature_class)) {
@@ -111,14 +119,70 @@ InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& gi
       feature = build_feature_edit(surface.control_mesh(), params, surface.vertex_limit_normals(path.vertices));
       result.directrix = path.vertices;
     }
-    result.edit = surface.replace_region(feature.edit);
+    result.edit = surface.control_mesh().plan_region(feature.edit);
+    prepared.region = std::move(feature.edit);
     result.influence_faces = feature.influence_faces;
   } catch (const FeatureBuildError& error) {
     result.diagnostics.push_back(error.diagnostic());
   }
-  result.insert_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  prepared.prepare_ms = elapsed_ms(start);
+  return prepared;
+}
+
+// A level-0 commit is Surface::replace_region, which checks and allocates
+// before its first change and reports what plan_region predicted; its report
+// is dropped (the prepared one is the same). A level-k commit is a move.
+void commit_insertion(subdiv::Surface& surface, PreparedInsertion& prepared) {
+  const auto start = std::chrono::steady_clock::now();
+  if (prepared.replacement) {
+    surface = std::move(*prepared.replacement);
+    prepared.replacement.reset();
+  } else {
+    surface.replace_region(prepared.region);
+  }
+  prepared.result.insert_ms = prepared.prepare_ms + elapsed_ms(start);
+}
+
+InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params) {
+  PreparedInsertion prepared = prepare_insertion(surface, params);
+  if (prepared.result.diagnostics.empty()) commit_insertion(surface, prepared);
+  return std::move(prepared.result);
+}
+
+AddedGeometry added_geometry(const mesh::RegionEdit& region, const mesh::TopologyEdit& edit,
+                             std::size_t vertex_count) {
+  AddedGeometry added;
+  added.positions = region.new_vertices;
+  // A kept vertex that moves (only when an edit frees more slots than it
+  // fills) is renamed in every face around it; moves never chain.
+  const std::unordered_map<int32_t, int32_t> moved(edit.moved_vertices.begin(), edit.moved_vertices.end());
+  const auto first_new = static_cast<int32_t>(vertex_count);
+  added.loops.reserve(region.new_faces.size());
+  for (const std::vector<int32_t>& face : region.new_faces) {
+    std::vector<int32_t> loop;
+    loop.reserve(face.size());
+    for (int32_t v : face) {
+      const int32_t slot = v < first_new ? v : edit.added_vertices[static_cast<std::size_t>(v - first_new)];
+      const auto it = moved.find(slot);
+      loop.push_back(it == moved.end() ? slot : it->second);
+    }
+    added.loops.push_back(std::move(loop));
+  }
+  return added;
+}
+
+AddedGeometry added_geometry(const mesh::ControlMesh& after, const mesh::TopologyEdit& edit) {
+  AddedGeometry added;
+  added.positions.reserve(edit.added_vertices.size());
+  for (int32_t v : edit.added_vertices) added.positions.push_back(after.position(v));
+  added.loops.reserve(edit.added_faces.size());
+  for (int32_t f : edit.added_faces) added.loops.push_back(after.face(f));
+  return added;
+}
+
+AddedGeometry added_geometry(const PreparedInsertion& prepared) {
+  if (prepared.replacement) return added_geometry(prepared.replacement->control_mesh(), prepared.result.edit);
+  return added_geometry(prepared.region, prepared.result.edit, prepared.result.edit.vertices_before);
 }
 
 }  // namespace linea::sweep

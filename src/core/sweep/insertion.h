@@ -1,8 +1,10 @@
 // Inserting a sweep-like feature into a surface: checks, construction, local edit, report.
 #pragma once
 
+#include <memory>
 #include <vector>
 
+#include "core/mesh/control_mesh.h"
 #include "core/mesh/region_edit.h"
 #include "core/subdiv/surface.h"
 #include "core/sweep/diagnostic.h"
@@ -34,5 +36,34 @@ struct InsertionResult {
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
 // an edge path first; result.directrix holds the path used.
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
+
+// insert_feature in two steps, for callers that must make their own outputs
+// before the surface changes (the C API's handles): prepare_insertion builds
+// everything aside and changes nothing; commit_insertion applies it, and
+// throws (out of memory) only before its first change, after which nothing
+// allocates.
+struct PreparedInsertion {
+  InsertionResult result;  // the diagnostics, or what the insertion will report (its edit included)
+  mesh::RegionEdit region;  // level 0: the local edit the commit applies
+  std::unique_ptr<subdiv::Surface> replacement;  // level k: the whole new surface, made aside
+  double prepare_ms = 0.0;
+};
+PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& params);
+// `prepared` must hold no diagnostics. Sets prepared.result.insert_ms.
+void commit_insertion(subdiv::Surface& surface, PreparedInsertion& prepared);
+
+// The positions and loops of what an insertion adds, in the order of its
+// edit (loops in vertex indices after the edit): what a host needs to apply it.
+struct AddedGeometry {
+  std::vector<mesh::Point3> positions;
+  std::vector<std::vector<int32_t>> loops;
+};
+AddedGeometry added_geometry(const PreparedInsertion& prepared);
+// The same from a region edit to a mesh of `vertex_count` vertices and the
+// report its application gives (mesh::ControlMesh::plan_region).
+AddedGeometry added_geometry(const mesh::RegionEdit& region, const mesh::TopologyEdit& edit,
+                             std::size_t vertex_count);
+// The same read off the mesh after the edit.
+AddedGeometry added_geometry(const mesh::ControlMesh& after, const mesh::TopologyEdit& edit);
 
 }  // namespace linea::sweep

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <string>
 #include <unordered_map>
 
@@ -40,7 +41,7 @@ struct Built {
   double ms = 0.0;
 };
 
-// Inserts the members as one edit of the control mesh, so that running out of
+// Plans the members as one edit of the control mesh, so that running out of
 // memory anywhere leaves the surface as it was (ControlMesh::replace_region
 // changes nothing until it cannot fail). The members were built on the mesh
 // before the pattern, which is what each would see when inserted in turn: none
@@ -49,8 +50,7 @@ struct Built {
 // and every member's edit come out exactly as then. That holds while no
 // member frees more slots than it fills (nothing moves); otherwise, false and
 // nothing done: the caller inserts the members in turn.
-bool commit_at_once(subdiv::Surface& surface, const std::vector<Built>& built, PatternResult& result) {
-  const mesh::ControlMesh& mesh = surface.control_mesh();
+bool plan_at_once(const mesh::ControlMesh& mesh, const std::vector<Built>& built, PreparedPattern& prepared) {
   std::size_t vertices = mesh.vertex_count(), faces = mesh.face_count();
   const std::size_t original_vertices = vertices;
   std::vector<mesh::TopologyEdit> edits(built.size());
@@ -112,14 +112,17 @@ bool commit_at_once(subdiv::Surface& surface, const std::vector<Built>& built, P
     for (const auto& c : e.new_creases) all.new_creases.push_back({rename(k, c.v0), rename(k, c.v1), c.sharpness});
   }
   std::vector<InsertionResult> insertions(built.size());
+  std::vector<AddedGeometry> added(built.size());
   for (std::size_t k = 0; k < built.size(); ++k) {
+    added[k] = added_geometry(built[k].feature.edit, edits[k], original_vertices);  // nothing moves
     insertions[k].edit = std::move(edits[k]);
     insertions[k].influence_faces = built[k].feature.influence_faces;
     insertions[k].directrix = built[k].path;
     insertions[k].insert_ms = built[k].ms;
   }
-  surface.replace_region(all);  // the commit: nothing below allocates
-  result.insertions = std::move(insertions);
+  prepared.result.insertions = std::move(insertions);
+  prepared.added = std::move(added);
+  prepared.combined = std::move(all);
   return true;
 }
 
@@ -132,12 +135,13 @@ void add_prefixed(std::vector<Diagnostic>& out, std::size_t member, std::vector<
 
 }  // namespace
 
-PatternResult insert_pattern(subdiv::Surface& surface, const FeatureParams& params,
-                             const std::vector<DirectrixParams>& selections) {
-  PatternResult result;
+PreparedPattern prepare_pattern_insertion(const subdiv::Surface& surface, const FeatureParams& params,
+                                          const std::vector<DirectrixParams>& selections) {
+  PreparedPattern prepared;
+  PatternResult& result = prepared.result;
   if (selections.empty()) {
     result.diagnostics.push_back({DiagnosticCode::directrix_too_short, "selections", "a pattern needs at least one selection"});
-    return result;
+    return prepared;
   }
   const mesh::ControlMesh& mesh = surface.control_mesh();
   // Members interact when one replaces a face another reads.
@@ -179,16 +183,19 @@ PatternResult insert_pattern(subdiv::Surface& surface, const FeatureParams& para
     }
     add_prefixed(result.diagnostics, k, std::move(found));
   }
-  if (!result.diagnostics.empty()) return result;
-  if (params.insertion_level <= 0 && !sweeps_region(params.feature_class) && commit_at_once(surface, built, result))
-    return result;
-  // Later selections follow any vertex an earlier insertion moved (features
-  // add more than they remove, so in practice none moves).
+  if (!result.diagnostics.empty()) return prepared;
+  if (params.insertion_level <= 0 && !sweeps_region(params.feature_class) && plan_at_once(mesh, built, prepared))
+    return prepared;
+  // Otherwise the members go in one after the other, on a copy that the
+  // commit moves in (all or nothing; the copy costs O(mesh), as a level-k
+  // insertion does anyway). Later selections follow any vertex an earlier
+  // insertion moved (features add more than they remove, so in practice none moves).
+  auto copy = std::make_unique<subdiv::Surface>(surface);
   std::vector<DirectrixParams> pending = selections;
   for (std::size_t k = 0; k < pending.size(); ++k) {
     FeatureParams member = params;
     member.directrix = pending[k];
-    InsertionResult inserted = insert_feature(surface, member);
+    InsertionResult inserted = insert_feature(*copy, member);
     if (!inserted.diagnostics.empty()) {
       throw Error(Status::internal_error, "pattern: member " + std::to_string(k) +
                                               " was valid before the others went in: " +
@@ -201,7 +208,26 @@ PatternResult insert_pattern(subdiv::Surface& surface, const FeatureParams& para
         if (moved.count(v)) v = moved[v];
     result.insertions.push_back(std::move(inserted));
   }
-  return result;
+  for (const InsertionResult& inserted : result.insertions)
+    prepared.added.push_back(added_geometry(copy->control_mesh(), inserted.edit));
+  prepared.replacement = std::move(copy);
+  return prepared;
+}
+
+void commit_pattern_insertion(subdiv::Surface& surface, PreparedPattern& prepared) {
+  if (prepared.replacement) {
+    surface = std::move(*prepared.replacement);
+    prepared.replacement.reset();
+  } else {
+    surface.replace_region(prepared.combined);  // throws only before its first change
+  }
+}
+
+PatternResult insert_pattern(subdiv::Surface& surface, const FeatureParams& params,
+                             const std::vector<DirectrixParams>& selections) {
+  PreparedPattern prepared = prepare_pattern_insertion(surface, params, selections);
+  if (prepared.result.diagnostics.empty()) commit_pattern_insertion(surface, prepared);
+  return std::move(prepared.result);
 }
 
 }  // namespace linea::sweep
