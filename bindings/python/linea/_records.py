@@ -12,7 +12,12 @@ def _record_type(name, struct):
 
 SurfaceInfo = _record_type("SurfaceInfo", _capi.linea_surface_info)
 EditSummary = _record_type("EditSummary", _capi.linea_edit_summary)
-CharlineReport = _record_type("CharlineReport", _capi.linea_charline_report)
+# The report's `lines` is a tuple of CharlineLineReport, one per line (the target
+# lines in order, then the limiting line); the buffer's capacity is not part of it.
+CharlineLineReport = _record_type("CharlineLineReport", _capi.linea_charline_line_report)
+CharlineReport = collections.namedtuple(
+    "CharlineReport", [field for field, _ in _capi.linea_charline_report._fields_
+                       if field not in ("struct_size", "line_capacity")])
 FieldStatistics = _record_type("FieldStatistics", _capi.linea_field_statistics)
 
 
@@ -27,3 +32,11 @@ def sized(struct_type):
     struct.struct_size = ctypes.sizeof(struct_type)
     return struct
 
+
+
+def charline_report(struct):
+    """The CharlineReport of a filled linea_charline_report, with its per-line entries."""
+    values = {field: getattr(struct, field) for field in CharlineReport._fields if field != "lines"}
+    count = min(max(struct.line_count, 0), struct.line_capacity) if struct.lines else 0
+    values["lines"] = tuple(from_struct(CharlineLineReport, struct.lines[k]) for k in range(count))
+    return CharlineReport(**values)

@@ -1,5 +1,6 @@
 """BSpline: a B-spline surface handle, its evaluation and analysis, and character lines."""
 import collections
+import ctypes
 import os
 from ctypes import byref, c_double, c_int32
 
@@ -16,22 +17,58 @@ BSplinePoint = collections.namedtuple("BSplinePoint", "position du dv normal gau
 class CharacterLine:
     """A character line: the `target` polyline the surface must carry, the closed
     `limiting` polyline (last point repeats the first) around the area allowed to move,
-    and optionally the `initial` surface line moved onto the target. Other keywords are
-    fields of linea_charline_params; what is not given keeps Linea's default."""
+    and optionally the `initial` surface line moved onto the target.
+
+    `targets` are more target lines met together with the first, each a polyline or a
+    CharacterLine.Target(points, initial=None). `sliding=True` lets each target point
+    land anywhere near its starting surface point (usually a smaller change);
+    `accuracy` (target_accuracy) sets the point count of each target from a chord
+    accuracy relative to the control net's diagonal instead of target_points; `twist`
+    is (twist_start, twist_end), the tangent-plane turn in degrees at each target's
+    ends (with tangency TARGET or BOTH). Other keywords are fields of
+    linea_charline_params; what is not given keeps Linea's default."""
 
     _FIELDS = ("law", "target_points", "limiting_points", "tangency", "relaxation",
-               "adaptive_epsilon", "max_steps", "knots_auto")
+               "adaptive_epsilon", "max_steps", "knots_auto", "sliding", "target_accuracy",
+               "twist_start", "twist_end")
 
-    def __init__(self, target, limiting, initial=None, **fields):
+    class Target:
+        """One more target line: its open polyline and optionally the initial surface
+        line moved onto it (None: the target is projected onto the surface)."""
+
+        def __init__(self, points, initial=None):
+            self.points, self.initial = points, initial
+
+    def __init__(self, target, limiting, initial=None, targets=(), accuracy=None, twist=None,
+                 **fields):
         unknown = set(fields) - set(self._FIELDS)
         if unknown:
             raise invalid_argument(sorted(unknown)[0], "is not a character-line parameter")
+        if accuracy is not None:
+            fields["target_accuracy"] = accuracy
+        if twist is not None:
+            try:
+                fields["twist_start"], fields["twist_end"] = twist
+            except (TypeError, ValueError):
+                raise invalid_argument("twist", "must be a pair of angles in degrees "
+                                                "(start, end)") from None
         self.target, self.limiting, self.initial, self.fields = target, limiting, initial, fields
+        self.targets = [t if isinstance(t, CharacterLine.Target) else CharacterLine.Target(t)
+                        for t in (targets or ())]
+
+    @property
+    def line_count(self):
+        """Lines the report covers: the target lines, then the limiting line."""
+        return 1 + len(self.targets) + 1
 
     def to_c(self):
         """The linea_charline_params and the C arrays it borrows."""
-        params = _capi.linea_charline_params()
+        # Room for the whole struct of the library's header, which may have members
+        # this binding does not declare: linea_charline_params_init() fills them all.
+        room = ctypes.create_string_buffer(ctypes.sizeof(_capi.linea_charline_params) + 256)
+        params = _capi.linea_charline_params.from_buffer(room)
         call("linea_charline_params_init", byref(params))
+        params.struct_size = ctypes.sizeof(_capi.linea_charline_params)
         target, params.target_count = _arrays.doubles(self.target, 3, "target")
         limiting, params.limiting_count = _arrays.doubles(self.limiting, 3, "limiting")
         initial, params.initial_count = _arrays.doubles(self.initial, 3, "initial",
@@ -39,15 +76,33 @@ class CharacterLine:
         params.target = _arrays.pointer(target, c_double)
         params.limiting = _arrays.pointer(limiting, c_double)
         params.initial = _arrays.pointer(initial, c_double)
+        keep = [room, target, limiting, initial]
+        if self.targets:
+            extra = (_capi.linea_charline_target * len(self.targets))()
+            for k, line in enumerate(self.targets):
+                name = "targets[%d]" % k
+                points, extra[k].count = _arrays.doubles(line.points, 3, name)
+                start, extra[k].initial_count = _arrays.doubles(line.initial, 3,
+                                                                name + ".initial",
+                                                                allow_none=True)
+                extra[k].points = _arrays.pointer(points, c_double)
+                extra[k].initial = _arrays.pointer(start, c_double)
+                keep += [points, start]
+            params.extra_targets = extra
+            params.extra_target_count = len(self.targets)
+            keep.append(extra)
         for name, value in self.fields.items():
             if name == "law":
                 value = int(enum_argument(CharlineLaw, value, name))
             elif name == "tangency":
                 value = int(enum_argument(CharlineTangency, value, name))
-            elif name == "knots_auto":
+            elif name in ("knots_auto", "sliding"):
                 value = int(bool(value))
+            elif name in ("target_accuracy", "twist_start", "twist_end", "relaxation",
+                          "adaptive_epsilon"):
+                value = _number(value, name)
             setattr(params, name, value)
-        return params, (target, limiting, initial)
+        return params, keep
 
 
 class BSpline(Handle):
@@ -114,9 +169,11 @@ class BSpline(Handle):
         if not isinstance(line, CharacterLine):
             raise invalid_argument("line", "must be a CharacterLine")
         params, keep = line.to_c()
-        report = _records.sized(_capi.linea_charline_report)
+        report = _records.sized(_capi.linea_charline_report)  # zeroed
+        lines = (_capi.linea_charline_line_report * line.line_count)()
+        report.lines, report.line_capacity = lines, line.line_count
         call("linea_bspline_apply_character_line", self, byref(params), byref(report))
-        return _records.from_struct(_records.CharlineReport, report)
+        return _records.charline_report(report)
 
     # Analysis and pictures: exact, from the derivatives. Grids of samples are uniform
     # over the parameter domain, ends included.
@@ -158,6 +215,14 @@ class BSpline(Handle):
         control net)."""
         struct = _fields.render_options(options)
         call("linea_bspline_render_png", self, byref(struct), samples, os.fsencode(path))
+
+
+def _number(value, parameter):
+    """A float parameter, or InvalidArgumentError naming it."""
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise invalid_argument(parameter, "must be a number") from None
 
 
 def _range(value, parameter):
