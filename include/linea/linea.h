@@ -886,13 +886,30 @@ typedef struct linea_charline_target {
   size_t initial_count;  /**< Points of the initial polyline (≥ 2, or 0 when NULL). */
 } linea_charline_target;
 
+/** One more limiting line of a character line (linea_charline_params::extra_limiting):
+ * the same meaning as linea_charline_params' limiting. This struct is used in
+ * arrays and does not grow; later per-line settings get a new struct. */
+typedef struct linea_charline_limiting {
+  const double* points;  /**< Limiting polyline: closed, its last point repeats the first;
+                              count by 3 coordinates. */
+  size_t count;          /**< Points of the limiting polyline (≥ 4 with the repeat). */
+} linea_charline_limiting;
+
 /** A character line; fill with linea_charline_params_init(). The arrays are
  * borrowed for the duration of the call. A struct from an older, smaller
  * header is accepted: the members it lacks keep their defaults.
  *
  * Several target lines are met at once: @c target (with @c initial) is the
  * first, @c extra_targets the others, in order. The distribution, count,
- * tangency, sliding and twist settings apply to every target line. */
+ * tangency, sliding and twist settings apply to every target line.
+ *
+ * Several limiting lines bound the area together: @c limiting is the first,
+ * @c extra_limiting the others. The deformation area is the region inside an
+ * odd number of them (even-odd rule): a line inside another cuts a hole (an
+ * annulus), disjoint lines bound separate areas. Every target line must lie
+ * in the area; every limiting line's points stay on the original surface
+ * (with its tangent plane for ::LINEA_CHARLINE_TANGENCY_LIMITING or _BOTH),
+ * limiting_points on each. */
 typedef struct linea_charline_params {
   size_t struct_size;               /**< sizeof(linea_charline_params), set by init. */
   const double* target;             /**< Target polyline (open): target_count by 3 coordinates. */
@@ -937,6 +954,10 @@ typedef struct linea_charline_params {
   double twist_end;                 /**< The same at the last point, linear in arc length between
                                          (default 0). A non-zero angle needs
                                          ::LINEA_CHARLINE_TANGENCY_TARGET or _BOTH. */
+  const linea_charline_limiting* extra_limiting; /**< NULL (default) or extra_limiting_count
+                                         more limiting lines, bounding the area together with
+                                         @c limiting (even-odd rule). */
+  size_t extra_limiting_count;      /**< Lines in extra_limiting (0 when NULL, at most 1000). */
 } linea_charline_params;
 
 /** Fills @p params with defaults and sets struct_size.
@@ -958,10 +979,10 @@ typedef struct linea_charline_report {
   double target_relative_deviation;     /**< Largest distance of a target line to the surface,
                                              relative to the control net's diagonal: the
                                              largest over all target lines. */
-  double limiting_relative_deviation;   /**< The same for the limiting line. */
+  double limiting_relative_deviation;   /**< The same for the limiting lines (the largest). */
   int32_t target_constraints;           /**< Constraints (positions and tangencies) of all the
                                              target lines together. */
-  int32_t limiting_constraints;         /**< Constraints of the limiting line. */
+  int32_t limiting_constraints;         /**< Constraints of all the limiting lines together. */
   int32_t iterations;                   /**< Solver iterations over all solves. */
   int32_t knots_added;                  /**< Knots inserted in the area. */
   int32_t free_nodes;                   /**< Control points free to move. */
@@ -969,13 +990,15 @@ typedef struct linea_charline_report {
   double gaussian_max;                  /**< Largest Gaussian curvature over the area. */
   double solve_ms;                      /**< Wall time of the whole call, in milliseconds. */
   int32_t stop_reason;                  /**< A ::linea_charline_stop value. */
-  int32_t line_count;                   /**< Lines reported: the target lines, then the limiting line. */
+  int32_t line_count;                   /**< Lines reported: the target lines, then the limiting lines. */
   linea_charline_line_report* lines;    /**< Set before the call (kept by it): NULL, or receives
                                              line_count entries, the target lines in order
-                                             (target, then extra_targets), then the limiting line. */
+                                             (target, then extra_targets), then the limiting
+                                             lines in order (limiting, then extra_limiting). */
   size_t line_capacity;                 /**< Set before the call: entries @c lines holds (at least
-                                             1 + extra_target_count + 1, else
-                                             ::LINEA_ERROR_BUFFER_TOO_SMALL and nothing changes). */
+                                             1 + extra_target_count + 1 + extra_limiting_count,
+                                             else ::LINEA_ERROR_BUFFER_TOO_SMALL and nothing
+                                             changes). */
 } linea_charline_report;
 
 /** Deforms the surface so that it contains the target lines while the area
@@ -1005,7 +1028,8 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
  * vertex) when it keeps one; the refined level is refined again. The
  * params are those of linea_bspline_apply_character_line(); knots_auto has
  * no meaning on a mesh and the report's knots_added is 0. On failure nothing
- * changes; ::LINEA_ERROR_UNSUPPORTED for a scheme other than Catmull-Clark.
+ * changes; ::LINEA_ERROR_UNSUPPORTED for a scheme other than Catmull-Clark,
+ * and for extra_limiting lines (one limiting line bounds the area here).
  * @param surface the Catmull-Clark surface to deform.
  * @param params the character line, initialised by linea_charline_params_init().
  * @param report NULL, or receives the report (set its struct_size first). */

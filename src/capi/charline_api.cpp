@@ -30,7 +30,8 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
     linea_bspline_t& handle = bspline_of(surface);
     const linea::capi::ReportLines lines = linea::capi::check_charline_report(report);
     const linea::capi::CharlineRequest request = linea::capi::charline_request_of(params);
-    linea::capi::require_line_capacity(lines, request.feature.targets.size() + 1);
+    linea::capi::require_line_capacity(lines, request.feature.targets.size() + 1 +
+                                                  request.feature.extra_limiting.size());
     charline::SlidingResult slid = [&] {
       try {
         return charline::apply_sliding_character_line(handle.surface, request.feature,

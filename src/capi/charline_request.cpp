@@ -21,6 +21,7 @@ namespace {
 
 constexpr std::size_t max_points = std::size_t{1} << 26;  // per polyline
 constexpr std::size_t max_extra_targets = 1000;
+constexpr std::size_t max_extra_limiting = 1000;
 constexpr std::size_t max_struct_size = std::size_t{1} << 16;
 // The first linea_charline_params ended with knots_auto.
 constexpr std::size_t first_params_size =
@@ -129,6 +130,11 @@ CharlineRequest charline_request_of(const linea_charline_params* params) {
         std::to_string(p.extra_target_count) + " lines is too many (at most 1000)");
   if (p.extra_targets == nullptr && p.extra_target_count != 0)
     bad("params.extra_targets", "NULL with a non-zero extra_target_count");
+  if (p.extra_limiting_count > max_extra_limiting)
+    bad("params.extra_limiting_count",
+        std::to_string(p.extra_limiting_count) + " lines is too many (at most 1000)");
+  if (p.extra_limiting == nullptr && p.extra_limiting_count != 0)
+    bad("params.extra_limiting", "NULL with a non-zero extra_limiting_count");
 
   // Every target line has the same settings; only the geometry differs.
   charline::TargetLine settings;
@@ -164,6 +170,16 @@ CharlineRequest charline_request_of(const linea_charline_params* params) {
   r.feature.limiting.count = p.limiting_points;
   r.feature.limiting.tangency =
       tangency == LINEA_CHARLINE_TANGENCY_LIMITING || tangency == LINEA_CHARLINE_TANGENCY_BOTH;
+  // Every limiting line has the first one's settings; only the geometry differs.
+  for (std::size_t k = 0; k < p.extra_limiting_count; ++k) {
+    const linea_charline_limiting& l = p.extra_limiting[k];
+    const std::string name = "params.extra_limiting[" + std::to_string(k) + "]";
+    charline::LimitingLine line = r.feature.limiting;
+    line.line = polyline_of(
+        l.points, l.count, name + ".points", name + ".count", 4,
+        "a closed limiting line needs at least 3 points and the repeated first point");
+    r.feature.extra_limiting.push_back(std::move(line));
+  }
   if (p.adaptive_epsilon > 0.0) {
     r.options.epsilon_max = p.adaptive_epsilon;
     r.options.max_steps = p.max_steps;
@@ -176,8 +192,23 @@ CharlineRequest charline_request_of(const linea_charline_params* params) {
 
 // The core names a target line's settings "targets[K].field"; the host
 // knows them as params fields (line 0 is params.target, line K the extra
-// target K - 1).
+// target K - 1). The limiting lines likewise: "limiting.line" is
+// params.limiting, "extra_limiting[K].line" params.extra_limiting[K].points.
 std::string charline_host_message(const std::string& message) {
+  if (message.rfind("limiting.line: ", 0) == 0) return "params.limiting" + message.substr(13);
+  if (message.rfind("limiting.count: ", 0) == 0)
+    return "params.limiting_points" + message.substr(14);
+  if (message.rfind("extra_limiting[", 0) == 0) {
+    const std::size_t close = message.find("].");
+    if (close != std::string::npos) {
+      const std::string head = "params." + message.substr(0, close + 2);
+      if (message.compare(close + 2, 6, "line: ") == 0)
+        return head + "points" + message.substr(close + 6);
+      if (message.compare(close + 2, 7, "count: ") == 0)
+        return "params.limiting_points" + message.substr(close + 7);
+    }
+    return message;
+  }
   if (message.rfind("targets[", 0) != 0) return message;
   const std::size_t close = message.find("].");
   const std::size_t colon = message.find(": ");

@@ -28,7 +28,9 @@ linea_charline_params charline_defaults();
 CharlineRequest charline_request_of(const linea_charline_params* params);
 
 // The core names a target line's settings "targets[K].field"; the host knows
-// them as params fields (line 0 is params.target, line K extra target K - 1).
+// them as params fields (line 0 is params.target, line K extra target K - 1);
+// "limiting.line" / "extra_limiting[K].line" are params.limiting /
+// params.extra_limiting[K].points, their counts params.limiting_points.
 std::string charline_host_message(const std::string& message);
 
 // The caller's per-line array of the report (NULL when it has none).

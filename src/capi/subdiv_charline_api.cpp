@@ -41,10 +41,15 @@ LINEA_API linea_status linea_surface_apply_character_line(linea_surface surface,
     linea_surface_t& handle = linea::capi::surface_of(surface);
     const linea::capi::ReportLines lines = linea::capi::check_charline_report(report);
     const linea::capi::CharlineRequest request = linea::capi::charline_request_of(params);
-    linea::capi::require_line_capacity(lines, request.feature.targets.size() + 1);
+    linea::capi::require_line_capacity(lines, request.feature.targets.size() + 1 +
+                                                  request.feature.extra_limiting.size());
     // The B-spline variant's sliding points, tangent-plane law and
     // accuracy-driven counts are not built on limit surfaces yet: refused by
     // name rather than ignored.
+    if (!request.feature.extra_limiting.empty())
+      throw Error(Status::unsupported,
+                  "params.extra_limiting: several limiting lines are not supported on a subdivision "
+                  "surface (one limiting line bounds the area)");
     const linea::charline::TargetLine& settings = request.feature.targets.front();
     if (settings.sliding)
       throw Error(Status::unsupported, "params.sliding: sliding points are not supported on a subdivision surface");

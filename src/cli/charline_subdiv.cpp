@@ -34,7 +34,8 @@ void apply_subdiv_charline(const std::string& input, const linea_charline_params
                          std::to_string(max_levels) + " (" + std::to_string(out.levels) + " given)");
 
   SurfaceHandle s = SurfaceHandle::from_file(input, nullptr);
-  std::vector<linea_charline_line_report> lines(params.extra_target_count + 2);
+  const std::size_t target_count = params.extra_target_count + 1;
+  std::vector<linea_charline_line_report> lines(target_count + 1 + params.extra_limiting_count);
   linea_charline_report r;
   std::memset(&r, 0, sizeof(r));
   r.struct_size = sizeof(r);
@@ -46,7 +47,7 @@ void apply_subdiv_charline(const std::string& input, const linea_charline_params
   for (int32_t k = 0; k < r.line_count; ++k) {
     const linea_charline_line_report& line = lines[static_cast<std::size_t>(k)];
     report["lines"].push_back(
-        {{"kind", k + 1 == r.line_count ? "limiting" : "target"},
+        {{"kind", static_cast<std::size_t>(k) < target_count ? "target" : "limiting"},
          {"max_relative_deviation", line.relative_deviation},
          {"constraints", line.position_constraints + line.tangency_constraints}});
   }

@@ -145,7 +145,7 @@ struct CharlineOptions {
   std::string input;
   std::vector<std::string> targets;   // repeatable: several lines at once
   std::vector<std::string> initials;  // paired with the targets in order
-  std::string limiting;
+  std::vector<std::string> limitings;  // repeatable: the area is inside an odd number of them
   std::string law = "arclength";
   int32_t points = 8;
   double accuracy = 0.0;  // > 0: the count follows from it (instead of --points)
@@ -212,8 +212,11 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
   std::vector<std::vector<double>> targets(o.targets.size()), initials(o.initials.size());
   for (std::size_t k = 0; k < o.targets.size(); ++k) parse_points(o.targets[k], targets[k]);
   for (std::size_t k = 0; k < o.initials.size(); ++k) parse_points(o.initials[k], initials[k]);
-  std::vector<double> limiting;
-  parse_points(o.limiting, limiting);
+  std::vector<std::vector<double>> limitings(o.limitings.size());
+  for (std::size_t k = 0; k < o.limitings.size(); ++k) parse_points(o.limitings[k], limitings[k]);
+  std::vector<linea_charline_limiting> extra_limiting;
+  for (std::size_t k = 1; k < limitings.size(); ++k)
+    extra_limiting.push_back({limitings[k].data(), limitings[k].size() / 3});
   std::vector<linea_charline_target> extra;
   for (std::size_t k = 1; k < targets.size(); ++k) {
     linea_charline_target t{};
@@ -236,8 +239,10 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
   }
   params.extra_targets = extra.empty() ? nullptr : extra.data();
   params.extra_target_count = extra.size();
-  params.limiting = limiting.data();
-  params.limiting_count = limiting.size() / 3;
+  params.limiting = limitings[0].data();
+  params.limiting_count = limitings[0].size() / 3;
+  params.extra_limiting = extra_limiting.empty() ? nullptr : extra_limiting.data();
+  params.extra_limiting_count = extra_limiting.size();
   params.law = law_names().at(o.law);
   params.target_points = o.points;
   params.target_accuracy = o.accuracy;
@@ -255,7 +260,7 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
     throw LineaError(LINEA_ERROR_INVALID_ARGUMENT, "--output: a B-spline surface is written as .bspline");
   BSplineHandle s;
   check(linea_bspline_create_from_file(o.input.c_str(), s.out()), o.input);
-  std::vector<linea_charline_line_report> lines(targets.size() + 1);
+  std::vector<linea_charline_line_report> lines(targets.size() + limitings.size());
   linea_charline_report r;
   std::memset(&r, 0, sizeof(r));
   r.struct_size = sizeof(r);
@@ -267,7 +272,7 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
   for (int32_t k = 0; k < r.line_count; ++k) {
     const linea_charline_line_report& line = lines[static_cast<std::size_t>(k)];
     report["lines"].push_back(
-        {{"kind", k + 1 == r.line_count ? "limiting" : "target"},
+        {{"kind", static_cast<std::size_t>(k) < targets.size() ? "target" : "limiting"},
          {"max_relative_deviation", line.relative_deviation},
          {"constraints", line.position_constraints + line.tangency_constraints}});
   }
@@ -365,8 +370,10 @@ Command register_charline_command(CLI::App& parent) {
                   "Initial polyline on the surface (default: projected); the k-th --initial "
                   "belongs to the k-th --target")
       ->check(points_validator());
-  app->add_option("--limiting", o->limiting,
-                  "Closed limiting polyline \"x,y,z;...\" (the last point repeats the first)")
+  app->add_option("--limiting", o->limitings,
+                  "Closed limiting polyline \"x,y,z;...\" (the last point repeats the first); "
+                  "repeat for several: the area is inside an odd number of them (a line inside "
+                  "another cuts a hole)")
       ->required()
       ->check(points_validator());
   app->add_option("--law", o->law, "Distribution of the constraint points")
@@ -395,7 +402,7 @@ Command register_charline_command(CLI::App& parent) {
                            : "'" + value + "' is not A0,A1 (two angles in degrees, in (-90, 90))";
               },
               "A0,A1"));
-  app->add_option("--limiting-points", o->limiting_points, "Constraint points on the limiting line")
+  app->add_option("--limiting-points", o->limiting_points, "Constraint points on each limiting line")
       ->check(CLI::Range(3, 100000))
       ->capture_default_str();
   app->add_option("--tangency", o->tangency, "Lines that also impose tangency")

@@ -181,6 +181,20 @@ TEST(BadInputCharline, ApplyCharacterLine) {
   static const linea_charline_target extra_no_initial[] = {{extra_points, 2, nullptr, 3}};
   static const linea_charline_target extra_short_initial[] = {{extra_points, 2, extra_points, 1}};
   static const linea_charline_target extra_nan_initial[] = {{extra_points, 2, nan_target, 2}};
+  // Extra limiting lines, each with one thing wrong: a closed square inside
+  // the limiting circle is the good one.
+  static const double square[] = {1.6, 1.6, 0.0, 2.4, 1.6, 0.0, 2.4, 2.4, 0.0, 1.6, 2.4, 0.0, 1.6, 1.6, 0.0};
+  static const double nan_square[] = {1.6, 1.6, 0.0, 2.4, 1.6, 0.0, 2.4, nan, 0.0, 1.6, 2.4, 0.0, 1.6, 1.6, 0.0};
+  static const linea_charline_limiting limiting_good[] = {{square, 5}};
+  static const linea_charline_limiting limiting_null[] = {{nullptr, 5}};
+  static const linea_charline_limiting limiting_short[] = {{square, 3}};
+  static const linea_charline_limiting limiting_huge[] = {{square, huge}};
+  static const linea_charline_limiting limiting_nan[] = {{nan_square, 5}};
+  static const linea_charline_limiting limiting_open[] = {{square, 4}};  // the repeat left off
+  // Reaching the core's closedness check needs a first limiting line that is closed exactly.
+  static std::vector<double> closed_limiting;
+  closed_limiting.assign(limiting.begin(), limiting.end() - 3);
+  closed_limiting.insert(closed_limiting.end(), limiting.begin(), limiting.begin() + 3);
   struct Bad {
     const char* field;
     void (*change)(linea_charline_params&);
@@ -216,6 +230,18 @@ TEST(BadInputCharline, ApplyCharacterLine) {
       {"extra_targets[0].initial_count", [](linea_charline_params& p) { p.extra_targets = extra_no_initial; p.extra_target_count = 1; }},
       {"extra_targets[0].initial_count", [](linea_charline_params& p) { p.extra_targets = extra_short_initial; p.extra_target_count = 1; }},
       {"extra_targets[0].initial[4]", [](linea_charline_params& p) { p.extra_targets = extra_nan_initial; p.extra_target_count = 1; }},
+      {"params.extra_limiting:", [](linea_charline_params& p) { p.extra_limiting_count = 1; }},
+      {"extra_limiting_count", [](linea_charline_params& p) { p.extra_limiting = limiting_good; p.extra_limiting_count = huge; }},
+      {"extra_limiting_count", [](linea_charline_params& p) { p.extra_limiting = limiting_good; p.extra_limiting_count = 1001; }},
+      {"extra_limiting[0].points", [](linea_charline_params& p) { p.extra_limiting = limiting_null; p.extra_limiting_count = 1; }},
+      {"extra_limiting[0].count", [](linea_charline_params& p) { p.extra_limiting = limiting_short; p.extra_limiting_count = 1; }},
+      {"extra_limiting[0].count", [](linea_charline_params& p) { p.extra_limiting = limiting_huge; p.extra_limiting_count = 1; }},
+      {"extra_limiting[0].points[7]", [](linea_charline_params& p) { p.extra_limiting = limiting_nan; p.extra_limiting_count = 1; }},
+      {"extra_limiting[0].points: is not closed", [](linea_charline_params& p) {
+         p.limiting = closed_limiting.data();
+         p.extra_limiting = limiting_open;
+         p.extra_limiting_count = 1;
+       }},
       {"target_accuracy", [](linea_charline_params& p) { p.target_accuracy = nan; }},
       {"target_accuracy", [](linea_charline_params& p) { p.target_accuracy = -1e-3; }},
       {"target_accuracy", [](linea_charline_params& p) { p.target_accuracy = inf; }},
@@ -248,6 +274,12 @@ TEST(BadInputCharline, ApplyCharacterLine) {
     p.extra_targets = extra_good;
     p.extra_target_count = 1;
     report.line_capacity = 2;  // three lines now
+    expect_refused(linea_bspline_apply_character_line(h.bspline, &p, &report), LINEA_ERROR_BUFFER_TOO_SMALL,
+                   "3 lines");
+    p.extra_targets = nullptr;
+    p.extra_target_count = 0;
+    p.extra_limiting = limiting_good;
+    p.extra_limiting_count = 1;  // a target and two limiting lines: three again
     expect_refused(linea_bspline_apply_character_line(h.bspline, &p, &report), LINEA_ERROR_BUFFER_TOO_SMALL,
                    "3 lines");
   }

@@ -105,6 +105,48 @@ else()
   linea_check_fail(two_targets "two.json was not written")
 endif()
 
+# Two limiting lines: a circle inside the first cuts a hole, the area is the annulus between.
+# The report lists the target, then each limiting line.
+set(inner_circle "6.2,5,0;6.039,5.6,0;5.6,6.039,0;5,6.2,0;4.4,6.039,0;3.961,5.6,0;3.8,5,0;3.961,4.4,0;4.4,3.961,0;5,3.8,0;5.6,3.961,0;6.039,4.4,0;6.2,5,0")
+execute_process(COMMAND "${LINEA}" charline --input flat.bspline --target "7.2,4,0.2;7.3,5,0.2;7.2,6,0.2"
+                        --limiting "${circle}" --limiting "${inner_circle}" --limiting-points 24
+                        --points 5 --output annulus.bspline --report annulus.json
+  WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+  TIMEOUT 60)
+if(NOT status EQUAL 0 OR NOT EXISTS "${WORK_DIR}/annulus.json")
+  linea_check_fail(two_limiting "exit status ${status}: ${err}")
+else()
+  file(READ "${WORK_DIR}/annulus.json" json)
+  string(JSON count ERROR_VARIABLE json_error LENGTH "${json}" lines)
+  string(JSON kind0 ERROR_VARIABLE json_error GET "${json}" lines 0 kind)
+  string(JSON kind1 ERROR_VARIABLE json_error GET "${json}" lines 1 kind)
+  string(JSON kind2 ERROR_VARIABLE json_error GET "${json}" lines 2 kind)
+  string(JSON constraints2 ERROR_VARIABLE json_error GET "${json}" lines 2 constraints)
+  string(JSON deviation0 ERROR_VARIABLE json_error GET "${json}" lines 0 max_relative_deviation)
+  string(JSON deviation2 ERROR_VARIABLE json_error GET "${json}" lines 2 max_relative_deviation)
+  if(NOT count EQUAL 3 OR NOT kind0 STREQUAL "target" OR NOT kind1 STREQUAL "limiting"
+     OR NOT kind2 STREQUAL "limiting" OR constraints2 LESS 24 OR deviation0 GREATER 0.001
+     OR deviation2 GREATER 0.001)
+    linea_check_fail(two_limiting_report
+      "lines: ${count} (${kind0}, ${kind1}, ${kind2}), lines[2]: ${constraints2} constraints, deviations ${deviation0}, ${deviation2}")
+  else()
+    message(STATUS "ok   two_limiting")
+  endif()
+endif()
+
+# A target crossing the hole lies outside the area: refused, nothing written.
+execute_process(COMMAND "${LINEA}" charline --input flat.bspline --target "${target_line}"
+                        --limiting "${circle}" --limiting "${inner_circle}" --output hole.bspline
+  WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+  TIMEOUT 60)
+if(status EQUAL 0 OR NOT err MATCHES "params.target: .*outside the limiting lines' area")
+  linea_check_fail(target_in_hole "exit status ${status}, stderr: ${err}")
+elseif(EXISTS "${WORK_DIR}/hole.bspline")
+  linea_check_fail(target_in_hole_file "a refused command wrote hole.bspline")
+else()
+  message(STATUS "ok   target_in_hole")
+endif()
+
 # Sliding points with a turning tangent plane.
 execute_process(COMMAND "${LINEA}" charline --input flat.bspline --target "${target_line}"
                         --initial "4,4.8,0;6,4.8,0" --sliding --tangency target --twist 0,10

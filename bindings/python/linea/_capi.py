@@ -208,6 +208,13 @@ class linea_charline_target(Structure):
     ]
 
 
+class linea_charline_limiting(Structure):
+    _fields_ = [
+        ("points", c_double_p),
+        ("count", c_size_t),
+    ]
+
+
 class linea_charline_params(Structure):
     _fields_ = [
         ("struct_size", c_size_t),
@@ -231,6 +238,8 @@ class linea_charline_params(Structure):
         ("target_accuracy", c_double),
         ("twist_start", c_double),
         ("twist_end", c_double),
+        ("extra_limiting", POINTER(linea_charline_limiting)),
+        ("extra_limiting_count", c_size_t),
     ]
 
 
@@ -441,7 +450,7 @@ FUNCTIONS = {
 STRUCTS = {cls.__name__: cls for cls in (
     linea_surface_options, linea_surface_info, linea_portion, linea_sweep_params,
     linea_edit_summary, linea_pattern_transform, linea_render_options, linea_field_options,
-    linea_field_statistics, linea_charline_target, linea_charline_params,
+    linea_field_statistics, linea_charline_target, linea_charline_limiting, linea_charline_params,
     linea_charline_line_report, linea_charline_report, linea_feature_info)}
 
 

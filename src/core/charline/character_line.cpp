@@ -157,6 +157,51 @@ PlannedPoint plan_point(const bspline::BSplineSurface& surface, const PlannedLin
   return result;
 }
 
+namespace {
+
+// One limiting line, checked (closed, deduplicated closing point) and
+// planned; its (u, v) polygon is appended to `area`. Errors are named
+// `prefix` + "line" / "count".
+PlannedLine plan_limiting(const bspline::BSplineSurface& surface, const LimitingLine& input,
+                          const std::string& name, const std::string& prefix,
+                          fdm::ParamArea& area) {
+  curves::Polyline limit = input.line;
+  for (std::size_t k = 0; k < limit.points.size(); ++k) {
+    if (!curves::is_finite(limit.points[k])) {
+      fail(prefix + "line: point " + std::to_string(k) + " is not finite");
+    }
+  }
+  if (!limit.closed) {
+    if (limit.points.size() >= 4 && limit.points.front() == limit.points.back()) {
+      limit.points.pop_back();
+      limit.closed = true;
+    } else {
+      fail(prefix + "line: is not closed (set closed, or repeat the first point at the end)");
+    }
+  }
+  if (limit.points.size() < 3) fail(prefix + "line: needs at least 3 points");
+
+  PlannedLine limiting;
+  limiting.name = name;
+  limiting.limiting = true;
+  limiting.geometry = limit;
+  limiting.condition = input.tangency ? Condition::position_tangency : Condition::position;
+  const std::vector<LinePoint> limit_points =
+      distribute_named(limit, input.law, input.count, prefix + "line", prefix + "count");
+  std::vector<fdm::ParamPoint> polygon;
+  for (const Vec3& p : limit.points) {
+    const SurfaceProjection projection = project_point(surface, p);
+    polygon.push_back({projection.u, projection.v});
+  }
+  area.push_back(std::move(polygon));
+  for (const LinePoint& lp : limit_points) {
+    limiting.points.push_back(plan_point(surface, limiting, lp.fraction, input.tangency));
+  }
+  return limiting;
+}
+
+}  // namespace
+
 FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
                          const CharacterLineFeature& feature) {
   if (feature.targets.empty()) fail("targets: at least one target line is needed");
@@ -171,40 +216,18 @@ FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
     check_target_settings(feature.targets[k], "targets[" + std::to_string(k) + "].");
   }
 
-  // The limiting line: closed, deduplicated closing point.
-  curves::Polyline limit = feature.limiting.line;
-  for (std::size_t k = 0; k < limit.points.size(); ++k) {
-    if (!curves::is_finite(limit.points[k])) {
-      fail("limiting.line: point " + std::to_string(k) + " is not finite");
-    }
-  }
-  if (!limit.closed) {
-    if (limit.points.size() >= 4 && limit.points.front() == limit.points.back()) {
-      limit.points.pop_back();
-      limit.closed = true;
-    } else {
-      fail("limiting.line: is not closed (set closed, or repeat the first point at the end)");
-    }
-  }
-  if (limit.points.size() < 3) fail("limiting.line: needs at least 3 points");
-
   FeaturePlan plan;
-  PlannedLine limiting;
-  limiting.name = "limiting";
-  limiting.limiting = true;
-  limiting.geometry = limit;
-  limiting.condition =
-      feature.limiting.tangency ? Condition::position_tangency : Condition::position;
-  const std::vector<LinePoint> limit_points = distribute_named(
-      limit, feature.limiting.law, feature.limiting.count, "limiting.line", "limiting.count");
-  for (const Vec3& p : limit.points) {
-    const SurfaceProjection projection = project_point(surface, p);
-    plan.area.push_back({projection.u, projection.v});
+  std::vector<PlannedLine> limiting;
+  limiting.push_back(
+      plan_limiting(surface, feature.limiting, "limiting", "limiting.", plan.area));
+  for (std::size_t k = 0; k < feature.extra_limiting.size(); ++k) {
+    limiting.push_back(plan_limiting(surface, feature.extra_limiting[k],
+                                     "limiting " + std::to_string(k + 1),
+                                     "extra_limiting[" + std::to_string(k) + "].", plan.area));
   }
-  for (const LinePoint& lp : limit_points) {
-    limiting.points.push_back(
-        plan_point(surface, limiting, lp.fraction, feature.limiting.tangency));
-  }
+  const char* area_name = limiting.size() == 1
+                              ? "the limiting line's area"
+                              : "the limiting lines' area (inside an odd number of them)";
 
   for (std::size_t k = 0; k < feature.targets.size(); ++k) {
     const TargetLine& t = feature.targets[k];
@@ -241,17 +264,17 @@ FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
           t.condition == Condition::position_tangency && j >= relaxed && j < count - relaxed;
       PlannedPoint p =
           plan_point(surface, line, points[static_cast<std::size_t>(j)].fraction, tangency);
-      if (!inside_polygon(plan.area, p.u, p.v)) {
-        fail(prefix + "target: constraint point " + std::to_string(j) +
-             " at (u, v) = " + uv_text(p.u, p.v) + " lies outside the limiting line's area");
+      if (!fdm::inside_area(plan.area, {p.u, p.v})) {
+        fail(prefix + "target: constraint point " + std::to_string(j) + " at (u, v) = " +
+             uv_text(p.u, p.v) + " lies outside " + area_name);
       }
       line.points.push_back(p);
     }
     plan.lines.push_back(std::move(line));
   }
-  plan.lines.push_back(std::move(limiting));
+  for (PlannedLine& line : limiting) plan.lines.push_back(std::move(line));
 
-  plan.fixed = fdm::fixed_outside_polygon(surface, plan.area, feature.influence_threshold);
+  plan.fixed = fdm::fixed_outside_area(surface, plan.area, feature.influence_threshold);
   const int rows = feature.border_rows;
   for (int i = 0; i < surface.count_u(); ++i) {
     for (int j = 0; j < surface.count_v(); ++j) {

@@ -61,7 +61,9 @@ struct TargetLine {
 };
 
 // A closed line on (or near) the surface bounding the deformation area: its
-// points stay where they are on the original surface.
+// points stay where they are on the original surface. With several limiting
+// lines the area is the region inside an odd number of them (even-odd rule):
+// a line inside another cuts a hole, disjoint lines bound separate areas.
 struct LimitingLine {
   curves::Polyline line;  // closed (or open with the last point equal to the first)
   DistributionLaw law = DistributionLaw::arc_length;
@@ -71,7 +73,8 @@ struct LimitingLine {
 
 struct CharacterLineFeature {
   std::vector<TargetLine> targets;
-  LimitingLine limiting;
+  LimitingLine limiting;                    // the first limiting line
+  std::vector<LimitingLine> extra_limiting;  // more limiting lines (holes, other areas)
   fdm::Topology topology = fdm::Topology::grid;
   double force_density = 1.0;
   // fdm::fixed_outside_polygon's threshold: 0 = the exact support test.
@@ -96,7 +99,7 @@ struct PlannedPoint {
 
 // A line with its constraint points sorted by fraction.
 struct PlannedLine {
-  std::string name;  // "target 0", "limiting"
+  std::string name;  // "target 0", "limiting", "limiting 1" (extra_limiting[0]), ...
   bool limiting = false;
   curves::Polyline geometry;                // what the deformed surface must contain
   std::optional<curves::Polyline> initial;  // target lines only
@@ -110,8 +113,8 @@ struct PlannedLine {
 
 // Everything the solve needs, validated.
 struct FeaturePlan {
-  std::vector<PlannedLine> lines;     // the targets in order, then the limiting line
-  std::vector<fdm::ParamPoint> area;  // the limiting line's (u, v) polygon
+  std::vector<PlannedLine> lines;  // the targets in order, then the limiting lines
+  fdm::ParamArea area;             // every limiting line's (u, v) polygon, in order
   std::vector<bool> fixed;            // per control point
 };
 
@@ -119,13 +122,14 @@ struct FeaturePlan {
 // is changed, the inputs are const): Error(invalid_argument) naming the
 // parameter: "targets: ..." (none), "targets[K].target: ..." (fewer than 2
 // points, non-finite, zero length, or a constraint point outside the
-// limiting line's area), "targets[K].initial: ...", "targets[K].count: ...",
+// area: inside an odd number of the limiting lines), "targets[K].initial: ...", "targets[K].count: ...",
 // "targets[K].accuracy: ..." (not finite, < 0, or needing more than
 // max_accuracy_points), "targets[K].twist_start: ..." / "twist_end: ..."
 // (not finite, |angle| >= pi/2, or a twist without tangency),
 // "targets[K].slid: ..." (not sorted by fraction or not finite),
 // "targets[K].relaxation: ...", "limiting.line: ..." (not closed, fewer than
-// 3 points, non-finite, zero length), "limiting.count: ...",
+// 3 points, non-finite, zero length), "limiting.count: ...", the same for
+// "extra_limiting[K].line: ..." / "extra_limiting[K].count: ...",
 // "influence_threshold: ...", "border_rows: ...", "force_density: ...".
 FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
                          const CharacterLineFeature& feature);

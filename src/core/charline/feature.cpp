@@ -38,15 +38,17 @@ bool is_refusal(const Error& error) {
          std::string(error.what()).rfind("constraints: ", 0) == 0;
 }
 
-// refine_area over the (u, v) box of a polygon.
+// refine_area over the (u, v) box of the area's polygons together.
 bspline::BSplineSurface refine_box_of(const bspline::BSplineSurface& surface,
-                                    const std::vector<fdm::ParamPoint>& area, int& added) {
-  double u0 = area[0][0], u1 = u0, v0 = area[0][1], v1 = v0;
-  for (const fdm::ParamPoint& p : area) {
-    u0 = std::min(u0, p[0]);
-    u1 = std::max(u1, p[0]);
-    v0 = std::min(v0, p[1]);
-    v1 = std::max(v1, p[1]);
+                                    const fdm::ParamArea& area, int& added) {
+  double u0 = area[0][0][0], u1 = u0, v0 = area[0][0][1], v1 = v0;
+  for (const std::vector<fdm::ParamPoint>& polygon : area) {
+    for (const fdm::ParamPoint& p : polygon) {
+      u0 = std::min(u0, p[0]);
+      u1 = std::max(u1, p[0]);
+      v0 = std::min(v0, p[1]);
+      v1 = std::max(v1, p[1]);
+    }
   }
   return refine_area(surface, u0, u1, v0, v1, added);
 }
@@ -109,7 +111,7 @@ CharacterLineResult apply_character_line(const bspline::BSplineSurface& surface,
                         (sane == !wild(best->adaptive, options) &&
                          largest(adaptive) < largest(best->adaptive));
     const StopReason reason = adaptive.reason;
-    std::vector<fdm::ParamPoint> area = plan.area;
+    fdm::ParamArea area = plan.area;
     if (better) {
       best = CharacterLineResult{current, std::move(deformed), std::move(plan), std::move(adaptive),
                                  std::move(report)};

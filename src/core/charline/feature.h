@@ -28,7 +28,7 @@ bspline::BSplineSurface refine_area(const bspline::BSplineSurface& surface, doub
 // solve_adaptive and make_report. Knot-insertion fallback (SPEC §3.9): when
 // the adaptive loop stops with no_progress (the points cannot be made
 // denser or the solver finds them over-constrained: the area has too few
-// control points), the spans inside the limiting line's (u, v) box are
+// control points), the spans inside the limiting lines' (u, v) box are
 // halved, the network is rebuilt and the feature solved again, at most
 // `max_refinements` times; report.knots_added counts the knots. The best
 // attempt (lowest largest deviation) is returned. `surface` is not changed;

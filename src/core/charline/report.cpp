@@ -37,7 +37,7 @@ FeatureReport make_report(const bspline::BSplineSurface& deformed, const Feature
   }
   double k_min = std::numeric_limits<double>::infinity();
   double k_max = -std::numeric_limits<double>::infinity();
-  for (const fdm::ParamPoint& uv : fdm::sample_polygon(deformed, plan.area, samples_per_span)) {
+  for (const fdm::ParamPoint& uv : fdm::sample_area(deformed, plan.area, samples_per_span)) {
     if (!deformed.try_normal(uv[0], uv[1])) continue;
     const double k = deformed.curvature(uv[0], uv[1]).gaussian;
     k_min = std::min(k_min, k);

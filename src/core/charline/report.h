@@ -21,7 +21,7 @@ struct LineReport {
 };
 
 struct FeatureReport {
-  std::vector<LineReport> lines;  // in plan order: the targets, then the limiting line
+  std::vector<LineReport> lines;  // in plan order: the targets, then the limiting lines
   double diagonal = 0.0;          // of the original control net's bounding box
   int solve_iterations = 0;       // over all solves
   int adaptive_steps = 0;

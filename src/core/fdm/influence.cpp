@@ -20,15 +20,22 @@ void check_threshold(double threshold) {
   }
 }
 
-void check_polygon(const bspline::BSplineSurface& s, const std::vector<ParamPoint>& polygon) {
-  if (polygon.size() < 3) {
-    throw Error(Status::invalid_argument, "polygon: " + std::to_string(polygon.size()) +
-                                              " vertices cannot enclose an area (3 or more)");
-  }
-  for (std::size_t k = 0; k < polygon.size(); ++k) {
-    const std::string name = "polygon[" + std::to_string(k) + "]";
-    bspline::detail::check_parameter(name + ".u", polygon[k][0], s.u_start(), s.u_end());
-    bspline::detail::check_parameter(name + ".v", polygon[k][1], s.v_start(), s.v_end());
+// `polygon` names the single polygon of the polygon entry points; an area's
+// polygons are named "area[K]".
+void check_area(const bspline::BSplineSurface& s, const ParamArea& area, bool single) {
+  if (area.empty()) throw Error(Status::invalid_argument, "area: no polygon bounds an area");
+  for (std::size_t a = 0; a < area.size(); ++a) {
+    const std::vector<ParamPoint>& polygon = area[a];
+    const std::string name = single ? "polygon" : "area[" + std::to_string(a) + "]";
+    if (polygon.size() < 3) {
+      throw Error(Status::invalid_argument, name + ": " + std::to_string(polygon.size()) +
+                                                " vertices cannot enclose an area (3 or more)");
+    }
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      const std::string vertex = name + "[" + std::to_string(k) + "]";
+      bspline::detail::check_parameter(vertex + ".u", polygon[k][0], s.u_start(), s.u_end());
+      bspline::detail::check_parameter(vertex + ".v", polygon[k][1], s.v_start(), s.v_end());
+    }
   }
 }
 
@@ -45,6 +52,16 @@ bool inside(const std::vector<ParamPoint>& polygon, const ParamPoint& p) {
   }
   return in;
 }
+
+}  // namespace
+
+bool inside_area(const ParamArea& area, const ParamPoint& p) {
+  bool in = false;
+  for (const std::vector<ParamPoint>& polygon : area) in = in != inside(polygon, p);
+  return in;
+}
+
+namespace {
 
 // Does the segment a-b meet the open box (lo, hi)? Liang–Barsky clipping
 // with strict bounds: the box is open because a basis function vanishes on
@@ -69,14 +86,17 @@ bool segment_meets_open_box(const ParamPoint& a, const ParamPoint& b, const Para
   return point_like || t_min < t_max;
 }
 
-bool polygon_meets_open_box(const std::vector<ParamPoint>& polygon, const ParamPoint& lo,
-                            const ParamPoint& hi) {
+// An edge crossing the open box has area points on one of its sides inside
+// the box (crossing an edge flips the even-odd parity).
+bool area_meets_open_box(const ParamArea& area, const ParamPoint& lo, const ParamPoint& hi) {
   if (!(lo[0] < hi[0] && lo[1] < hi[1])) return false;  // an empty support
-  for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++) {
-    if (segment_meets_open_box(polygon[b], polygon[a], lo, hi)) return true;
+  for (const std::vector<ParamPoint>& polygon : area) {
+    for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++) {
+      if (segment_meets_open_box(polygon[b], polygon[a], lo, hi)) return true;
+    }
   }
   // No edge crosses the box: it lies wholly inside or wholly outside.
-  return inside(polygon, {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])});
+  return inside_area(area, {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])});
 }
 
 // The distinct knot values (span borders) of a knot vector.
@@ -121,10 +141,10 @@ std::vector<bool> fixed_outside_samples(const bspline::BSplineSurface& surface,
   return fixed_from_influence(max_influence(surface, samples), threshold);
 }
 
-std::vector<ParamPoint> sample_polygon(const bspline::BSplineSurface& surface,
-                                       const std::vector<ParamPoint>& polygon,
+namespace {
+
+std::vector<ParamPoint> sample_checked(const bspline::BSplineSurface& surface, const ParamArea& area,
                                        int samples_per_span) {
-  check_polygon(surface, polygon);
   if (samples_per_span < 1 || samples_per_span > 1000) {
     throw Error(Status::invalid_argument,
                 "samples_per_span: " + std::to_string(samples_per_span) + " is not in 1..1000");
@@ -140,7 +160,7 @@ std::vector<ParamPoint> sample_polygon(const bspline::BSplineSurface& surface,
         for (int s = 0; s < n; ++s) {
           const ParamPoint p{bu[a] + (bu[a + 1] - bu[a]) * (r + 0.5) / n,
                              bv[b] + (bv[b + 1] - bv[b]) * (s + 0.5) / n};
-          if (inside(polygon, p)) samples.push_back(p);
+          if (inside_area(area, p)) samples.push_back(p);
         }
       }
     }
@@ -150,28 +170,27 @@ std::vector<ParamPoint> sample_polygon(const bspline::BSplineSurface& surface,
   double min_dv = surface.v_end() - surface.v_start();
   for (std::size_t a = 0; a + 1 < bu.size(); ++a) min_du = std::min(min_du, bu[a + 1] - bu[a]);
   for (std::size_t b = 0; b + 1 < bv.size(); ++b) min_dv = std::min(min_dv, bv[b + 1] - bv[b]);
-  for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++) {
-    const ParamPoint& p0 = polygon[b];
-    const ParamPoint& p1 = polygon[a];
-    const double spans =
-        std::max(std::abs(p1[0] - p0[0]) / min_du, std::abs(p1[1] - p0[1]) / min_dv);
-    const int steps = std::max(1, static_cast<int>(std::ceil(std::min(spans * n, 1e5))));
-    for (int t = 0; t < steps; ++t) {
-      const double f = static_cast<double>(t) / steps;
-      samples.push_back({p0[0] + f * (p1[0] - p0[0]), p0[1] + f * (p1[1] - p0[1])});
+  for (const std::vector<ParamPoint>& polygon : area) {
+    for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++) {
+      const ParamPoint& p0 = polygon[b];
+      const ParamPoint& p1 = polygon[a];
+      const double spans =
+          std::max(std::abs(p1[0] - p0[0]) / min_du, std::abs(p1[1] - p0[1]) / min_dv);
+      const int steps = std::max(1, static_cast<int>(std::ceil(std::min(spans * n, 1e5))));
+      for (int t = 0; t < steps; ++t) {
+        const double f = static_cast<double>(t) / steps;
+        samples.push_back({p0[0] + f * (p1[0] - p0[0]), p0[1] + f * (p1[1] - p0[1])});
+      }
     }
   }
   return samples;
 }
 
-std::vector<bool> fixed_outside_polygon(const bspline::BSplineSurface& surface,
-                                        const std::vector<ParamPoint>& polygon, double threshold,
-                                        int samples_per_span) {
-  check_threshold(threshold);
-  check_polygon(surface, polygon);
+std::vector<bool> fixed_checked(const bspline::BSplineSurface& surface, const ParamArea& area,
+                                double threshold, int samples_per_span) {
   if (threshold > 0.0) {
     return fixed_from_influence(
-        max_influence(surface, sample_polygon(surface, polygon, samples_per_span)), threshold);
+        max_influence(surface, sample_checked(surface, area, samples_per_span)), threshold);
   }
   const bspline::KnotVector& ku = surface.knots_u();
   const bspline::KnotVector& kv = surface.knots_v();
@@ -183,11 +202,45 @@ std::vector<bool> fixed_outside_polygon(const bspline::BSplineSurface& surface,
       const ParamPoint lo{ku[static_cast<std::size_t>(i)], kv[static_cast<std::size_t>(j)]};
       const ParamPoint hi{ku[static_cast<std::size_t>(i + p + 1)],
                           kv[static_cast<std::size_t>(j + q + 1)]};
-      if (polygon_meets_open_box(polygon, lo, hi))
+      if (area_meets_open_box(area, lo, hi))
         fixed[static_cast<std::size_t>(surface.index(i, j))] = false;
     }
   }
   return fixed;
+}
+
+}  // namespace
+
+std::vector<ParamPoint> sample_polygon(const bspline::BSplineSurface& surface,
+                                       const std::vector<ParamPoint>& polygon,
+                                       int samples_per_span) {
+  const ParamArea area{polygon};
+  check_area(surface, area, true);
+  return sample_checked(surface, area, samples_per_span);
+}
+
+std::vector<ParamPoint> sample_area(const bspline::BSplineSurface& surface, const ParamArea& area,
+                                    int samples_per_span) {
+  check_area(surface, area, false);
+  return sample_checked(surface, area, samples_per_span);
+}
+
+
+
+std::vector<bool> fixed_outside_polygon(const bspline::BSplineSurface& surface,
+                                        const std::vector<ParamPoint>& polygon, double threshold,
+                                        int samples_per_span) {
+  check_threshold(threshold);
+  const ParamArea area{polygon};
+  check_area(surface, area, true);
+  return fixed_checked(surface, area, threshold, samples_per_span);
+}
+
+std::vector<bool> fixed_outside_area(const bspline::BSplineSurface& surface, const ParamArea& area,
+                                     double threshold, int samples_per_span) {
+  check_threshold(threshold);
+  check_area(surface, area, false);
+  return fixed_checked(surface, area, threshold, samples_per_span);
 }
 
 }  // namespace linea::fdm

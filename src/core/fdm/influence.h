@@ -10,6 +10,14 @@ namespace linea::fdm {
 
 using ParamPoint = std::array<double, 2>;  // (u, v)
 
+// A deformation area bounded by several closed parametric polygons: the
+// region inside an odd number of them (even-odd rule), so a polygon inside
+// another makes a hole and disjoint polygons make separate areas.
+using ParamArea = std::vector<std::vector<ParamPoint>>;
+
+// Is `p` inside an odd number of the area's polygons?
+bool inside_area(const ParamArea& area, const ParamPoint& p);
+
 // The largest value of each control point's basis function R_k (rational
 // if the surface is) over the sample points: one value per node, in the
 // net's flat order. A node whose function vanishes at every sample gets 0.
@@ -43,5 +51,14 @@ std::vector<bool> fixed_outside_polygon(const bspline::BSplineSurface& surface,
 std::vector<ParamPoint> sample_polygon(const bspline::BSplineSurface& surface,
                                        const std::vector<ParamPoint>& polygon,
                                        int samples_per_span = 8);
+
+// fixed_outside_polygon and sample_polygon for an area of several polygons
+// (the region by the even-odd rule; every polygon's edges are sampled).
+// Errors name the polygon: "area: ..." (none), "area[K]: ..." (fewer than 3
+// vertices), "area[K][J].u" / ".v" (outside the parameter domain).
+std::vector<bool> fixed_outside_area(const bspline::BSplineSurface& surface, const ParamArea& area,
+                                     double threshold = 0.0, int samples_per_span = 8);
+std::vector<ParamPoint> sample_area(const bspline::BSplineSurface& surface, const ParamArea& area,
+                                    int samples_per_span = 8);
 
 }  // namespace linea::fdm
