@@ -232,7 +232,7 @@ TEST(OutOfMemory, InsertSweep) {
 // `call` inserts into the copy it is given and returns its status; `check`
 // looks at the edits of a successful call.
 template <typename Call, typename Check>
-void fail_every_allocation_on_a_fresh_copy(linea_surface base, int members, Call call, Check check) {
+void fail_every_allocation_on_a_fresh_copy(linea_surface base, long max_absorbed, Call call, Check check) {
   auto attempt = [&](long fail, bool checked) {
     linea_surface s = nullptr;
     EXPECT_EQ(linea_surface_clone(base, &s), LINEA_OK);
@@ -257,8 +257,9 @@ void fail_every_allocation_on_a_fresh_copy(linea_surface base, int members, Call
   long succeeded = 0;
   for (long n = 1; n <= total && !::testing::Test::HasFailure(); ++n)
     if (attempt(n, true) == LINEA_OK) ++succeeded;
-  // Only the id table's update may be absorbed: a handful of allocations a member.
-  EXPECT_LE(succeeded, 12 * members) << "of " << total;
+  // Only the id table's update may be absorbed: a handful of allocations a
+  // member, one per vertex for a level-k insertion (whose edit renames them all).
+  EXPECT_LE(succeeded, max_absorbed) << "of " << total;
 }
 
 TEST(OutOfMemory, InsertSweepEveryAllocationOnAFreshCopy) {
@@ -277,7 +278,7 @@ TEST(OutOfMemory, InsertSweepEveryAllocationOnAFreshCopy) {
   linea_edit edit = nullptr;
   linea_diagnostics d = nullptr;
   fail_every_allocation_on_a_fresh_copy(
-      base, 1,
+      base, 12,
       [&](linea_surface s) {
         edit = nullptr;
         d = nullptr;
@@ -308,7 +309,40 @@ TEST(OutOfMemory, FirstInsertSweepEveryAllocationOnAFreshCopy) {
   p.directrix_count = 3;
   linea_edit edit = nullptr;
   fail_every_allocation_on_a_fresh_copy(
-      base, 1,
+      base, 12,
+      [&](linea_surface s) {
+        edit = nullptr;
+        return linea_surface_insert_sweep(s, &p, &edit, nullptr);
+      },
+      [&](linea_surface s) {
+        expect_edit_matches_surface(edit, s);
+        linea_edit_release(edit);
+      });
+  linea_surface_release(base);
+}
+
+// An insertion at level 1 builds its whole new surface aside and moves it in.
+// It refines, so OpenSubdiv's leaks on failure are kept from LeakSanitizer.
+TEST(OutOfMemory, LevelOneInsertSweepEveryAllocationOnAFreshCopy) {
+  const LeaksIgnored ignored(true);
+  linea_surface base = create(flat_grid(4, 2));
+  ASSERT_EQ(linea_surface_refine(base, 1), LINEA_OK);
+  const int32_t control_path[] = {6, 7, 8};
+  size_t count = 0;
+  ASSERT_EQ(linea_surface_level_path(base, 1, control_path, 3, 0, nullptr, 0, &count), LINEA_OK);
+  std::vector<int32_t> path(count);
+  ASSERT_EQ(linea_surface_level_path(base, 1, control_path, 3, 0, path.data(), path.size(), &count), LINEA_OK);
+  const double section[] = {-0.2, 0, 0, 0, 0, 0.2, 0.2, 0, 0};
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = section;
+  p.section_point_count = 3;
+  p.directrix = path.data();
+  p.directrix_count = path.size();
+  p.insertion_level = 1;
+  linea_edit edit = nullptr;
+  fail_every_allocation_on_a_fresh_copy(
+      base, 100,
       [&](linea_surface s) {
         edit = nullptr;
         return linea_surface_insert_sweep(s, &p, &edit, nullptr);
@@ -335,7 +369,7 @@ TEST(OutOfMemory, InsertSweepPatternEveryAllocationOnAFreshCopy) {
   linea_edit edits[2] = {nullptr, nullptr};
   linea_diagnostics d = nullptr;
   fail_every_allocation_on_a_fresh_copy(
-      base, 2,
+      base, 24,
       [&](linea_surface s) {
         edits[0] = edits[1] = nullptr;
         d = nullptr;
@@ -369,7 +403,7 @@ TEST(OutOfMemory, InsertSweepGeneratedPatternEveryAllocationOnAFreshCopy) {
   t.step[0] = 6.0;  // the grid's vertices are one unit apart: columns 1-3, then 7-9
   linea_edit edits[2] = {nullptr, nullptr};
   fail_every_allocation_on_a_fresh_copy(
-      base, 2,
+      base, 24,
       [&](linea_surface s) {
         edits[0] = edits[1] = nullptr;
         return linea_surface_insert_sweep_generated_pattern(s, &p, 2, &t, edits, nullptr);
