@@ -166,17 +166,18 @@ LINEA_API linea_status linea_surface_feature_set_params(linea_surface surface, s
     auto& handle = surface_of(surface);
     require_sweep(entry_of(handle, index), index);
     const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
-    auto list = diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr;
+    // The diagnostics handle is made and registered before the edit, so that
+    // nothing allocates once the surface has changed.
+    linea::capi::PendingHandle<linea_diagnostics_t> list(
+        diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr, HandleKind::diagnostics);
     std::vector<sweep::Diagnostic> found = handle.model.set_params(handle.surface, index, feature);
     if (!found.empty()) {
       const std::string message = failure_message(found);
-      if (list) {
-        list->items = std::move(found);
-        linea::capi::publish(std::move(list), HandleKind::diagnostics, diagnostics);
-      }
+      if (list.get()) list.get()->items = std::move(found);
+      list.publish(diagnostics);
       throw Error(Status::invalid_argument, message);
     }
-    if (list) linea::capi::publish(std::move(list), HandleKind::diagnostics, diagnostics);
+    list.publish(diagnostics);
   });
 }
 

@@ -295,6 +295,37 @@ TEST(OutOfMemory, InsertSweepEveryAllocationOnAFreshCopy) {
   linea_surface_release(base);
 }
 
+// Editing a feature's parameters: the diagnostics handle is made before the
+// edit, so an OUT_OF_MEMORY answer means nothing changed. Some allocations
+// after the commit (the id table, as for an insertion) are absorbed.
+TEST(OutOfMemory, FeatureSetParamsEveryAllocationOnAFreshCopy) {
+  linea_surface base = create(grid(6, 4, [](int i, int j) { return 0.05 * i * j; }));
+  const double section[] = {-0.3, 0, 0, 0, 0, 0.3, 0.3, 0, 0};
+  const int32_t path[] = {15, 16, 17};
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = section;
+  p.section_point_count = 3;
+  p.directrix = path;
+  p.directrix_count = 3;
+  ASSERT_EQ(linea_surface_insert_sweep(base, &p, nullptr, nullptr), LINEA_OK);
+  p.k = 1.5;  // a bit higher: the edit a stylist makes most
+  linea_diagnostics d = nullptr;
+  fail_every_allocation_on_a_fresh_copy(
+      base, 1000,
+      [&](linea_surface s) {
+        d = nullptr;
+        return linea_surface_feature_set_params(s, 0, &p, &d);
+      },
+      [&](linea_surface) {
+        size_t count = 1;
+        EXPECT_EQ(linea_diagnostics_count(d, &count), LINEA_OK);
+        EXPECT_EQ(count, 0u);
+        linea_diagnostics_release(d);
+      });
+  linea_surface_release(base);
+}
+
 // The first insertion of a surface starts its history (the base is kept):
 // every allocation of that too.
 TEST(OutOfMemory, FirstInsertSweepEveryAllocationOnAFreshCopy) {
