@@ -1028,8 +1028,7 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
  * vertex) when it keeps one; the refined level is refined again. The
  * params are those of linea_bspline_apply_character_line(); knots_auto has
  * no meaning on a mesh and the report's knots_added is 0. On failure nothing
- * changes; ::LINEA_ERROR_UNSUPPORTED for a scheme other than Catmull-Clark,
- * and for extra_limiting lines (one limiting line bounds the area here).
+ * changes; ::LINEA_ERROR_UNSUPPORTED for a scheme other than Catmull-Clark.
  * @param surface the Catmull-Clark surface to deform.
  * @param params the character line, initialised by linea_charline_params_init().
  * @param report NULL, or receives the report (set its struct_size first). */

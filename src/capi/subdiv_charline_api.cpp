@@ -46,10 +46,6 @@ LINEA_API linea_status linea_surface_apply_character_line(linea_surface surface,
     // The B-spline variant's sliding points, tangent-plane law and
     // accuracy-driven counts are not built on limit surfaces yet: refused by
     // name rather than ignored.
-    if (!request.feature.extra_limiting.empty())
-      throw Error(Status::unsupported,
-                  "params.extra_limiting: several limiting lines are not supported on a subdivision "
-                  "surface (one limiting line bounds the area)");
     const linea::charline::TargetLine& settings = request.feature.targets.front();
     if (settings.sliding)
       throw Error(Status::unsupported, "params.sliding: sliding points are not supported on a subdivision surface");

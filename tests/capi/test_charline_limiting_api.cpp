@@ -1,4 +1,4 @@
-// C API tests of several limiting lines: an annulus, two disjoint areas, older structs, the subdivision refusal.
+// C API tests of several limiting lines: an annulus, two disjoint areas, older structs, a subdivision surface.
 #include <linea/linea.h>
 
 #include <gtest/gtest.h>
@@ -236,31 +236,68 @@ TEST(CharlineLimitingApi, AnOlderStructHasOneLimitingLine) {
   EXPECT_NE(height(g.s, 0.5, 0.5), 0.0);
 }
 
-TEST(CharlineLimitingApi, SubdivisionSurfaceRefusesExtraLimitingLines) {
+// On a Catmull-Clark limit surface: an annulus about (6, 6) on a 12 x 12 unit grid. The control
+// vertices near the centre only reach the limit surface within 2 sqrt(2) of it, inside the hole.
+TEST(CharlineLimitingApi, SubdivisionSurfaceAnnulus) {
   using namespace linea::test;
   const TestMesh m = flat_grid(12, 12);
   SurfaceGuard s{create(m)};
-  const double target[] = {4.0, 5.0, 0.3, 8.0, 7.0, 0.6};
-  const std::vector<double> limiting = circle(6, 6, 4, 48);
-  const std::vector<double> inner = circle(6, 6, 1, 24);
+  std::vector<double> target;
+  for (int k = 0; k < 7; ++k) {
+    const double t = -0.5 + k / 6.0;
+    target.insert(target.end(), {6 + 4.25 * std::cos(t), 6 + 4.25 * std::sin(t), 0.3});
+  }
+  std::vector<double> outer, inner;
+  for (int k = 0; k <= 48; ++k) {
+    const double t = 2.0 * M_PI * (k % 48) / 48;
+    outer.insert(outer.end(), {6 + 5.5 * std::cos(t), 6 + 5.5 * std::sin(t), 0.0});
+    inner.insert(inner.end(), {6 + 3.0 * std::cos(t), 6 + 3.0 * std::sin(t), 0.0});
+  }
   const linea_charline_limiting hole[] = {{inner.data(), inner.size() / 3}};
   linea_charline_params p;
   ASSERT_EQ(linea_charline_params_init(&p), LINEA_OK);
-  p.target = target;
-  p.target_count = 2;
-  p.limiting = limiting.data();
-  p.limiting_count = limiting.size() / 3;
+  p.target = target.data();
+  p.target_count = target.size() / 3;
+  p.limiting = outer.data();
+  p.limiting_count = outer.size() / 3;
   p.extra_limiting = hole;
   p.extra_limiting_count = 1;
   size_t nv = 0, nf = 0, nfv = 0;
   ASSERT_EQ(linea_surface_level_counts(s.s, 0, &nv, &nf, &nfv), LINEA_OK);
   std::vector<double> before(3 * nv), after(3 * nv);
   ASSERT_EQ(linea_surface_level_positions(s.s, 0, before.data(), nv), LINEA_OK);
-  EXPECT_EQ(linea_surface_apply_character_line(s.s, &p, nullptr), LINEA_ERROR_UNSUPPORTED);
-  EXPECT_NE(std::string(linea_last_error_message()).find("params.extra_limiting"), std::string::npos)
-      << linea_last_error_message();
+  linea_charline_line_report lines[3] = {};
+  linea_charline_report report = report_with(lines, 3);
+  ASSERT_EQ(linea_surface_apply_character_line(s.s, &p, &report), LINEA_OK) << linea_last_error_message();
+  ASSERT_EQ(report.line_count, 3);
+  EXPECT_LE(report.target_relative_deviation, 1e-3);
+  EXPECT_LE(lines[1].relative_deviation, 1e-3);
+  EXPECT_LE(lines[2].relative_deviation, 1e-3);
+  EXPECT_GE(lines[2].position_constraints, 30);
   ASSERT_EQ(linea_surface_level_positions(s.s, 0, after.data(), nv), LINEA_OK);
-  EXPECT_EQ(after, before);
+  int centre = 0, moved = 0;
+  for (size_t v = 0; v < nv; ++v) {
+    const bool changed = after[3 * v] != before[3 * v] || after[3 * v + 1] != before[3 * v + 1] ||
+                         after[3 * v + 2] != before[3 * v + 2];
+    moved += changed ? 1 : 0;
+    if (std::abs(before[3 * v] - 6) <= 0.5 && std::abs(before[3 * v + 1] - 6) <= 0.5) {
+      ++centre;
+      EXPECT_FALSE(changed) << "vertex " << v << " in the hole moved";
+    }
+  }
+  EXPECT_EQ(centre, 1);
+  EXPECT_GT(moved, 5);
+
+  // A target crossing the hole is refused by name, and nothing changes.
+  const double across[] = {2.0, 6.0, 0.3, 10.0, 6.0, 0.3};
+  p.target = across;
+  p.target_count = 2;
+  EXPECT_EQ(linea_surface_apply_character_line(s.s, &p, nullptr), LINEA_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(linea_last_error_message()).find("params.target: "), std::string::npos)
+      << linea_last_error_message();
+  std::vector<double> again(3 * nv);
+  ASSERT_EQ(linea_surface_level_positions(s.s, 0, again.data(), nv), LINEA_OK);
+  EXPECT_EQ(again, after);
 }
 
 }  // namespace

@@ -56,8 +56,8 @@ double bounding_diagonal(const std::vector<double>& positions) {
   return norm(sub(hi, lo));
 }
 
-AreaTest make_area(const std::vector<Vec3>& polygon) {
-  AreaTest area;
+AreaPolygon make_area(const std::vector<Vec3>& polygon, const std::string& line_name) {
+  AreaPolygon area;
   Vec3 n{0.0, 0.0, 0.0};
   for (std::size_t a = 0; a < polygon.size(); ++a) {
     const Vec3& p = polygon[a];
@@ -67,7 +67,7 @@ AreaTest make_area(const std::vector<Vec3>& polygon) {
     n[2] += (p[0] - q[0]) * (p[1] + q[1]);
     for (std::size_t c = 0; c < 3; ++c) area.centre[c] += p[c] / static_cast<double>(polygon.size());
   }
-  if (!(norm(n) > 0.0)) fail("limiting.line: encloses no area on the surface");
+  if (!(norm(n) > 0.0)) fail(line_name + ": encloses no area on the surface");
   area.normal = curves::normalized(n);
   const Vec3 seed = std::abs(area.normal[0]) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};
   area.axis_u = curves::normalized(subdiv::cross(area.normal, seed));
@@ -83,6 +83,12 @@ AreaTest make_area(const std::vector<Vec3>& polygon) {
 }  // namespace
 
 bool AreaTest::contains(const Vec3& point) const {
+  bool inside = false;
+  for (const AreaPolygon& part : parts) inside = inside != part.contains(point);
+  return inside;
+}
+
+bool AreaPolygon::contains(const Vec3& point) const {
   const Vec3 d = sub(point, centre);
   if (std::abs(dot(d, normal)) > radius) return false;
   const double u = dot(d, axis_u), v = dot(d, axis_v);
@@ -136,6 +142,53 @@ SubdivPoint plan_subdiv_point(const LimitModel& model, const SubdivLine& line, d
   return result;
 }
 
+namespace {
+
+// One limiting line, checked (closed, deduplicated closing point, near the
+// limit surface) and planned; its region is appended to plan.area. Errors
+// are named `prefix` + "line" / "count".
+SubdivLine plan_limiting(const LimitModel& model, const charline::LimitingLine& input,
+                         const std::string& name, const std::string& prefix, SubdivPlan& plan) {
+  const std::string line_name = prefix + "line";
+  curves::Polyline limit = input.line;
+  for (std::size_t k = 0; k < limit.points.size(); ++k)
+    if (!curves::is_finite(limit.points[k]))
+      fail(line_name + ": point " + std::to_string(k) + " is not finite");
+  if (!limit.closed) {
+    if (limit.points.size() >= 4 && limit.points.front() == limit.points.back()) {
+      limit.points.pop_back();
+      limit.closed = true;
+    } else {
+      fail(line_name + ": is not closed (set closed, or repeat the first point at the end)");
+    }
+  }
+  if (limit.points.size() < 3) fail(line_name + ": needs at least 3 points");
+
+  SubdivLine limiting;
+  limiting.name = name;
+  limiting.limiting = true;
+  limiting.geometry = limit;
+  const std::vector<charline::LinePoint> limit_points =
+      distribute_named(limit, input.law, input.count, line_name, prefix + "count");
+  std::vector<Vec3> projected;
+  for (std::size_t k = 0; k < limit.points.size(); ++k) {
+    const LimitProjection p = model.original.project(limit.points[k]);
+    if (p.distance > 0.05 * plan.diagonal) {
+      fail(line_name + ": point " + std::to_string(k) + " " + xyz(limit.points[k]) + " is " +
+           std::to_string(p.distance) +
+           " from the limit surface, more than 5% of the control mesh's diagonal; draw it on "
+           "the surface");
+    }
+    projected.push_back(p.point);
+  }
+  plan.area.parts.push_back(make_area(projected, line_name));
+  for (const charline::LinePoint& lp : limit_points)
+    limiting.points.push_back(plan_subdiv_point(model, limiting, lp.fraction, input.tangency));
+  return limiting;
+}
+
+}  // namespace
+
 SubdivPlan plan_subdiv_feature(const LimitModel& model,
                                const charline::CharacterLineFeature& feature) {
   if (feature.targets.empty()) fail("targets: at least one target line is needed");
@@ -157,41 +210,16 @@ SubdivPlan plan_subdiv_feature(const LimitModel& model,
   SubdivPlan plan;
   plan.diagonal = bounding_diagonal(model.data.positions);
 
-  curves::Polyline limit = feature.limiting.line;
-  for (std::size_t k = 0; k < limit.points.size(); ++k)
-    if (!curves::is_finite(limit.points[k]))
-      fail("limiting.line: point " + std::to_string(k) + " is not finite");
-  if (!limit.closed) {
-    if (limit.points.size() >= 4 && limit.points.front() == limit.points.back()) {
-      limit.points.pop_back();
-      limit.closed = true;
-    } else {
-      fail("limiting.line: is not closed (set closed, or repeat the first point at the end)");
-    }
+  std::vector<SubdivLine> limiting;
+  limiting.push_back(plan_limiting(model, feature.limiting, "limiting", "limiting.", plan));
+  for (std::size_t k = 0; k < feature.extra_limiting.size(); ++k) {
+    limiting.push_back(plan_limiting(model, feature.extra_limiting[k],
+                                     "limiting " + std::to_string(k + 1),
+                                     "extra_limiting[" + std::to_string(k) + "].", plan));
   }
-  if (limit.points.size() < 3) fail("limiting.line: needs at least 3 points");
-
-  SubdivLine limiting;
-  limiting.name = "limiting";
-  limiting.limiting = true;
-  limiting.geometry = limit;
-  const std::vector<charline::LinePoint> limit_points = distribute_named(
-      limit, feature.limiting.law, feature.limiting.count, "limiting.line", "limiting.count");
-  std::vector<Vec3> projected;
-  for (std::size_t k = 0; k < limit.points.size(); ++k) {
-    const LimitProjection p = model.original.project(limit.points[k]);
-    if (p.distance > 0.05 * plan.diagonal) {
-      fail("limiting.line: point " + std::to_string(k) + " " + xyz(limit.points[k]) + " is " +
-           std::to_string(p.distance) +
-           " from the limit surface, more than 5% of the control mesh's diagonal; draw it on "
-           "the surface");
-    }
-    projected.push_back(p.point);
-  }
-  plan.area = make_area(projected);
-  for (const charline::LinePoint& lp : limit_points)
-    limiting.points.push_back(
-        plan_subdiv_point(model, limiting, lp.fraction, feature.limiting.tangency));
+  const char* area_name = limiting.size() == 1
+                              ? "the limiting line's area"
+                              : "the limiting lines' area (inside an odd number of them)";
 
   for (std::size_t k = 0; k < feature.targets.size(); ++k) {
     const charline::TargetLine& t = feature.targets[k];
@@ -215,13 +243,13 @@ SubdivPlan plan_subdiv_feature(const LimitModel& model,
       const Vec3 on_surface = model.original.point(p.where);
       if (!plan.area.contains(on_surface)) {
         fail(prefix + "target: constraint point " + std::to_string(j) + " at " + xyz(on_surface) +
-             " on the surface lies outside the limiting line's area");
+             " on the surface lies outside " + area_name);
       }
       line.points.push_back(p);
     }
     plan.lines.push_back(std::move(line));
   }
-  plan.lines.push_back(std::move(limiting));
+  for (SubdivLine& line : limiting) plan.lines.push_back(std::move(line));
 
   // The support test: a control vertex is free when its stencil weight
   // exceeds the threshold at some limit-surface sample inside the area.

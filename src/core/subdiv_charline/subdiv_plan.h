@@ -32,18 +32,26 @@ struct SubdivLine {
   std::vector<SubdivPoint> points;  // sorted by fraction
 };
 
-// The limiting line's area: inside the projected limiting polygon seen
+// One limiting line's region: inside the projected limiting polygon seen
 // along its mean normal (Newell's), and within the polygon's radius of its
 // mean plane, which keeps the far side of a closed or folded surface out.
-struct AreaTest {
+struct AreaPolygon {
   Vec3 centre{}, normal{}, axis_u{}, axis_v{};
   double radius = 0.0;
   std::vector<std::array<double, 2>> polygon;  // in (axis_u, axis_v) coordinates
   bool contains(const Vec3& point) const;
 };
 
+// The deformation area: inside an odd number of the limiting lines'
+// regions (even-odd rule: a line inside another cuts a hole, disjoint
+// lines bound separate areas).
+struct AreaTest {
+  std::vector<AreaPolygon> parts;  // limiting, then extra_limiting in order
+  bool contains(const Vec3& point) const;
+};
+
 struct SubdivPlan {
-  std::vector<SubdivLine> lines;  // the targets, then the limiting line
+  std::vector<SubdivLine> lines;  // the targets, then the limiting lines
   AreaTest area;
   std::vector<bool> fixed;        // per control vertex
   double diagonal = 0.0;          // of the original control mesh's bounding box
@@ -66,7 +74,8 @@ struct LimitModel {
 // support test). Errors: Error(invalid_argument) with the B-spline
 // variant's parameter names ("targets[K].target: ...", "limiting.line: ..."
 // also when a point is farther than 5% of the diagonal from the limit
-// surface, "limiting.count: ...", "force_density: ...", ...).
+// surface, "limiting.count: ...", the same for "extra_limiting[K].line" /
+// ".count", "force_density: ...", ...).
 SubdivPlan plan_subdiv_feature(const LimitModel& model, const charline::CharacterLineFeature& feature);
 
 // The constraint point at `fraction` of `line`, found like the planned ones.
@@ -74,7 +83,7 @@ SubdivPoint plan_subdiv_point(const LimitModel& model, const SubdivLine& line, d
                               bool tangency);
 
 // The original limit surface's point under the line at `fraction`: the
-// target itself for a target line, the projection for the limiting line.
+// target itself for a target line, the projection for a limiting line.
 Vec3 line_reference(const LimitModel& model, const SubdivLine& line, double fraction);
 
 }  // namespace linea::subdiv_charline
