@@ -12,6 +12,7 @@
 #include "core/curves/polyline.h"
 #include "core/curves/vec3_ops.h"
 #include "core/error.h"
+#include "core/fdm/influence.h"
 
 namespace {
 
@@ -174,6 +175,46 @@ TEST(CharlineLimitingLines, AnnulusKeepsTheHoleFixed) {
   // The hole's surface stays flat (only the 16 nodes reach its centre); the target's side of the annulus rises.
   EXPECT_EQ(result.surface.point(0.5, 0.5)[2], 0.0);
   EXPECT_NEAR(result.surface.point(0.89, 0.5)[2], 0.02, 2e-3);
+}
+
+TEST(CharlineLimitingLines, TheInfluenceThresholdSamplesOnlyTheAnnulus) {
+  const BSplineSurface surface = flat_patch(20, 3);
+  namespace fdm = linea::fdm;
+  std::vector<fdm::ParamPoint> outer, inner;
+  for (int k = 0; k < 48; ++k) {
+    const double a = 2.0 * kPi * k / 48;
+    outer.push_back({0.5 + 0.48 * std::cos(a), 0.5 + 0.48 * std::sin(a)});
+    inner.push_back({0.5 + 0.3 * std::cos(a), 0.5 + 0.3 * std::sin(a)});
+  }
+  const fdm::ParamArea annulus{outer, inner};
+  // No sample falls in the hole, or outside the outer line.
+  const std::vector<fdm::ParamPoint> samples = fdm::sample_area(surface, annulus);
+  ASSERT_GT(samples.size(), 100u);
+  for (const fdm::ParamPoint& p : samples) {
+    const double r = std::hypot(p[0] - 0.5, p[1] - 0.5);
+    EXPECT_GE(r, 0.3 * std::cos(kPi / 48) - 1e-12);
+    EXPECT_LE(r, 0.48 + 1e-12);
+  }
+  // The exact test and a small threshold both fix the 16 centre nodes; the
+  // threshold fixes more (those barely reaching the annulus), never fewer.
+  const std::vector<bool> exact = fdm::fixed_outside_area(surface, annulus);
+  const std::vector<bool> thresholded = fdm::fixed_outside_area(surface, annulus, 0.05);
+  int exact_fixed = 0, thresholded_fixed = 0;
+  for (std::size_t k = 0; k < exact.size(); ++k) {
+    exact_fixed += exact[k] ? 1 : 0;
+    thresholded_fixed += thresholded[k] ? 1 : 0;
+    if (exact[k]) EXPECT_TRUE(thresholded[k]) << k;
+  }
+  EXPECT_GT(thresholded_fixed, exact_fixed);
+  for (int i = 8; i <= 11; ++i)
+    for (int j = 8; j <= 11; ++j) EXPECT_TRUE(exact[static_cast<std::size_t>(surface.index(i, j))]);
+  // Without the hole the centre nodes are free.
+  EXPECT_FALSE(fdm::fixed_outside_area(surface, {outer})[static_cast<std::size_t>(surface.index(9, 9))]);
+  // An area's polygons are named by index.
+  EXPECT_EQ(error_message([&] { fdm::fixed_outside_area(surface, {outer, {{0.5, 0.5}, {0.6, 0.5}}}); })
+                .rfind("area[1]: 2 vertices", 0),
+            0u);
+  EXPECT_EQ(error_message([&] { fdm::fixed_outside_area(surface, {}); }).rfind("area: ", 0), 0u);
 }
 
 TEST(CharlineLimitingLines, TwoDisjointAreasEachWithATarget) {
