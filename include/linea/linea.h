@@ -1021,17 +1021,17 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
  * @{ */
 
 /** Deforms the control mesh so that its limit surface contains the target
- * line while the limit surface outside the limiting line stays as it is.
+ * lines while the limit surface outside the limiting lines stays as it is.
  * Only control-vertex positions change: vertex and face indices, creases
  * and holes stay, so a host can update its positions in place. The change
  * is recorded in the surface's history (one control-point move per moved
- * vertex) when it keeps one; the refined level is refined again. The
- * params are those of linea_bspline_apply_character_line(); knots_auto has
- * no meaning on a mesh and the report's knots_added is 0. On failure nothing
- * changes; ::LINEA_ERROR_UNSUPPORTED for a scheme other than Catmull-Clark.
+ * vertex) when it keeps one. The params are those of the B-spline call but
+ * sliding, twist_start/twist_end and target_accuracy, refused with
+ * ::LINEA_ERROR_UNSUPPORTED like a scheme other than Catmull-Clark; knots
+ * are never inserted (knots_added is 0). On failure nothing changes.
  * @param surface the Catmull-Clark surface to deform.
  * @param params the character line, initialised by linea_charline_params_init().
- * @param report NULL, or receives the report (set its struct_size first). */
+ * @param report NULL, or receives the report (zero it, then set struct_size). */
 LINEA_API linea_status linea_surface_apply_character_line(linea_surface surface,
                                                           const linea_charline_params* params,
                                                           linea_charline_report* report);
