@@ -216,7 +216,8 @@ TEST(OutOfMemory, InsertSweep) {
   linea_diagnostics d = nullptr;
   const int reached = fail_every_allocation(
       [&] { return linea_surface_insert_sweep(s, &p, &edit, &d); },
-      [&] { return surface_and_history_hash(s) ^ reinterpret_cast<uintptr_t>(edit) ^ reinterpret_cast<uintptr_t>(d); });
+      [&] { return surface_and_history_hash(s) ^ reinterpret_cast<uintptr_t>(edit) ^ reinterpret_cast<uintptr_t>(d); },
+      true);  // the insertion evaluates limit normals (OpenSubdiv)
   EXPECT_GT(reached, 10);
   expect_edit_matches_surface(edit, s);
   linea_edit_release(edit);
@@ -233,6 +234,7 @@ TEST(OutOfMemory, InsertSweep) {
 // looks at the edits of a successful call.
 template <typename Call, typename Check>
 void fail_every_allocation_on_a_fresh_copy(linea_surface base, long max_absorbed, Call call, Check check) {
+  const LeaksIgnored ignored(true);  // the calls evaluate limit surfaces (OpenSubdiv)
   auto attempt = [&](long fail, bool checked) {
     linea_surface s = nullptr;
     EXPECT_EQ(linea_surface_clone(base, &s), LINEA_OK);
@@ -465,7 +467,8 @@ TEST(OutOfMemory, InsertSweepPattern) {
       [&] {
         return surface_and_history_hash(s) ^ reinterpret_cast<uintptr_t>(edits[0]) ^
                reinterpret_cast<uintptr_t>(edits[1]);
-      });
+      },
+      true);  // the insertions evaluate limit normals (OpenSubdiv)
   EXPECT_GT(reached, 10);
   linea_edit_release(edits[0]);
   linea_edit_release(edits[1]);

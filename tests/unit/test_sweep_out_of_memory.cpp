@@ -177,6 +177,7 @@ TEST(SweepOutOfMemory, ReplaceRegionWithMovesChangesNothingUntilItSucceeds) {
 }
 
 TEST(SweepOutOfMemory, InsertFeatureKeepsTheSurfaceAndItsLevels) {
+  const LeaksIgnored ignored;  // the insertion evaluates limit normals (OpenSubdiv)
   subdiv::Surface surface = creased_grid();
   surface.refine(2);
   subdiv::Surface spare(surface);
@@ -197,6 +198,7 @@ TEST(SweepOutOfMemory, InsertFeatureKeepsTheSurfaceAndItsLevels) {
 }
 
 TEST(SweepOutOfMemory, FeatureModelInsertionKeepsTheHistory) {
+  const LeaksIgnored ignored;  // the insertion evaluates limit normals (OpenSubdiv)
   subdiv::Surface surface = creased_grid();
   model::FeatureModel history;
   ASSERT_TRUE(history.insert_sweep(surface, creased_rib()).diagnostics.empty());  // now recording
@@ -213,6 +215,7 @@ TEST(SweepOutOfMemory, FeatureModelInsertionKeepsTheHistory) {
 // A pattern goes in as one edit of the control mesh: all members or, when the
 // memory runs out anywhere, none.
 TEST(SweepOutOfMemory, PatternKeepsTheSurfaceUntilEveryMemberIsIn) {
+  const LeaksIgnored ignored;  // the insertion evaluates limit normals (OpenSubdiv)
   subdiv::Surface surface = creased_grid();
   surface.refine(1);
   sweep::FeatureParams p = creased_rib();
