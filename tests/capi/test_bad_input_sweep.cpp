@@ -201,6 +201,12 @@ TEST(BadInputSweep, InsertSweepGeneratedPattern) {
     expect_refused(linea_surface_insert_sweep_generated_pattern(h.surface, &p, 2, &bad, edits, nullptr),
                    LINEA_ERROR_INVALID_ARGUMENT, "transform");
   }
+  // A finite step whose multiples overflow (found by fuzz_capi_calls: the
+  // copies had no nearest vertex and were read at index -1).
+  bad = t;
+  bad.step[0] = 1.5e308;
+  expect_refused(linea_surface_insert_sweep_generated_pattern(h.surface, &p, 3, &bad, edits, nullptr),
+                 LINEA_ERROR_INVALID_ARGUMENT, "transform");
   bad = t;
   bad.kind = LINEA_PATTERN_ROTATION;
   bad.axis_direction[2] = 0.0;

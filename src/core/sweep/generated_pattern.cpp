@@ -1,8 +1,8 @@
 // Generated patterns: copies of a directrix translated or rotated, re-projected and snapped onto edge paths.
 #include "core/sweep/generated_pattern.h"
 
-#include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "core/error.h"
@@ -31,8 +31,10 @@ Vec3 moved(const Vec3& p, const PatternTransform& t, int times) {
           t.axis_point[2] + v[2] * c + kv[2] * s + k[2] * kd};
 }
 
-// p projected onto the faces around the mesh vertex nearest to it.
-Vec3 project_onto_mesh(const mesh::ControlMesh& mesh, const Vec3& p) {
+// p projected onto the faces around the mesh vertex nearest to it; nullopt
+// when no vertex is at a finite distance (p is beyond the range of doubles,
+// or so far that the distance overflows).
+std::optional<Vec3> project_onto_mesh(const mesh::ControlMesh& mesh, const Vec3& p) {
   int32_t nearest = -1;
   double best = std::numeric_limits<double>::infinity();
   for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
@@ -43,6 +45,7 @@ Vec3 project_onto_mesh(const mesh::ControlMesh& mesh, const Vec3& p) {
       nearest = v;
     }
   }
+  if (nearest < 0) return std::nullopt;
   Vec3 result = mesh.position(nearest);
   best = curves::distance(result, p);
   for (int32_t f : mesh.vertex_faces(nearest)) {
@@ -74,7 +77,15 @@ std::vector<DirectrixParams> generate_pattern_selections(const mesh::ControlMesh
   for (int k = 1; k < count; ++k) {
     curves::Polyline copy;
     copy.closed = path.closed;
-    for (const Vec3& p : polyline.points) copy.points.push_back(project_onto_mesh(mesh, moved(p, transform, k)));
+    for (const Vec3& p : polyline.points) {
+      // A finite step can still move a copy beyond the doubles (1e308 x 2):
+      // such a copy has no nearest vertex to project onto.
+      const std::optional<Vec3> on = project_onto_mesh(mesh, moved(p, transform, k));
+      if (!on)
+        throw Error(Status::invalid_argument, "transform: member " + std::to_string(k) +
+                                                  "'s directrix moves too far to be projected onto the surface");
+      copy.points.push_back(*on);
+    }
     try {
       const SnappedPath snapped = snap_curve_to_edges(mesh, copy, 0.5 * step);
       members.push_back({snapped.vertices, snapped.closed, {}, {}, 0.0});
