@@ -7,6 +7,7 @@ add_executable(linea_cli
   command_sweep.cpp
   command_demo.cpp
   command_charline.cpp
+  charline_report.cpp
   charline_subdiv.cpp
   command_apply.cpp
   command_edit.cpp

@@ -3,10 +3,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstring>
 #include <iostream>
-#include <vector>
 
+#include "charline_report.h"
 #include "surface_handle.h"
 
 namespace linea_cli {
@@ -34,28 +33,9 @@ void apply_subdiv_charline(const std::string& input, const linea_charline_params
                          std::to_string(max_levels) + " (" + std::to_string(out.levels) + " given)");
 
   SurfaceHandle s = SurfaceHandle::from_file(input, nullptr);
-  const std::size_t target_count = params.extra_target_count + 1;
-  std::vector<linea_charline_line_report> lines(target_count + 1 + params.extra_limiting_count);
-  linea_charline_report r;
-  std::memset(&r, 0, sizeof(r));
-  r.struct_size = sizeof(r);
-  r.lines = lines.data();
-  r.line_capacity = lines.size();
-  check(linea_surface_apply_character_line(s.get(), &params, &r));
-
-  report["lines"] = nlohmann::ordered_json::array();
-  for (int32_t k = 0; k < r.line_count; ++k) {
-    const linea_charline_line_report& line = lines[static_cast<std::size_t>(k)];
-    report["lines"].push_back(
-        {{"kind", static_cast<std::size_t>(k) < target_count ? "target" : "limiting"},
-         {"max_relative_deviation", line.relative_deviation},
-         {"constraints", line.position_constraints + line.tangency_constraints}});
-  }
-  report["iterations"] = r.iterations;
-  report["knots_added"] = r.knots_added;
-  report["free_nodes"] = r.free_nodes;
-  report["gaussian_curvature_range"] = {r.gaussian_min, r.gaussian_max};
-  report["solve_ms"] = r.solve_ms;
+  CharlineReport r(params);
+  check(linea_surface_apply_character_line(s.get(), &params, r.get()));
+  r.write_json(report);
 
   check(linea_surface_write_file(s.get(), out.output.c_str(), 0), out.output);
   std::cout << "wrote " << out.output << '\n';
@@ -65,7 +45,7 @@ void apply_subdiv_charline(const std::string& input, const linea_charline_params
     std::cout << "wrote " << out.obj << '\n';
   }
   report["status"] = "ok";
-  std::cout << "target deviation " << r.target_relative_deviation << " (relative), " << r.iterations
+  std::cout << "target deviation " << r->target_relative_deviation << " (relative), " << r->iterations
             << " iterations on the limit surface\n";
 }
 

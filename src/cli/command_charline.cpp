@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstring>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -18,6 +17,7 @@
 #include "command.h"
 #include "json_file.h"
 #include "bspline_handle.h"
+#include "charline_report.h"
 #include "charline_subdiv.h"
 #include "option_checks.h"
 #include "surface_handle.h"
@@ -260,27 +260,9 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
     throw LineaError(LINEA_ERROR_INVALID_ARGUMENT, "--output: a B-spline surface is written as .bspline");
   BSplineHandle s;
   check(linea_bspline_create_from_file(o.input.c_str(), s.out()), o.input);
-  std::vector<linea_charline_line_report> lines(targets.size() + limitings.size());
-  linea_charline_report r;
-  std::memset(&r, 0, sizeof(r));
-  r.struct_size = sizeof(r);
-  r.lines = lines.data();
-  r.line_capacity = lines.size();
-  check(linea_bspline_apply_character_line(s.get(), &params, &r));
-
-  report["lines"] = nlohmann::ordered_json::array();
-  for (int32_t k = 0; k < r.line_count; ++k) {
-    const linea_charline_line_report& line = lines[static_cast<std::size_t>(k)];
-    report["lines"].push_back(
-        {{"kind", static_cast<std::size_t>(k) < targets.size() ? "target" : "limiting"},
-         {"max_relative_deviation", line.relative_deviation},
-         {"constraints", line.position_constraints + line.tangency_constraints}});
-  }
-  report["iterations"] = r.iterations;
-  report["knots_added"] = r.knots_added;
-  report["free_nodes"] = r.free_nodes;
-  report["gaussian_curvature_range"] = {r.gaussian_min, r.gaussian_max};
-  report["solve_ms"] = r.solve_ms;
+  CharlineReport r(params);
+  check(linea_bspline_apply_character_line(s.get(), &params, r.get()));
+  r.write_json(report);
 
   check(linea_bspline_write_file(s.get(), o.output.c_str(), 2), o.output);
   std::cout << "wrote " << o.output << '\n';
@@ -293,8 +275,8 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
     std::cout << "wrote " << o.iges << '\n';
   }
   report["status"] = "ok";
-  std::cout << "target deviation " << r.target_relative_deviation << " (relative), "
-            << r.iterations << " iterations, " << r.knots_added << " knots added\n";
+  std::cout << "target deviation " << r->target_relative_deviation << " (relative), "
+            << r->iterations << " iterations, " << r->knots_added << " knots added\n";
 }
 
 int run_charline(const CharlineOptions& o) {
