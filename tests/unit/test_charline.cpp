@@ -18,50 +18,19 @@
 #include "core/curves/vec3_ops.h"
 #include "core/error.h"
 #include "core/fdm/equilibrium.h"
+#include "support/charline_patches.h"
 
 namespace {
 
 using linea::Error;
 using linea::Status;
 using linea::bspline::BSplineSurface;
-using linea::bspline::KnotVector;
 using linea::curves::Polyline;
 using linea::curves::Vec3;
 using namespace linea::charline;
-
-const double kPi = 3.14159265358979323846;
-
-// A planar patch on z = 0 over [0, 1]² whose control points sit at the
-// Greville abscissae, so that S(u, v) = (u, v, 0) exactly: parameters and
-// positions coincide, which makes expected (u, v) easy to state.
-BSplineSurface flat_patch(int count, int degree, double bump = 0.0) {
-  const KnotVector knots = KnotVector::clamped_uniform(degree, count);
-  std::vector<double> greville(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) {
-    double sum = 0.0;
-    for (int k = 1; k <= degree; ++k) sum += knots[static_cast<std::size_t>(i + k)];
-    greville[static_cast<std::size_t>(i)] = sum / degree;
-  }
-  std::vector<Vec3> points;
-  for (int i = 0; i < count; ++i) {
-    for (int j = 0; j < count; ++j) {
-      const double x = greville[static_cast<std::size_t>(i)];
-      const double y = greville[static_cast<std::size_t>(j)];
-      points.push_back({x, y, bump * std::sin(3.0 * x) * std::cos(2.0 * y)});
-    }
-  }
-  return BSplineSurface(knots, knots, points);
-}
-
-Polyline circle(double cx, double cy, double radius, int count) {
-  Polyline line;
-  line.closed = true;
-  for (int k = 0; k < count; ++k) {
-    const double a = 2.0 * kPi * k / count;
-    line.points.push_back({cx + radius * std::cos(a), cy + radius * std::sin(a), 0.0});
-  }
-  return line;
-}
+using linea::test::circle;
+using linea::test::flat_patch;
+using linea::test::kPi;
 
 // The seed's Fig. 10 case (SPEC §3.8).
 CharacterLineFeature fig10_feature() {

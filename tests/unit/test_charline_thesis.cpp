@@ -17,37 +17,18 @@
 #include "core/curves/polyline.h"
 #include "core/curves/vec3_ops.h"
 #include "core/error.h"
+#include "support/charline_patches.h"
 
 namespace {
 
 using linea::Error;
 using linea::Status;
 using linea::bspline::BSplineSurface;
-using linea::bspline::KnotVector;
 using linea::curves::Polyline;
 using linea::curves::Vec3;
 using namespace linea::charline;
-
-const double kPi = 3.14159265358979323846;
-
-// A planar patch on z = 0 over [0, 1]² with its control points at the
-// Greville abscissae, so that S(u, v) = (u, v, 0).
-BSplineSurface flat_patch(int count, int degree) {
-  const KnotVector knots = KnotVector::clamped_uniform(degree, count);
-  std::vector<double> greville(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) {
-    double sum = 0.0;
-    for (int k = 1; k <= degree; ++k) sum += knots[static_cast<std::size_t>(i + k)];
-    greville[static_cast<std::size_t>(i)] = sum / degree;
-  }
-  std::vector<Vec3> points;
-  for (int i = 0; i < count; ++i) {
-    for (int j = 0; j < count; ++j) {
-      points.push_back({greville[static_cast<std::size_t>(i)], greville[static_cast<std::size_t>(j)], 0.0});
-    }
-  }
-  return BSplineSurface(knots, knots, points);
-}
+using linea::test::flat_patch;
+using linea::test::kPi;
 
 // A closed polygon of `count` vertices on the ellipse with semi-axes (a, b) on z = 0.
 Polyline ellipse(double cx, double cy, double a, double b, int count) {
