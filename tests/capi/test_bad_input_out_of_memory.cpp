@@ -15,55 +15,15 @@
 #include <vector>
 
 #include "capi/bad_input_checks.h"
-
-namespace {
-
-// Armed by FailingAllocations; 0 means every allocation succeeds.
-long fail_at = 0;
-long allocations = 0;
-
-void* allocate(std::size_t size) {
-  if (fail_at > 0 && ++allocations == fail_at) throw std::bad_alloc();
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-
-}  // namespace
-
-void* operator new(std::size_t size) { return allocate(size); }
-void* operator new[](std::size_t size) { return allocate(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return allocate(size);
-  } catch (const std::bad_alloc&) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-// LeakSanitizer's switches, present only in sanitizer builds (make sanitize).
-extern "C" void __lsan_disable() __attribute__((weak));
-extern "C" void __lsan_enable() __attribute__((weak));
+#include "support/failing_allocator.h"
 
 namespace {
 
 using namespace linea::test;
 
 // Runs `call` failing allocation 1, 2, ... until it succeeds. `hash` reads the
-// state that must not change; `undo` releases what a successful call made.
-// OpenSubdiv's TopologyRefiner (its factory and RefineUniform) leaks what it
-// had allocated when a later allocation fails: that is OpenSubdiv's, not
-// Linea's, so calls that refine pass `osd_leaks` to keep LeakSanitizer quiet.
-struct LeaksIgnored {
-  explicit LeaksIgnored(bool on) : on_(on && __lsan_disable) { if (on_) __lsan_disable(); }
-  ~LeaksIgnored() { if (on_) __lsan_enable(); }
-  bool on_;
-};
-
+// state that must not change. Calls that refine pass `osd_leaks` to keep
+// LeakSanitizer quiet about OpenSubdiv's leaks (see LeaksIgnored).
 template <typename Call, typename Hash>
 int fail_every_allocation(Call call, Hash hash, bool osd_leaks = false) {
   const LeaksIgnored ignored(osd_leaks);

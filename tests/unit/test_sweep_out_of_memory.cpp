@@ -22,49 +22,14 @@
 #include "core/sweep/insertion.h"
 #include "core/sweep/pattern.h"
 #include "support/core_meshes.h"
-
-namespace {
-
-long fail_at = 0;  // 0: every allocation succeeds
-long allocations = 0;
-
-void* allocate(std::size_t size) {
-  if (fail_at > 0 && ++allocations == fail_at) throw std::bad_alloc();
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-
-}  // namespace
-
-void* operator new(std::size_t size) { return allocate(size); }
-void* operator new[](std::size_t size) { return allocate(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return allocate(size);
-  } catch (const std::bad_alloc&) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-// LeakSanitizer's switches, present only in sanitizer builds (make sanitize).
-extern "C" void __lsan_disable() __attribute__((weak));
-extern "C" void __lsan_enable() __attribute__((weak));
+#include "support/failing_allocator.h"
 
 namespace linea {
 namespace {
 
-// OpenSubdiv's TopologyRefiner leaks what it had allocated when a later
-// allocation fails (OpenSubdiv's, not Linea's): kept quiet where a test refines.
-struct LeaksIgnored {
-  LeaksIgnored() : on_(__lsan_disable != nullptr) { if (on_) __lsan_disable(); }
-  ~LeaksIgnored() { if (on_) __lsan_enable(); }
-  bool on_;
-};
+using test::allocations;
+using test::fail_at;
+using test::LeaksIgnored;
 
 constexpr int nx = 8, ny = 6;
 
