@@ -1,6 +1,7 @@
 // The feature model of a surface: base mesh, ordered history, regeneration, undo and redo.
 #include "core/model/feature_model.h"
 
+#include <algorithm>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -251,13 +252,35 @@ void FeatureModel::set_vertex_crease(subdiv::Surface& current, int32_t vertex, d
   set_crease(current, {vertex}, sharpness);
 }
 
-FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, const PendingDirectrix* pending) const {
+// Starts from the kept checkpoint when it stands at or before `first`,
+// else from the base; the entries before the start keep what applying them
+// gave. When `first` lies beyond the start, the state just before it is kept
+// as the next checkpoint (one copy of the control mesh), so that the next
+// edit there re-applies nothing before it.
+FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, std::size_t first,
+                                                   const PendingDirectrix* pending) {
   Regenerated out;
-  out.surface = std::make_unique<subdiv::Surface>(*base_);
-  out.ids = VertexIds::identity(base_->control_mesh().vertex_count());
+  std::size_t start = 0;
+  if (checkpoint_ && checkpoint_->index <= first && checkpoint_->index <= entries.size()) {
+    start = checkpoint_->index;
+    out.surface = std::make_unique<subdiv::Surface>(*checkpoint_->surface);
+    out.ids = checkpoint_->ids;
+  } else {
+    out.surface = std::make_unique<subdiv::Surface>(*base_);
+    out.ids = VertexIds::identity(base_->control_mesh().vertex_count());
+  }
+  out.first = first;
   out.entries = std::move(entries);
   out.applied.reserve(out.entries.size());
-  for (std::size_t i = 0; i < out.entries.size(); ++i) {
+  out.applied.assign(applied_.begin(), applied_.begin() + static_cast<std::ptrdiff_t>(start));
+  for (std::size_t i = start; i < out.entries.size(); ++i) {
+    if (i == first && first > start) {
+      auto checkpoint = std::make_shared<Checkpoint>();
+      checkpoint->index = first;
+      checkpoint->surface = std::make_shared<const subdiv::Surface>(*out.surface);
+      checkpoint->ids = out.ids;
+      out.checkpoint = std::move(checkpoint);
+    }
     Entry& entry = out.entries[i];
     if (pending && pending->index == i) {
       entry.vertices.clear();
@@ -274,10 +297,16 @@ FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, c
     }
     out.applied.push_back(apply_entry(*out.surface, out.ids, entry));
   }
+  last_start_ = start;
+  last_reapplied_ = out.entries.size() > start ? out.entries.size() - start : 0;
   return out;
 }
 
 void FeatureModel::commit(subdiv::Surface& current, Regenerated regenerated) {
+  if (regenerated.checkpoint)
+    checkpoint_ = std::move(regenerated.checkpoint);
+  else if (checkpoint_ && checkpoint_->index > regenerated.first)
+    checkpoint_.reset();  // it holds an entry that changed
   current = std::move(*regenerated.surface);
   entries_ = std::move(regenerated.entries);
   applied_ = std::move(regenerated.applied);
@@ -299,7 +328,7 @@ std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current
   entries[index].params = params;
   entries[index].params.directrix.vertices.clear();
   const PendingDirectrix pending{index, params.directrix.vertices};
-  Regenerated regenerated = regenerate(std::move(entries), &pending);
+  Regenerated regenerated = regenerate(std::move(entries), index, &pending);
   const Applied& edited = regenerated.applied[index];
   if (edited.state == EntryState::failed) return edited.diagnostics;
   Step step;
@@ -355,6 +384,7 @@ bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, c
   Entry edited = step.after;
   undo_.reserve(undo_.size() + 1);  // nothing below may fail once the surface changed
   move_control_vertices(current, vertices, after->positions);
+  if (checkpoint_ && checkpoint_->index > index) checkpoint_.reset();  // it holds the old positions
   entries_[index] = std::move(edited);
   undo_.push_back(std::move(step));
   redo_.clear();
@@ -370,7 +400,7 @@ void FeatureModel::set_suppressed(subdiv::Surface& current, std::size_t index, b
   step.before = entries_[index];
   step.after = entries_[index];
   step.after.suppressed = suppressed;
-  Regenerated regenerated = regenerate(stepped(step, true));
+  Regenerated regenerated = regenerate(stepped(step, true), index);
   undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
   commit(current, std::move(regenerated));
   undo_.push_back(std::move(step));
@@ -383,7 +413,7 @@ void FeatureModel::remove(subdiv::Surface& current, std::size_t index) {
   step.kind = Step::Kind::remove;
   step.index = index;
   step.before = entries_[index];
-  Regenerated regenerated = regenerate(stepped(step, true));
+  Regenerated regenerated = regenerate(stepped(step, true), index);
   undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
   commit(current, std::move(regenerated));
   undo_.push_back(std::move(step));
@@ -398,7 +428,7 @@ void FeatureModel::reorder(subdiv::Surface& current, std::size_t from, std::size
   step.kind = Step::Kind::reorder;
   step.index = from;
   step.to = to;
-  Regenerated regenerated = regenerate(stepped(step, true));
+  Regenerated regenerated = regenerate(stepped(step, true), std::min(from, to));
   std::unordered_set<int32_t> active;
   for (std::size_t i = 0; i < entries_.size(); ++i)
     if (applied_[i].state == EntryState::active) active.insert(entries_[i].id);
@@ -446,9 +476,14 @@ std::vector<Entry> FeatureModel::stepped(const Step& step, bool forward) const {
   return entries;
 }
 
+// Entries before this one are the same on both sides of the step.
+std::size_t FeatureModel::first_affected(const Step& step) {
+  return step.kind == Step::Kind::reorder ? std::min(step.index, step.to) : step.index;
+}
+
 void FeatureModel::undo(subdiv::Surface& current) {
   if (undo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to undo");
-  Regenerated regenerated = regenerate(stepped(undo_.back(), false));
+  Regenerated regenerated = regenerate(stepped(undo_.back(), false), first_affected(undo_.back()));
   redo_.reserve(redo_.size() + 1);
   commit(current, std::move(regenerated));
   redo_.push_back(std::move(undo_.back()));
@@ -457,7 +492,7 @@ void FeatureModel::undo(subdiv::Surface& current) {
 
 void FeatureModel::redo(subdiv::Surface& current) {
   if (redo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to redo");
-  Regenerated regenerated = regenerate(stepped(redo_.back(), true));
+  Regenerated regenerated = regenerate(stepped(redo_.back(), true), first_affected(redo_.back()));
   undo_.reserve(undo_.size() + 1);
   commit(current, std::move(regenerated));
   undo_.push_back(std::move(redo_.back()));
@@ -469,7 +504,7 @@ FeatureModel FeatureModel::rebuild(std::shared_ptr<const subdiv::Surface> base, 
   FeatureModel model;
   model.base_ = std::move(base);
   model.next_id_ = next_id;
-  Regenerated regenerated = model.regenerate(std::move(entries));
+  Regenerated regenerated = model.regenerate(std::move(entries), 0);
   surface = std::move(regenerated.surface);
   model.entries_ = std::move(regenerated.entries);
   model.applied_ = std::move(regenerated.applied);

@@ -15,9 +15,11 @@ namespace linea::model {
 // the history applied in order. The model starts recording at the first
 // feature or control-point edit (the surface as it is then becomes the
 // base), so a surface nobody edits costs nothing. Appending an entry applies
-// it to the current surface; changing an earlier one regenerates: every
-// entry is re-applied to the base, and one that no longer fits is marked
-// failed with its diagnostics instead of stopping the others. Every
+// it to the current surface; changing an earlier one regenerates from the
+// first affected entry on: the entries from there are re-applied to the
+// surface as it was just before it (a kept checkpoint, else the base), and
+// one that no longer fits is marked failed with its diagnostics instead of
+// stopping the others. Every
 // operation builds the new state completely before it commits, so a refused
 // one changes nothing. Undo steps keep the entries they changed, never
 // meshes: O(size of the change) each.
@@ -90,6 +92,12 @@ class FeatureModel {
   std::size_t redo_count() const { return redo_.size(); }
   // Whether the last successful set_params was rebuilt locally (else: regenerated).
   bool last_edit_local() const { return last_edit_local_; }
+  // The last regeneration (committed or not): the entry it started from and
+  // how many entries it re-applied (those before the start were not).
+  std::size_t last_regeneration_start() const { return last_start_; }
+  std::size_t last_reapplied() const { return last_reapplied_; }
+  // The entry the kept checkpoint stands before (0 when there is none: the base).
+  std::size_t checkpoint_index() const { return checkpoint_ ? checkpoint_->index : 0; }
 
   // A model from its stored parts (a model file): regenerates `entries` on
   // `base` and returns the surface they make. Ids must be unique and below next_id.
@@ -106,22 +114,34 @@ class FeatureModel {
     std::size_t index = 0;
     std::vector<int32_t> vertices;
   };
+  // The surface and ids just before entry `index`, as the replay made them
+  // (never a surface edited in place, so that starting from it gives the
+  // replay's result bit for bit). Valid while entries 0..index-1 stay.
+  struct Checkpoint {
+    std::size_t index = 0;
+    std::shared_ptr<const subdiv::Surface> surface;
+    VertexIds ids;
+  };
   struct Regenerated {
     std::unique_ptr<subdiv::Surface> surface;
     VertexIds ids;
     std::vector<Entry> entries;
     std::vector<Applied> applied;
+    std::size_t first = 0;                    // the first affected entry
+    std::shared_ptr<const Checkpoint> checkpoint;  // taken before `first`, when it was not the start
   };
 
   void reserve_append(std::size_t count);
   void append(Entry entry, Applied applied, Entry undo_copy) noexcept;
   void refresh_ids();
   void set_crease(subdiv::Surface& current, const std::vector<int32_t>& vertices, double sharpness);
-  Regenerated regenerate(std::vector<Entry> entries, const PendingDirectrix* pending = nullptr) const;
+  // `entries` equal entries_ before `first`; those are not re-applied.
+  Regenerated regenerate(std::vector<Entry> entries, std::size_t first, const PendingDirectrix* pending = nullptr);
   void commit(subdiv::Surface& current, Regenerated regenerated);
   void check_index(std::size_t index, const char* parameter) const;
   bool try_local_edit(subdiv::Surface& current, std::size_t index, const sweep::FeatureParams& params);
   std::vector<Entry> stepped(const Step& step, bool forward) const;
+  static std::size_t first_affected(const Step& step);
 
   std::shared_ptr<const subdiv::Surface> base_;  // shared by copies: never changed
   std::vector<Entry> entries_;
@@ -130,6 +150,8 @@ class FeatureModel {
   int32_t next_id_ = 1;
   std::vector<Step> undo_, redo_;
   bool last_edit_local_ = false;
+  std::shared_ptr<const Checkpoint> checkpoint_;  // one, before the last regeneration's first affected entry
+  std::size_t last_start_ = 0, last_reapplied_ = 0;
   bool ids_stale_ = false;  // an update of ids_ ran out of memory: rebuilt before next use
 };
 
