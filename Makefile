@@ -70,13 +70,13 @@ fuzz: deps
 	  grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)" $$log; \
 	done
 
-# The C API and nasty-mesh tests (the threads test among them) under ThreadSanitizer.
+# The same suite under ThreadSanitizer (the threads test among it); Python preloads the runtime.
 tsan: deps
 	$(CONFIGURE) -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DLINEA_TSAN=ON -DLINEA_BUILD_DOCS=OFF
 	$(BUILD_ALL) $(TSAN_BUILD) -j$(JOBS)
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-	  $(CTEST) --test-dir $(TSAN_BUILD) --output-on-failure -j$(JOBS) -R '^(capi|nasty)\.'
+	  $(CTEST) --test-dir $(TSAN_BUILD) --output-on-failure -j$(JOBS)
 
 # Google Benchmark programs (tests/bench), built by the `benchmarks` target.
 bench: deps

@@ -59,7 +59,7 @@ set(_linea_python_env
   "LINEA_HEADER=${PROJECT_SOURCE_DIR}/include/linea/linea.h"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "PYTHONDONTWRITEBYTECODE=1")
-if(LINEA_SANITIZE)
+if(LINEA_SANITIZE OR LINEA_TSAN)
   include("${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_preload.cmake")
   list(APPEND _linea_python_env "LD_PRELOAD=${LINEA_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
 endif()

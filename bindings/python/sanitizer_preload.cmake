@@ -1,7 +1,13 @@
 # LINEA_SANITIZER_PRELOAD: the sanitizer runtimes a Python process must preload to load an
-# AddressSanitizer/UBSan build of liblinea.so (python3 itself is not instrumented).
+# instrumented liblinea.so (python3 itself is not instrumented): ThreadSanitizer's for a
+# LINEA_TSAN build, AddressSanitizer's and UBSan's for a LINEA_SANITIZE build.
 set(LINEA_SANITIZER_PRELOAD "")
-foreach(_linea_runtime libasan.so libubsan.so)
+if(LINEA_TSAN)
+  set(_linea_runtimes libtsan.so)
+else()
+  set(_linea_runtimes libasan.so libubsan.so)
+endif()
+foreach(_linea_runtime ${_linea_runtimes})
   execute_process(COMMAND "${CMAKE_C_COMPILER}" -print-file-name=${_linea_runtime}
     OUTPUT_VARIABLE _linea_runtime_path OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(IS_ABSOLUTE "${_linea_runtime_path}" AND EXISTS "${_linea_runtime_path}")

@@ -12,9 +12,11 @@ else()
   set(_linea_expect_cli 0)
 endif()
 set(_linea_install_flags)
+# Programs that load an instrumented liblinea.so must carry the sanitizer runtime.
 if(LINEA_SANITIZE)
-  # Programs that load an instrumented liblinea.so must carry the sanitizer runtime.
   set(_linea_install_flags -fsanitize=address,undefined -fno-omit-frame-pointer)
+elseif(LINEA_TSAN)
+  set(_linea_install_flags -fsanitize=thread -fno-omit-frame-pointer)
 endif()
 
 add_test(NAME install.consume_package
@@ -25,7 +27,7 @@ add_test(NAME install.consume_package
 # Sample 07 runs on the Python of the bindings (bindings/python); an instrumented library
 # needs the sanitizer runtimes preloaded into it.
 set(_linea_install_env "LINEA_PYTHON3=${LINEA_PYTHON3}")
-if(LINEA_SANITIZE)
+if(LINEA_SANITIZE OR LINEA_TSAN)
   include("${PROJECT_SOURCE_DIR}/bindings/python/sanitizer_preload.cmake")
   list(APPEND _linea_install_env "LINEA_PYTHON_PRELOAD=${LINEA_SANITIZER_PRELOAD}")
 endif()
