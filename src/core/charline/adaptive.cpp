@@ -161,8 +161,10 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
   AdaptiveResult result;
   result.diagonal = curves::bounding_box_diagonal(original.control_points());
   result.epsilon = options.epsilon_max * result.diagonal;
+  // Every solve keeps the points of the previous one: their Dl⁻¹ solves are reused.
+  fdm::Responses responses;
 
-  result.solve = fdm::solve(equilibrium, original, build_constraints(plan), options.solve);
+  result.solve = fdm::solve(equilibrium, original, build_constraints(plan), options.solve, &responses);
   result.total_iterations = result.solve.iterations;
   result.deviations = measure_all(original.with_control_points(result.solve.control_points), plan,
                                   options.samples_per_interval);
@@ -223,7 +225,7 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
     }
     fdm::SolveResult next;
     try {
-      next = fdm::solve(equilibrium, original, build_constraints(plan), options.solve);
+      next = fdm::solve(equilibrium, original, build_constraints(plan), options.solve, &responses);
     } catch (const Error& error) {
       best.reason = StopReason::no_progress;
       // The solver's sentence lists every dependent constraint; the start

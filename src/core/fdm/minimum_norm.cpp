@@ -2,12 +2,15 @@
 #include "core/fdm/minimum_norm.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 
 #include "core/error.h"
@@ -91,6 +94,31 @@ struct Dependency {
   fail(text);
 }
 
+// The connected groups of rows of a symmetric matrix (rows r, s joined
+// when entry (r, s) is not zero), each in ascending order.
+std::vector<std::vector<Eigen::Index>> coupled_blocks(const Eigen::MatrixXd& gram) {
+  const Eigen::Index n = gram.rows();
+  std::vector<Eigen::Index> group(static_cast<std::size_t>(n), -1);
+  std::vector<std::vector<Eigen::Index>> blocks;
+  for (Eigen::Index start = 0; start < n; ++start) {
+    if (group[static_cast<std::size_t>(start)] >= 0) continue;
+    const Eigen::Index id = static_cast<Eigen::Index>(blocks.size());
+    std::vector<Eigen::Index> rows{start};
+    group[static_cast<std::size_t>(start)] = id;
+    for (std::size_t next = 0; next < rows.size(); ++next) {
+      for (Eigen::Index s = 0; s < n; ++s) {
+        if (group[static_cast<std::size_t>(s)] < 0 && gram(rows[next], s) != 0.0) {
+          group[static_cast<std::size_t>(s)] = id;
+          rows.push_back(s);
+        }
+      }
+    }
+    std::sort(rows.begin(), rows.end());
+    blocks.push_back(std::move(rows));
+  }
+  return blocks;
+}
+
 }  // namespace
 
 void check_not_over_constrained(Eigen::Index rows, Eigen::Index unknowns,
@@ -143,6 +171,75 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
   Eigen::VectorXd y = Eigen::VectorXd::Zero(jt.rows());
   y.head(n_g) = r.triangularView<Eigen::Upper>().transpose().solve(pg);
   return -(qr.householderQ() * y);
+}
+
+std::optional<Eigen::VectorXd> well_conditioned_multipliers(
+    const Eigen::MatrixXd& gram, const Eigen::VectorXd& g,
+    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram) {
+  const Eigen::Index n_g = g.size();
+  if (n_g == 0) return Eigen::VectorXd(0);
+  // The row norms of J are the square roots of the Gram diagonal; a zero
+  // (or round-off) row is minimum_norm_step's to name.
+  const Eigen::VectorXd norms = gram.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const double max_norm = norms.maxCoeff();
+  if (!(max_norm > 0.0) || !std::isfinite(max_norm)) return std::nullopt;
+  for (Eigen::Index row = 0; row < n_g; ++row) {
+    if (!(norms(row) > 1e-13 * max_norm)) return std::nullopt;
+  }
+  const Eigen::VectorXd inverse_norms = norms.cwiseInverse();
+  // Rows whose directions are orthogonal do not couple (position rows x, y
+  // and z never do): the Gram matrix splits into independent blocks, each
+  // factored alone (three blocks of nG / 3 cost a ninth of one of nG).
+  const std::vector<std::vector<Eigen::Index>> blocks = coupled_blocks(gram);
+  std::vector<Eigen::LLT<Eigen::MatrixXd>> factors;
+  factors.reserve(blocks.size());
+  for (const std::vector<Eigen::Index>& rows : blocks) {
+    const Eigen::Index n = static_cast<Eigen::Index>(rows.size());
+    Eigen::MatrixXd scaled(n, n);
+    for (Eigen::Index b = 0; b < n; ++b) {
+      for (Eigen::Index a = 0; a < n; ++a) {
+        scaled(a, b) = gram(rows[a], rows[b]) * inverse_norms(rows[a]) * inverse_norms(rows[b]);
+      }
+    }
+    factors.emplace_back(scaled);
+    const Eigen::LLT<Eigen::MatrixXd>& llt = factors.back();
+    if (llt.info() != Eigen::Success) return std::nullopt;
+    // The pivots are the squares of L's diagonal; a tiny one is a nearly
+    // dependent row even where the condition estimate is optimistic.
+    const Eigen::VectorXd pivots = llt.matrixLLT().diagonal().cwiseAbs2();
+    if (!(pivots.minCoeff() > gram_rcond_floor * pivots.maxCoeff())) return std::nullopt;
+    if (!(llt.rcond() > gram_rcond_floor)) return std::nullopt;
+  }
+  // (J Jᵀ) δ = r through the factors of the scaled blocks.
+  auto solve = [&](const Eigen::VectorXd& r) -> Eigen::VectorXd {
+    Eigen::VectorXd out(n_g);
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      const std::vector<Eigen::Index>& rows = blocks[k];
+      Eigen::VectorXd part(static_cast<Eigen::Index>(rows.size()));
+      for (std::size_t a = 0; a < rows.size(); ++a)
+        part(static_cast<Eigen::Index>(a)) = r(rows[a]) * inverse_norms(rows[a]);
+      factors[k].solveInPlace(part);
+      for (std::size_t a = 0; a < rows.size(); ++a)
+        out(rows[a]) = part(static_cast<Eigen::Index>(a)) * inverse_norms(rows[a]);
+    }
+    return out;
+  };
+  // Corrected semi-normal equations: the factor of the (rounded) Gram
+  // matrix is only a preconditioner; the residual is taken through J itself,
+  // so the step ends as accurate as a QR's. Each round gains about
+  // -log10(n_g eps cond(J Jᵀ)) digits.
+  Eigen::VectorXd mu = solve(g);
+  double previous = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < 8; ++round) {
+    const Eigen::VectorXd r = g - apply_gram(mu);
+    const double size = r.cwiseAbs().maxCoeff();
+    if (!std::isfinite(size)) return std::nullopt;
+    if (!(size < 0.5 * previous)) break;  // round-off floor reached
+    previous = size;
+    mu += solve(r);
+  }
+  if (!mu.allFinite()) return std::nullopt;
+  return mu;
 }
 
 }  // namespace linea::fdm

@@ -1,6 +1,9 @@
 // The minimum-norm force update ΔF = −Jᵀ (J Jᵀ)⁻¹ G; dependent constraints are refused, by name.
 #pragma once
 
+#include <functional>
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "core/fdm/constraints.h"
@@ -37,5 +40,25 @@ void check_not_over_constrained(Eigen::Index rows, Eigen::Index unknowns,
 Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::VectorXd& g,
                                   const ConstraintSet& constraints, Eigen::Index unknowns,
                                   double rank_tolerance, double residual_tolerance);
+
+// The same step from the Gram matrix J Jᵀ (nG x nG) when that is safe: the
+// multipliers μ with ΔF = −Jᵀ μ, i.e. (J Jᵀ) μ = G. The Gram matrix is
+// scaled to a unit diagonal (the same row scaling as above), split into the
+// blocks of rows that couple (position rows x, y, z do not) and each block
+// factored by a Cholesky, far less work than a QR of Jᵀ; `apply_gram`
+// (μ ↦ J (Jᵀ μ), through J itself) then refines μ until the residual
+// stops shrinking (corrected semi-normal equations), so the result is as
+// accurate as the QR's. Squaring J squares its condition number, so the
+// shortcut is only taken when the pivots and the factor's reciprocal
+// condition estimate are above `gram_rcond_floor` (1e-10: J's own condition
+// below about 1e5, orders of magnitude inside the QR's rank tolerance, so
+// the QR would find full rank too). Otherwise — a row no free node reaches,
+// a dependent or nearly dependent set, more columns than free nodes — it
+// returns nullopt and the caller takes minimum_norm_step, which diagnoses
+// with the rank-revealing QR (and its messages).
+inline constexpr double gram_rcond_floor = 1e-10;
+std::optional<Eigen::VectorXd> well_conditioned_multipliers(
+    const Eigen::MatrixXd& gram, const Eigen::VectorXd& g,
+    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram);
 
 }  // namespace linea::fdm

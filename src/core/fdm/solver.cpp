@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/QR>
 
@@ -92,6 +94,59 @@ Eigen::MatrixXd expand_step(const CompressedJacobian& jac, const Eigen::VectorXd
   return jac.qr_y.householderQ() * df;
 }
 
+// ΔF = −Jᵀ (J Jᵀ)⁻¹ G from the responses: with Y the responses of W's
+// columns, Jᵀ[3a + c, r] = Y(a, w_r) d_r[c], so (J Jᵀ)(r, s) =
+// (d_r · d_s) (Yᵀ Y)(w_r, w_s) and, with the multipliers μ,
+// ΔF = −Y Λ where Λ(w, c) = Σ over the rows r with w_r = w of d_r[c] μ_r.
+// Empty when well_conditioned_multipliers declines.
+Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Responses& responses) {
+  const std::vector<int> columns = responses.columns_for(eq, lin.weights);
+  const Eigen::Index n_g = lin.residuals.size();
+  std::vector<int> kept(static_cast<std::size_t>(n_g));
+  for (Eigen::Index r = 0; r < n_g; ++r) {
+    kept[static_cast<std::size_t>(r)] =
+        columns[static_cast<std::size_t>(lin.weight_of_row[static_cast<std::size_t>(r)])];
+  }
+  Eigen::MatrixXd gram(n_g, n_g);
+  for (Eigen::Index s = 0; s < n_g; ++s) {
+    for (Eigen::Index r = s; r < n_g; ++r) {
+      gram(r, s) = lin.directions.row(r).dot(lin.directions.row(s)) *
+                   responses.gram(kept[static_cast<std::size_t>(r)],
+                                  kept[static_cast<std::size_t>(s)]);
+      gram(s, r) = gram(r, s);
+    }
+  }
+  const Eigen::Index m = lin.weights.cols();
+  // Jᵀ μ = Y Λ(μ), nl x 3.
+  auto forces_of = [&](const Eigen::VectorXd& mu) {
+    Eigen::MatrixX3d lambda = Eigen::MatrixX3d::Zero(m, 3);
+    for (Eigen::Index r = 0; r < n_g; ++r)
+      lambda.row(lin.weight_of_row[static_cast<std::size_t>(r)]) += mu(r) * lin.directions.row(r);
+    Eigen::MatrixXd f = Eigen::MatrixXd::Zero(eq.free_count(), 3);
+    for (Eigen::Index w = 0; w < m; ++w) {
+      if (lambda.row(w).isZero(0.0)) continue;
+      f.noalias() += responses.response(columns[static_cast<std::size_t>(w)]) * lambda.row(w);
+    }
+    return f;
+  };
+  // J (Jᵀ μ): row r is d_r · (y_{w_r}ᵀ Jᵀ μ).
+  auto apply_gram = [&](const Eigen::VectorXd& mu) {
+    const Eigen::MatrixXd f = forces_of(mu);
+    Eigen::MatrixX3d projected(m, 3);
+    for (Eigen::Index w = 0; w < m; ++w)
+      projected.row(w) = responses.response(columns[static_cast<std::size_t>(w)]).transpose() * f;
+    Eigen::VectorXd out(n_g);
+    for (Eigen::Index r = 0; r < n_g; ++r)
+      out(r) = lin.directions.row(r).dot(
+          projected.row(lin.weight_of_row[static_cast<std::size_t>(r)]));
+    return out;
+  };
+  const std::optional<Eigen::VectorXd> mu =
+      well_conditioned_multipliers(gram, lin.residuals, apply_gram);
+  if (!mu) return {};
+  return -forces_of(*mu);
+}
+
 double max_abs(const Eigen::VectorXd& g) {
   return g.size() == 0 ? 0.0 : g.cwiseAbs().maxCoeff();
 }
@@ -99,8 +154,11 @@ double max_abs(const Eigen::VectorXd& g) {
 }  // namespace
 
 SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface& surface,
-                  const ConstraintSet& constraints, const SolveOptions& options) {
+                  const ConstraintSet& constraints, const SolveOptions& options,
+                  Responses* kept_responses) {
   check_options(options);
+  Responses own_responses;
+  Responses& responses = kept_responses ? *kept_responses : own_responses;
   const BarNetwork& network = equilibrium.network();
   if (surface.count_u() != network.count_u() || surface.count_v() != network.count_v()) {
     throw Error(Status::invalid_argument, "surface: its " + std::to_string(surface.count_u()) +
@@ -126,10 +184,15 @@ SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface&
   while (norm > result.tolerance && result.iterations < options.max_iterations) {
     const Eigen::Index unknowns = 3 * static_cast<Eigen::Index>(equilibrium.free_count());
     check_not_over_constrained(lin.residuals.size(), unknowns, constraints);
-    const CompressedJacobian jac = compressed_jacobian(equilibrium, lin);
-    const Eigen::VectorXd step = minimum_norm_step(jac.k, lin.residuals, constraints, unknowns,
-                                                   options.rank_tolerance, result.tolerance);
-    const Eigen::MatrixXd df = expand_step(jac, step, equilibrium.free_count());
+    Eigen::MatrixXd df = gram_step(equilibrium, lin, responses);
+    if (df.size() == 0) {
+      // Not clearly well conditioned: the rank-revealing route, which also
+      // names dependent or unreachable constraints.
+      const CompressedJacobian jac = compressed_jacobian(equilibrium, lin);
+      const Eigen::VectorXd step = minimum_norm_step(jac.k, lin.residuals, constraints, unknowns,
+                                                     options.rank_tolerance, result.tolerance);
+      df = expand_step(jac, step, equilibrium.free_count());
+    }
     // x is linear in F: x(F + ΔF) = x(F) + Dl⁻¹ ΔF, which keeps the
     // unconstrained directions exactly where they were.
     const Eigen::MatrixXd trial_xl = xl + equilibrium.apply_inverse(df);

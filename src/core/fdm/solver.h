@@ -8,6 +8,7 @@
 #include "core/bspline/bspline_surface.h"
 #include "core/fdm/constraints.h"
 #include "core/fdm/equilibrium.h"
+#include "core/fdm/responses.h"
 
 namespace linea::fdm {
 
@@ -44,13 +45,20 @@ struct SolveResult {
 // measures the change of shape. Each step takes J = (∂G/∂xl) Dl⁻¹, applied
 // through the equilibrium's kept factor (the object is only read, so one
 // Equilibrium serves any number of solves), and the minimum-norm update
-// ΔF = −Jᵀ (J Jᵀ)⁻¹ G (see minimum_norm_step for the refusals).
+// ΔF = −Jᵀ (J Jᵀ)⁻¹ G: from the small Gram matrix J Jᵀ when it is clearly
+// well conditioned (well_conditioned_multipliers), else through the
+// rank-revealing QR (see minimum_norm_step for the refusals).
+//
+// `responses`, when given, keeps the Dl⁻¹ solves of the constraints' basis
+// columns for later solves on the same Equilibrium (an adaptive loop that
+// adds constraint points); without it they are kept for this call only.
 //
 // Stops when converged, after max_iterations, or when a step no longer
 // reduces max |G|; `converged` tells which. Errors: Error(invalid_argument)
 // "surface: ..." (net size mismatch), "options: ...", and those of
 // ConstraintSet::linearise and minimum_norm_step.
 SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface& surface,
-                  const ConstraintSet& constraints, const SolveOptions& options = {});
+                  const ConstraintSet& constraints, const SolveOptions& options = {},
+                  Responses* responses = nullptr);
 
 }  // namespace linea::fdm
