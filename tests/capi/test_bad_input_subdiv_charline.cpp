@@ -25,8 +25,10 @@ std::vector<double> circle(double cx, double cy, double r, double z, int n) {
 }
 
 TEST(BadInputSubdivCharline, ApplyCharacterLine) {
-  Handles h;
+  // The grid is made first: made after the handles, it may take the very
+  // address of their released surface, which is then live again.
   linea_surface grid = create(flat_grid(12, 12));
+  Handles h;
   const double target[] = {4.0, 5.0, 0.3, 8.0, 7.0, 0.6};
   const std::vector<double> limiting = circle(6, 6, 4, 0, 48);
   linea_charline_params good;
