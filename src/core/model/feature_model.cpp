@@ -302,7 +302,12 @@ FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, s
   return out;
 }
 
+// A regeneration that gives back the same topology (an undo of a control-point
+// move or of a local rebuild, a suppressed move, ...) keeps the refined levels
+// and recomputes only what the changed positions reach; the adoption is the
+// one step that may fail (out of memory), and it runs before anything changes.
 void FeatureModel::commit(subdiv::Surface& current, Regenerated regenerated) {
+  if (current.refined_level() > 0) regenerated.surface->adopt_refined_levels(current);
   if (regenerated.checkpoint)
     checkpoint_ = std::move(regenerated.checkpoint);
   else if (checkpoint_ && checkpoint_->index > regenerated.first)

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/subdiv/refined_levels.h"
 
 namespace linea::model {
 
@@ -53,8 +54,21 @@ void move_control_vertices(subdiv::Surface& surface, const std::vector<int32_t>&
     }
     edit.new_faces.push_back(std::move(loop));
   }
-  surface.replace_region(edit);
+  // The topology comes back as it was, so the refined levels are kept and
+  // only what depends on the moved vertices is recomputed (after the edit,
+  // without failing: a restore out of memory drops them).
+  std::vector<int32_t> moved;
+  moved.reserve(moves.size());
+  for (const auto& move : moves) moved.push_back(move.first);
+  std::unique_ptr<subdiv::RefinedLevels> levels = surface.release_refined_levels();
+  try {
+    surface.replace_region(edit);
+  } catch (...) {
+    surface.restore_refined_levels(std::move(levels), {});  // nothing changed
+    throw;
+  }
   for (const auto& [v, sharpness] : corners) surface.set_vertex_sharpness(v, sharpness);
+  surface.restore_refined_levels(std::move(levels), moved);
 }
 
 mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position) {

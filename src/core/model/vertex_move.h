@@ -10,7 +10,9 @@ namespace linea::model {
 
 // Moves control vertex `vertex` to `position`. Every index (vertices and
 // faces) stays where it was and the cost is O(valence): the vertex and its
-// faces are replaced by copies that take back the same slots. Throws
+// faces are replaced by copies that take back the same slots. The refined
+// levels are kept: only their vertices that depend on the moved one are
+// recomputed (O(its neighbourhood) at each level). Throws
 // Error(out_of_range / invalid_argument) naming `vertex` or `position`.
 mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position);
 

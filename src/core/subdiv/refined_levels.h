@@ -31,6 +31,8 @@ class RefinedLevels {
   const Far::TopologyRefiner& refiner_with_edges() const;
   // 3 doubles per vertex of `level` (1..level()).
   const std::vector<double>& positions(int level) const { return positions_[level]; }
+  // For an update of the positions that keeps the topology (subdiv/refined_update.h).
+  std::vector<double>& positions(int level) { return positions_[level]; }
 
  private:
   std::unique_ptr<Far::TopologyRefiner> refiner_;

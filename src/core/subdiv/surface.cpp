@@ -4,6 +4,7 @@
 #include <opensubdiv/far/primvarRefiner.h>
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -13,6 +14,7 @@
 #include "core/subdiv/limit_evaluator.h"
 #include "core/subdiv/point_array.h"
 #include "core/subdiv/refined_levels.h"
+#include "core/subdiv/refined_update.h"
 #include "core/subdiv/vec3.h"
 
 namespace linea::subdiv {
@@ -228,6 +230,71 @@ mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {
   refined_.reset();
   invalidate();
   return report;
+}
+
+std::unique_ptr<RefinedLevels> Surface::release_refined_levels() { return std::move(refined_); }
+
+std::size_t Surface::restore_refined_levels(std::unique_ptr<RefinedLevels> levels,
+                                           const std::vector<int32_t>& moved) noexcept {
+  if (!levels) return 0;
+  try {
+    RefinedUpdate update = plan_refined_update(*levels, control_, options_, moved);
+    apply_refined_update(*levels, update);
+    refined_ = std::move(levels);
+    invalidate();
+    return update.recomputed();
+  } catch (...) {
+    return 0;  // out of memory (or OpenSubdiv refusing the patch): the levels stay dropped
+  }
+}
+
+namespace {
+
+template <typename T>
+void sort_by_bytes(std::vector<T>& items) {
+  std::sort(items.begin(), items.end(), [](const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) < 0; });
+}
+
+// Faces, holes, creases and corners alike (vertex positions aside).
+bool same_topology(const mesh::ControlMesh& a, const mesh::ControlMesh& b) {
+  if (a.vertex_count() != b.vertex_count() || a.face_count() != b.face_count() ||
+      a.face_vertex_count() != b.face_vertex_count())
+    return false;
+  for (int32_t f = 0; f < static_cast<int32_t>(a.face_count()); ++f)
+    if (a.face(f) != b.face(f) || a.is_hole(f) != b.is_hole(f)) return false;
+  std::vector<mesh::CreaseEdge> ca, cb;
+  a.copy_creases(ca);
+  b.copy_creases(cb);
+  if (ca.size() != cb.size()) return false;
+  for (auto& c : ca)
+    if (c.v0 > c.v1) std::swap(c.v0, c.v1);
+  for (auto& c : cb)
+    if (c.v0 > c.v1) std::swap(c.v0, c.v1);
+  sort_by_bytes(ca);
+  sort_by_bytes(cb);
+  if (ca.size() != cb.size() || (!ca.empty() && std::memcmp(ca.data(), cb.data(), ca.size() * sizeof(ca[0])) != 0))
+    return false;
+  for (int32_t v = 0; v < static_cast<int32_t>(a.vertex_count()); ++v)
+    if (a.vertex_sharpness(v) != b.vertex_sharpness(v)) return false;
+  return true;
+}
+
+}  // namespace
+
+bool Surface::adopt_refined_levels(Surface& from, std::size_t* recomputed) {
+  if (!from.refined_ || !(options_.scheme == from.options_.scheme && options_.boundary == from.options_.boundary) ||
+      !same_topology(control_, from.control_))
+    return false;
+  std::vector<int32_t> moved;
+  for (int32_t v = 0; v < static_cast<int32_t>(control_.vertex_count()); ++v)
+    if (std::memcmp(control_.position(v).data(), from.control_.position(v).data(), sizeof(mesh::Point3)) != 0)
+      moved.push_back(v);
+  RefinedUpdate update = plan_refined_update(*from.refined_, control_, options_, moved);
+  apply_refined_update(*from.refined_, update);
+  if (recomputed) *recomputed = update.recomputed();
+  refined_ = std::move(from.refined_);
+  invalidate();
+  return true;
 }
 
 // The limit surface of a face depends only on the faces around its corners,

@@ -68,6 +68,24 @@ class Surface {
   // them: the edit itself costs O(size of the edit).
   mesh::TopologyEdit replace_region(const mesh::RegionEdit& edit);
 
+  // Keeping the refined levels across an edit of control-point positions
+  // only (subdiv/refined_update.h): release them before the edit, restore
+  // them after it with the vertices it moved, and only the refined vertices
+  // that depend on those are recomputed. The caller promises the same
+  // topology (faces, holes, creases, corners). A restore that runs out of
+  // memory leaves the levels dropped rather than failing, so that it can
+  // follow an edit that must not fail; nullptr restores nothing. Returns how
+  // many refined vertices were recomputed.
+  std::unique_ptr<RefinedLevels> release_refined_levels();
+  std::size_t restore_refined_levels(std::unique_ptr<RefinedLevels> levels, const std::vector<int32_t>& moved) noexcept;
+  // Takes over `from`'s refined levels when this control mesh has from's
+  // topology, recomputing the refined vertices that depend on a control
+  // vertex whose position differs (found by comparing the meshes, O(mesh)).
+  // False, and nothing changed, when the topology differs or `from` holds
+  // no levels. Strong guarantee. `recomputed` (if given) receives how many
+  // refined vertices were recomputed.
+  bool adopt_refined_levels(Surface& from, std::size_t* recomputed = nullptr);
+
   // Unit limit normals at control vertices (each from a face around it).
   std::vector<std::array<double, 3>> vertex_limit_normals(const std::vector<int32_t>& vertices) const;
 
