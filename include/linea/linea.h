@@ -1136,10 +1136,10 @@ LINEA_API linea_status linea_bspline_render_png(linea_bspline surface,
  * entry per member), direct control-point moves (linea_surface_move_vertex())
  * and crease edits made after the first of those. Entries are numbered
  * from 0 in history order. Any entry can be edited, suppressed, deleted or
- * moved; the surface then regenerates from its base mesh, re-validating
- * every entry: one that no longer fits is marked ::LINEA_ENTRY_FAILED with
- * its diagnostics and skipped, never half applied. Regeneration drops the
- * refined levels (call linea_surface_refine() again). Every change can be
+ * moved; the surface then regenerates from the first affected entry on:
+ * an entry that no longer fits is ::LINEA_ENTRY_FAILED with diagnostics,
+ * never half applied. Moving control points only keeps the refined levels,
+ * updated where they changed; other edits drop them. Every change can be
  * undone and redone without limit. Selections are kept as persistent
  * vertex ids, so an earlier edit that renumbers the control mesh does not
  * move them. docs/feature-model.md describes the semantics and the model
