@@ -10,6 +10,10 @@
 // cost every edit would have without the local path). Both are wall-clock
 // times around the C call alone; the table printed at the end gives the
 // medians and their ratio (printed, not asserted: these machines are shared).
+// A second benchmark then refines the model to level 1 and times the same
+// edit with the refined output kept (the local rebuild plus the update of
+// only the refined vertices that depend on the rib's moved vertices) against
+// refining the whole surface to level 1 again, in the same run.
 #include <benchmark/benchmark.h>
 #include <linea/linea.h>
 
@@ -90,6 +94,46 @@ void BM_edit_scale(benchmark::State& state) {
 }
 BENCHMARK(BM_edit_scale)->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 
+constexpr int32_t kRefinedLevel = 1;
+std::vector<double> refined_local_ms, refinement_ms;
+
+int32_t refined_level(linea_surface s) {
+  linea_surface_info info{};
+  info.struct_size = sizeof(info);
+  require_ok(linea_surface_get_info(s, &info), "info");
+  return info.refined_level;
+}
+
+void BM_edit_scale_refined(benchmark::State& state) {
+  linea_surface s = model();
+  const std::size_t feature = kFeatures / 2;
+  require_ok(linea_surface_refine(s, kRefinedLevel), "refine");
+  int step = 0;
+  for (auto _ : state) {
+    linea_sweep_params p;
+    require_ok(linea_surface_feature_params(s, feature, &p), "params");
+    p.k = (step++ % 2 == 0) ? 1.25 : 0.8;
+    const auto start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_feature_set_params(s, feature, &p, nullptr), "set_params");
+    const double local = ms_since(start);
+    if (refined_level(s) != kRefinedLevel) {
+      std::fprintf(stderr, "bench_model: the edit dropped the refined levels\n");
+      std::exit(1);
+    }
+    require_ok(linea_surface_refine(s, 0), "drop the levels");
+    const auto refine_start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_refine(s, kRefinedLevel), "refine");
+    const double full = ms_since(refine_start);
+    require_ok(linea_surface_undo(s), "undo");  // untimed: back to the model as made
+    state.SetIterationTime(local / 1e3);
+    refined_local_ms.push_back(local);
+    refinement_ms.push_back(full);
+  }
+  state.counters["quads"] = double(kGrid) * kGrid;
+  state.counters["level"] = kRefinedLevel;
+}
+BENCHMARK(BM_edit_scale_refined)->UseManualTime()->Iterations(6)->Unit(benchmark::kMillisecond);
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -107,6 +151,14 @@ int main(int argc, char** argv) {
   std::printf("%-28s %12.3f\n", "local rebuild (set_params)", local);
   std::printf("%-28s %12.3f\n", "full regeneration (undo)", full);
   std::printf("%-28s %12.1f\n", "full / local", local > 0 ? full / local : 0.0);
+  const double refined_local = median(refined_local_ms), refinement = median(refinement_ms);
+  std::printf("\nThe same edit on the surface refined to level %d (median of %zu edits)\n", kRefinedLevel,
+              refined_local_ms.size());
+  std::printf("%-40s %12s\n", "", "median ms");
+  std::printf("%-40s %12.3f\n", "edit, refined output updated locally", refined_local);
+  std::printf("%-40s %12.3f\n", "full refinement to the level", refinement);
+  std::printf("%-40s %12.1f\n", "full refinement / local update",
+              refined_local > 0 ? refinement / refined_local : 0.0);
   benchmark::Shutdown();
   return 0;
 }
