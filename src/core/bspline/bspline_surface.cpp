@@ -202,6 +202,41 @@ void BSplineSurface::derivatives_into(double u, double v, int order, Vec3* skl) 
   const auto size = static_cast<std::size_t>(order + 1);
   std::fill(skl, skl + size * size, Vec3{0.0, 0.0, 0.0});
 
+  if (!rational) {
+    // The same sums as below in the same order, on three coordinates
+    // instead of four (the weights are 1): what point() and evaluate() cost
+    // on a polynomial surface, which is every sample of a projection.
+    const int rows_u = static_cast<int>(nu.rows());
+    const int rows_v = static_cast<int>(nv.rows());
+    std::array<std::array<double, 3>, max_degree + 1> row;
+    for (int k = 0; k <= order && k < rows_u; ++k) {
+      for (int s = 0; s <= q; ++s) {
+        double x = 0.0, y = 0.0, z = 0.0;
+        const int j = span_v - q + s;
+        for (int r = 0; r <= p; ++r) {
+          const Vec3& c = points_[static_cast<std::size_t>(index(span_u - p + r, j))];
+          const double b = nu(k, r);
+          x += b * c[0];
+          y += b * c[1];
+          z += b * c[2];
+        }
+        row[static_cast<std::size_t>(s)] = {x, y, z};
+      }
+      for (int l = 0; k + l <= order && l < rows_v; ++l) {
+        double x = 0.0, y = 0.0, z = 0.0;
+        for (int s = 0; s <= q; ++s) {
+          const double b = nv(l, s);
+          const auto& c = row[static_cast<std::size_t>(s)];
+          x += b * c[0];
+          y += b * c[1];
+          z += b * c[2];
+        }
+        skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(l)] = {x, y, z};
+      }
+    }
+    return;
+  }
+
   // Derivatives of the homogeneous surface (w x, w y, w z, w), A3.6; for a
   // polynomial surface the fourth coordinate is unused. Basis derivatives
   // above the degree are zero (not stored in nu, nv).
@@ -320,6 +355,21 @@ Curvature BSplineSurface::curvature(double u, double v) const {
   c.direction1 = to_vec3(d1);
   c.direction2 = to_vec3(n.cross(d1));
   return c;
+}
+
+std::optional<double> BSplineSurface::try_gaussian(double u, double v) const {
+  const SurfacePoint s = evaluate(u, v);
+  const Eigen::Vector3d pu = to_eigen(s.du);
+  const Eigen::Vector3d pv = to_eigen(s.dv);
+  const Eigen::Vector3d cross = pu.cross(pv);
+  const double length = cross.norm();
+  if (degenerate(pu, pv, length)) return std::nullopt;
+  // The same arithmetic as curvature().
+  const Eigen::Vector3d n = cross / length;
+  const double l = to_eigen(s.duu).dot(n);
+  const double m = to_eigen(s.duv).dot(n);
+  const double nn = to_eigen(s.dvv).dot(n);
+  return (l * nn - m * m) / (length * length);
 }
 
 BasisWeights BSplineSurface::basis_weights(double u, double v) const {

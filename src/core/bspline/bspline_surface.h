@@ -119,6 +119,10 @@ class BSplineSurface {
   // Gaussian, mean and principal curvatures and directions from the first
   // (E, F, G) and second (L, M, N) fundamental forms.
   Curvature curvature(double u, double v) const;
+  // curvature(u, v).gaussian from one evaluation, or nullopt where
+  // try_normal() is nullopt (a degenerate tangent plane): what a sampled
+  // curvature range needs, without the principal directions.
+  std::optional<double> try_gaussian(double u, double v) const;
 
   // The non-zero basis coefficients of P, Pu and Pv at (u, v) (see BasisWeights).
   BasisWeights basis_weights(double u, double v) const;

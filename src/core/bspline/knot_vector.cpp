@@ -109,6 +109,12 @@ int KnotVector::multiplicity(double t) const {
 
 int KnotVector::find_span(double t, const std::string& parameter) const {
   detail::check_parameter(parameter, t, start(), end());
+  return find_span(t, "t");
+}
+
+int KnotVector::find_span(double t, const char* parameter) const {
+  if (!(std::isfinite(t) && t >= start() && t <= end()))
+    detail::check_parameter(parameter, t, start(), end());  // throws
   const int n = control_count() - 1;
   if (t >= knots_[static_cast<std::size_t>(n + 1)]) return n;
   // The last index s in [p, n] with u_s <= t (upper_bound finds the first knot > t).

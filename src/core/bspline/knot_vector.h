@@ -45,7 +45,10 @@ class KnotVector {
   // non-empty span (so the end is evaluated from the left). Throws
   // Error(invalid_argument) for a non-finite t and Error(out_of_range) outside
   // [start, end], naming the parameter as `parameter`.
-  int find_span(double t, const std::string& parameter = "t") const;
+  int find_span(double t, const std::string& parameter) const;
+  // The same; the name is only made into a string for the error (surface
+  // evaluation finds two spans per sample).
+  int find_span(double t, const char* parameter = "t") const;
 
   // N_{s-p,p}(t), ..., N_{s,p}(t): the p + 1 basis functions that can be
   // non-zero on span s (A2.2). They are >= 0 and sum to 1.

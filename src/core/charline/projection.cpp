@@ -34,9 +34,18 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   const double span = std::max(u_hi - u_lo, v_hi - v_lo);
   double u = std::isfinite(u0) ? std::clamp(u0, u_lo, u_hi) : u_lo;
   double v = std::isfinite(v0) ? std::clamp(v0, v_lo, v_hi) : v_lo;
-  double f = squared_distance(surface, query, u, v);
+  // `at` is S(u, v) for the current (u, v): evaluate()'s position and
+  // point() are the same sums, so neither the start nor the result needs an
+  // evaluation of its own.
+  Vec3 at{};
+  double f = 0.0;
   for (int iteration = 0; iteration < 100; ++iteration) {
     const bspline::SurfacePoint sp = surface.evaluate(u, v);
+    if (iteration == 0) {
+      at = sp.position;
+      const Vec3 r0 = sub(at, query);
+      f = dot(r0, r0);
+    }
     const Vec3 r = sub(sp.position, query);
     const double gu = dot(sp.du, r), gv = dot(sp.dv, r);
     double h00 = dot(sp.du, sp.du) + dot(sp.duu, r);
@@ -59,12 +68,15 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
     for (int halving = 0; halving < 30; ++halving, scale *= 0.5) {
       const double un = std::clamp(u + scale * step_u, u_lo, u_hi);
       const double vn = std::clamp(v + scale * step_v, v_lo, v_hi);
-      const double fn = squared_distance(surface, query, un, vn);
+      const Vec3 pn = surface.point(un, vn);
+      const Vec3 rn = sub(pn, query);
+      const double fn = dot(rn, rn);
       if (fn <= f) {
         const double change = std::abs(un - u) + std::abs(vn - v);
         u = un;
         v = vn;
         f = fn;
+        at = pn;
         moved = change > 1e-16 * span;
         break;
       }
@@ -75,7 +87,7 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   SurfaceProjection result;
   result.u = u;
   result.v = v;
-  result.point = surface.point(u, v);
+  result.point = at;
   result.distance = norm(sub(result.point, query));
   return result;
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -38,10 +39,10 @@ FeatureReport make_report(const bspline::BSplineSurface& deformed, const Feature
   double k_min = std::numeric_limits<double>::infinity();
   double k_max = -std::numeric_limits<double>::infinity();
   for (const fdm::ParamPoint& uv : fdm::sample_area(deformed, plan.area, samples_per_span)) {
-    if (!deformed.try_normal(uv[0], uv[1])) continue;
-    const double k = deformed.curvature(uv[0], uv[1]).gaussian;
-    k_min = std::min(k_min, k);
-    k_max = std::max(k_max, k);
+    const std::optional<double> k = deformed.try_gaussian(uv[0], uv[1]);
+    if (!k) continue;  // a degenerate tangent plane
+    k_min = std::min(k_min, *k);
+    k_max = std::max(k_max, *k);
   }
   if (k_min <= k_max) {
     report.gaussian_min = k_min;
