@@ -155,48 +155,71 @@ void KnotVector::basis_function_derivatives(int span, double t, int order, Basis
   const int p = degree_;
   const int top = std::min(order, p);
   ders.setZero(top + 1, p + 1);
+  if (top == 0) {
+    // The functions alone (A2.2, in place): the same arithmetic as the
+    // triangle below, without the table the derivatives need.
+    std::array<double, max_degree + 1> left{};
+    std::array<double, max_degree + 1> right{};
+    std::array<double, max_degree + 1> n{};
+    n[0] = 1.0;
+    for (int j = 1; j <= p; ++j) {
+      left[j] = t - knots_[span + 1 - j];
+      right[j] = knots_[span + j] - t;
+      double saved = 0.0;
+      for (int r = 0; r < j; ++r) {
+        const double temp = n[r] / (right[r + 1] + left[j - r]);
+        n[r] = saved + right[r + 1] * temp;
+        saved = left[j - r] * temp;
+      }
+      n[j] = saved;
+    }
+    for (int j = 0; j <= p; ++j) ders(0, j) = n[j];
+    return;
+  }
   // ndu holds the basis functions (upper triangle) and the knot differences
-  // (lower triangle) of the triangular scheme.
-  BasisTable ndu(p + 1, p + 1);
-  std::array<double, max_degree + 1> left{};
-  std::array<double, max_degree + 1> right{};
-  ndu(0, 0) = 1.0;
+  // (lower triangle) of the triangular scheme; plain arrays, as the
+  // evaluation of every sample runs through here.
+  constexpr int size = max_degree + 1;
+  double ndu[size][size];
+  double left[size];
+  double right[size];
+  ndu[0][0] = 1.0;
   for (int j = 1; j <= p; ++j) {
     left[j] = t - knots_[span + 1 - j];
     right[j] = knots_[span + j] - t;
     double saved = 0.0;
     for (int r = 0; r < j; ++r) {
-      ndu(j, r) = right[r + 1] + left[j - r];
-      const double temp = ndu(r, j - 1) / ndu(j, r);
-      ndu(r, j) = saved + right[r + 1] * temp;
+      ndu[j][r] = right[r + 1] + left[j - r];
+      const double temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
       saved = left[j - r] * temp;
     }
-    ndu(j, j) = saved;
+    ndu[j][j] = saved;
   }
-  for (int j = 0; j <= p; ++j) ders(0, j) = ndu(j, p);
+  for (int j = 0; j <= p; ++j) ders(0, j) = ndu[j][p];
 
-  Eigen::Matrix<double, 2, Eigen::Dynamic, Eigen::ColMajor, 2, max_degree + 1> a(2, p + 1);
+  double a[2][size];
   for (int r = 0; r <= p; ++r) {
     int s1 = 0;
     int s2 = 1;
-    a(0, 0) = 1.0;
+    a[0][0] = 1.0;
     for (int k = 1; k <= top; ++k) {
       double d = 0.0;
       const int rk = r - k;
       const int pk = p - k;
       if (r >= k) {
-        a(s2, 0) = a(s1, 0) / ndu(pk + 1, rk);
-        d = a(s2, 0) * ndu(rk, pk);
+        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        d = a[s2][0] * ndu[rk][pk];
       }
       const int j1 = rk >= -1 ? 1 : -rk;
       const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
       for (int j = j1; j <= j2; ++j) {
-        a(s2, j) = (a(s1, j) - a(s1, j - 1)) / ndu(pk + 1, rk + j);
-        d += a(s2, j) * ndu(rk + j, pk);
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        d += a[s2][j] * ndu[rk + j][pk];
       }
       if (r <= pk) {
-        a(s2, k) = -a(s1, k - 1) / ndu(pk + 1, r);
-        d += a(s2, k) * ndu(r, pk);
+        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+        d += a[s2][k] * ndu[r][pk];
       }
       ders(k, r) = d;
       std::swap(s1, s2);

@@ -23,11 +23,27 @@ const char* stop_reason_name(StopReason reason) {
   return "unknown";
 }
 
+namespace {
+
+// point_at_fraction(polyline, fraction) without the tangent (two more walks
+// along the polyline) and the checks (the plan made them): the same point
+// and fraction.
+LinePoint sample_at(const curves::Polyline& polyline, double total, double fraction) {
+  LinePoint sample;
+  sample.fraction =
+      polyline.closed ? fraction - std::floor(fraction) : std::clamp(fraction, 0.0, 1.0);
+  sample.point = curves::point_at_length(polyline, sample.fraction * total);
+  return sample;
+}
+
+}  // namespace
+
 LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const PlannedLine& line,
                                 int samples_per_interval) {
   LineDeviation result;
   const std::size_t n = line.points.size();
   if (n == 0) return result;
+  const double total = curves::length(line.geometry);
   const std::size_t intervals = line.geometry.closed ? n : n - 1;
   for (std::size_t a = 0; a < intervals; ++a) {
     const PlannedPoint& p = line.points[a];
@@ -38,7 +54,7 @@ LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const P
     for (int s = 0; s <= samples_per_interval; ++s) {
       const double t = static_cast<double>(s) / samples_per_interval;
       const double fraction = fa + t * (fb - fa);
-      const LinePoint sample = point_at_fraction(line.geometry, fraction);
+      const LinePoint sample = sample_at(line.geometry, total, fraction);
       const SurfaceProjection projection =
           project_point_from(deformed, sample.point, p.u + t * (q.u - p.u), p.v + t * (q.v - p.v));
       if (projection.distance > interval.max_distance) {
