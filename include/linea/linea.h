@@ -1149,7 +1149,8 @@ LINEA_API linea_status linea_bspline_render_png(linea_bspline surface,
 typedef enum linea_history_kind {
   LINEA_HISTORY_SWEEP = 0,       /**< A sweep-like feature (rib, groove, ...). */
   LINEA_HISTORY_VERTEX_MOVE = 1, /**< A control point moved by hand. */
-  LINEA_HISTORY_CREASE = 2       /**< An edge or corner sharpness set. */
+  LINEA_HISTORY_CREASE = 2,      /**< An edge or corner sharpness set. */
+  LINEA_HISTORY_CHARACTER_LINE = 3 /**< A character line on a B-spline surface. */
 } linea_history_kind;
 
 /** The state of a history entry after the last regeneration. */
@@ -1285,6 +1286,136 @@ LINEA_API linea_status linea_surface_save_model(linea_surface surface, const cha
  * @param path model file name (UTF-8).
  * @param out receives the new handle; untouched on failure. */
 LINEA_API linea_status linea_surface_create_from_model(const char* path, linea_surface* out);
+/** @} */
+
+/* ------------------------------------------------------------------------ */
+/** @name Feature model of B-spline surfaces
+ * A B-spline surface keeps the ordered history of what was done to it:
+ * character lines (linea_bspline_apply_character_line(), kind
+ * ::LINEA_HISTORY_CHARACTER_LINE) and direct control-point moves
+ * (linea_bspline_move_control_point(), kind ::LINEA_HISTORY_VERTEX_MOVE).
+ * Recording starts at the first of those; the surface as it was then is the
+ * base. Entries are numbered from 0 in history order. Any entry can be
+ * edited, suppressed, deleted or moved: the surface goes back to its state
+ * before the first affected entry (each entry keeps what it changed: the
+ * control points it moved, or the old knots and net when it inserted knots)
+ * and applies the entries from there on again, re-validating each: one that
+ * no longer fits is marked ::LINEA_ENTRY_FAILED with its diagnostics and
+ * skipped. Every change can be undone and redone without limit. The calls
+ * mirror those of the surface feature model; docs/feature-model.md
+ * describes the semantics and the model file. @{ */
+
+/** Number of entries in the history of @p surface.
+ * @param surface the B-spline surface.
+ * @param count receives the number (0 for a surface nobody changed). */
+LINEA_API linea_status linea_bspline_feature_count(linea_bspline surface, size_t* count);
+
+/** Describes history entry @p index: its id, kind, state and diagnostic
+ * count; for a control-point move vertex_count is 1 and position is where
+ * the point goes; for a character line added_vertex_count is the number of
+ * control points its knot insertion added (0 when none).
+ * @param surface the B-spline surface.
+ * @param index 0 to count − 1.
+ * @param info receives the description (set its struct_size first). */
+LINEA_API linea_status linea_bspline_feature_info(linea_bspline surface, size_t index,
+                                                  linea_feature_info* info);
+
+/** The control point a control-point move entry moves: (i, j) of the net
+ * just before the entry.
+ * @param surface the B-spline surface.
+ * @param index a control-point move entry.
+ * @param i receives the index along u.
+ * @param j receives the index along v. */
+LINEA_API linea_status linea_bspline_feature_control_point(linea_bspline surface, size_t index,
+                                                           int32_t* i, int32_t* j);
+
+/** The parameters of character-line entry @p index, ready to change and
+ * pass to linea_bspline_feature_set_params(). Its arrays (target, initial,
+ * limiting, extra_targets, extra_limiting and theirs) point into storage
+ * owned by the surface, valid until the next call with this surface.
+ * @param surface the B-spline surface.
+ * @param index a character-line entry.
+ * @param params receives the parameters (need not be initialised). */
+LINEA_API linea_status linea_bspline_feature_params(linea_bspline surface, size_t index,
+                                                    linea_charline_params* params);
+
+/** The diagnostics of entry @p index (empty unless it failed).
+ * @param surface the B-spline surface.
+ * @param index 0 to count − 1.
+ * @param diagnostics receives a new list. */
+LINEA_API linea_status linea_bspline_feature_diagnostics(linea_bspline surface, size_t index,
+                                                         linea_diagnostics* diagnostics);
+
+/** Replaces the parameters of character-line entry @p index and
+ * regenerates from it. When the edited line itself does not fit, the call
+ * returns ::LINEA_ERROR_INVALID_ARGUMENT with its failure as the message and
+ * changes nothing; later entries that no longer fit are marked failed.
+ * @param surface the B-spline surface.
+ * @param index a character-line entry.
+ * @param params the new parameters, initialised by linea_charline_params_init().
+ * @param report NULL, or receives the edited line's report (set its struct_size first).
+ * @param diagnostics NULL, or receives the edited line's failures (empty on success). */
+LINEA_API linea_status linea_bspline_feature_set_params(linea_bspline surface, size_t index,
+                                                        const linea_charline_params* params,
+                                                        linea_charline_report* report,
+                                                        linea_diagnostics* diagnostics);
+
+/** Suppresses (non-zero) or restores (0) entry @p index and regenerates.
+ * @param surface the B-spline surface.
+ * @param index 0 to count − 1.
+ * @param suppressed non-zero to suppress. */
+LINEA_API linea_status linea_bspline_feature_suppress(linea_bspline surface, size_t index,
+                                                      int32_t suppressed);
+
+/** Deletes entry @p index from the history and regenerates.
+ * @param surface the B-spline surface.
+ * @param index 0 to count − 1. */
+LINEA_API linea_status linea_bspline_feature_delete(linea_bspline surface, size_t index);
+
+/** Moves entry @p from to position @p to of the history and regenerates.
+ * Refused (::LINEA_ERROR_INVALID_ARGUMENT, nothing changed) when an entry
+ * that is active now would fail.
+ * @param surface the B-spline surface.
+ * @param from the entry's position now.
+ * @param to its position afterwards. */
+LINEA_API linea_status linea_bspline_feature_move(linea_bspline surface, size_t from, size_t to);
+
+/** Moves control point (i, j) to @p position, recorded in the history.
+ * @param surface the B-spline surface.
+ * @param i index along u, 0 to count_u − 1.
+ * @param j index along v, 0 to count_v − 1.
+ * @param position 3 finite coordinates. */
+LINEA_API linea_status linea_bspline_move_control_point(linea_bspline surface, int32_t i,
+                                                        int32_t j, const double* position);
+
+/** Undoes the last history change (character line, edit, suppress, delete,
+ * move, control-point move). ::LINEA_ERROR_OUT_OF_RANGE when there is none.
+ * @param surface the B-spline surface. */
+LINEA_API linea_status linea_bspline_undo(linea_bspline surface);
+
+/** Redoes the last undone change. ::LINEA_ERROR_OUT_OF_RANGE when there is none.
+ * @param surface the B-spline surface. */
+LINEA_API linea_status linea_bspline_redo(linea_bspline surface);
+
+/** How many changes can be undone and redone.
+ * @param surface the B-spline surface.
+ * @param undo_count receives the undo depth, or NULL.
+ * @param redo_count receives the redo depth, or NULL. */
+LINEA_API linea_status linea_bspline_undo_count(linea_bspline surface, size_t* undo_count,
+                                                size_t* redo_count);
+
+/** Writes the model file of @p surface: its base surface and history as
+ * JSON (docs/feature-model.md). The undo history is not saved.
+ * @param surface the B-spline surface.
+ * @param path output file name (UTF-8). */
+LINEA_API linea_status linea_bspline_save_model(linea_bspline surface, const char* path);
+
+/** Creates a B-spline surface from a model file, regenerating its history.
+ * A malformed field gives ::LINEA_ERROR_PARSE naming it, another format
+ * version ::LINEA_ERROR_UNSUPPORTED; on failure nothing is created.
+ * @param path model file name (UTF-8).
+ * @param out receives the new handle; untouched on failure. */
+LINEA_API linea_status linea_bspline_create_from_model(const char* path, linea_bspline* out);
 /** @} */
 
 #ifdef __cplusplus

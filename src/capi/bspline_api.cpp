@@ -143,9 +143,9 @@ LINEA_API linea_status linea_bspline_write_file(linea_bspline surface, const cha
 
 LINEA_API linea_status linea_bspline_clone(linea_bspline surface, linea_bspline* out) {
   return guarded([&] {
-    const auto& s = bspline_of(surface).surface;
+    const auto& source = bspline_of(surface);
     require(out, "out");
-    auto object = std::make_unique<linea_bspline_t>(linea_bspline_t{s});
+    auto object = std::make_unique<linea_bspline_t>(linea_bspline_t{source.surface, source.model, {}});
     linea::capi::publish(std::move(object), linea::capi::HandleKind::bspline, out);
   });
 }

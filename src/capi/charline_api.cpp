@@ -6,13 +6,11 @@
 
 #include "capi/charline_request.h"
 #include "capi/handles.h"
-#include "core/charline/sliding.h"
 
 using linea::Error;
 using linea::capi::bspline_of;
 using linea::capi::guarded;
 using linea::capi::require;
-namespace charline = linea::charline;
 
 extern "C" {
 
@@ -30,22 +28,19 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
     linea_bspline_t& handle = bspline_of(surface);
     const linea::capi::ReportLines lines = linea::capi::check_charline_report(report);
     const linea::capi::CharlineRequest request = linea::capi::charline_request_of(params);
-    linea::capi::require_line_capacity(lines, request.feature.targets.size() + 1 +
-                                                  request.feature.extra_limiting.size());
-    charline::SlidingResult slid = [&] {
-      try {
-        return charline::apply_sliding_character_line(handle.surface, request.feature,
-                                                      request.options, request.max_refinements);
-      } catch (const Error& error) {
-        throw Error(error.status(), linea::capi::charline_host_message(error.what()));
-      }
-    }();
+    const std::size_t line_count = request.feature.targets.size() + 1 + request.feature.extra_limiting.size();
+    linea::capi::require_line_capacity(lines, line_count);
+    // Reserved now so that nothing allocates once the surface has changed.
     std::vector<linea_charline_line_report> per_line;
+    per_line.reserve(line_count);
+    try {
+      // Recorded in the surface's history (the first change starts it).
+      handle.model.apply_charline(handle.surface, request.params);
+    } catch (const Error& error) {
+      throw Error(error.status(), linea::capi::charline_host_message(error.what()));
+    }
     const linea_charline_report filled =
-        linea::capi::charline_report_of(slid.result.report, lines, per_line);
-
-    // Nothing below can throw: the surface is swapped in, the report copied out.
-    handle.surface = std::move(slid.result.surface);
+        linea::capi::charline_report_of(handle.model.applied(handle.model.size() - 1).report, lines, per_line);
     linea::capi::copy_charline_report(report, filled, per_line);
   });
 }

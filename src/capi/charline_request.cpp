@@ -78,14 +78,13 @@ charline::DistributionLaw law_of(int32_t law) {
   bad("params.law", std::to_string(law) + " is not a linea_charline_law");
 }
 
-double twist_of(double degrees, const char* parameter, bool tangency) {
+void check_twist(double degrees, const char* parameter, bool tangency) {
   if (!std::isfinite(degrees) || degrees <= -90.0 || degrees >= 90.0)
     bad(parameter, "must be a finite angle in (-90, 90) degrees");
   if (degrees != 0.0 && !tangency)
     bad(parameter,
         "turning the tangent plane needs tangency on the target (LINEA_CHARLINE_TANGENCY_TARGET "
         "or LINEA_CHARLINE_TANGENCY_BOTH)");
-  return degrees * std::acos(-1.0) / 180.0;
 }
 
 
@@ -123,8 +122,8 @@ CharlineRequest charline_request_of(const linea_charline_params* params) {
     bad("params.target_accuracy", "must be a finite number >= 0 (0: use target_points)");
   const bool target_tangency =
       tangency == LINEA_CHARLINE_TANGENCY_TARGET || tangency == LINEA_CHARLINE_TANGENCY_BOTH;
-  const double twist_start = twist_of(p.twist_start, "params.twist_start", target_tangency);
-  const double twist_end = twist_of(p.twist_end, "params.twist_end", target_tangency);
+  check_twist(p.twist_start, "params.twist_start", target_tangency);
+  check_twist(p.twist_end, "params.twist_end", target_tangency);
   if (p.extra_target_count > max_extra_targets)
     bad("params.extra_target_count",
         std::to_string(p.extra_target_count) + " lines is too many (at most 1000)");
@@ -136,57 +135,54 @@ CharlineRequest charline_request_of(const linea_charline_params* params) {
   if (p.extra_limiting == nullptr && p.extra_limiting_count != 0)
     bad("params.extra_limiting", "NULL with a non-zero extra_limiting_count");
 
-  // Every target line has the same settings; only the geometry differs.
-  charline::TargetLine settings;
-  settings.law = law_of(law);
-  settings.count = p.target_points;
-  settings.accuracy = p.target_accuracy;
-  settings.condition = target_tangency ? charline::Condition::position_tangency
-                                       : charline::Condition::position;
-  settings.relaxation = p.relaxation;
-  settings.sliding = p.sliding != 0;
-  settings.twist_start = twist_start;
-  settings.twist_end = twist_end;
-
+  // The checked values as the caller gave them; the core's feature follows
+  // from them the same way here as in every regeneration of a history.
   CharlineRequest r;
-  charline::TargetLine first = settings;
-  first.target = polyline_of(p.target, p.target_count, "params.target", "params.target_count", 2,
-                             "a target line needs at least 2 points");
-  first.initial = initial_of(p.initial, p.initial_count, "params.initial", "params.initial_count");
-  r.feature.targets.push_back(std::move(first));
+  bspline_model::CharlineParams& q = r.params;
+  q.law = law_of(law);
+  bspline_model::TargetSpec first;
+  first.points = polyline_of(p.target, p.target_count, "params.target", "params.target_count", 2,
+                             "a target line needs at least 2 points").points;
+  if (auto initial = initial_of(p.initial, p.initial_count, "params.initial", "params.initial_count"))
+    first.initial = std::move(initial->points);
+  q.targets.push_back(std::move(first));
   for (std::size_t k = 0; k < p.extra_target_count; ++k) {
     const linea_charline_target& t = p.extra_targets[k];
     const std::string name = "params.extra_targets[" + std::to_string(k) + "]";
-    charline::TargetLine line = settings;
-    line.target = polyline_of(t.points, t.count, name + ".points", name + ".count", 2,
-                              "a target line needs at least 2 points");
-    line.initial = initial_of(t.initial, t.initial_count, name + ".initial", name + ".initial_count");
-    r.feature.targets.push_back(std::move(line));
+    bspline_model::TargetSpec line;
+    line.points = polyline_of(t.points, t.count, name + ".points", name + ".count", 2,
+                              "a target line needs at least 2 points").points;
+    if (auto initial = initial_of(t.initial, t.initial_count, name + ".initial", name + ".initial_count"))
+      line.initial = std::move(initial->points);
+    q.targets.push_back(std::move(line));
   }
-  r.feature.limiting.line =
+  q.limiting.push_back(
       polyline_of(p.limiting, p.limiting_count, "params.limiting", "params.limiting_count", 4,
-                  "a closed limiting line needs at least 3 points and the repeated first point");
-  r.feature.limiting.law = law_of(law);
-  r.feature.limiting.count = p.limiting_points;
-  r.feature.limiting.tangency =
-      tangency == LINEA_CHARLINE_TANGENCY_LIMITING || tangency == LINEA_CHARLINE_TANGENCY_BOTH;
-  // Every limiting line has the first one's settings; only the geometry differs.
+                  "a closed limiting line needs at least 3 points and the repeated first point")
+          .points);
   for (std::size_t k = 0; k < p.extra_limiting_count; ++k) {
     const linea_charline_limiting& l = p.extra_limiting[k];
     const std::string name = "params.extra_limiting[" + std::to_string(k) + "]";
-    charline::LimitingLine line = r.feature.limiting;
-    line.line = polyline_of(
-        l.points, l.count, name + ".points", name + ".count", 4,
-        "a closed limiting line needs at least 3 points and the repeated first point");
-    r.feature.extra_limiting.push_back(std::move(line));
+    q.limiting.push_back(polyline_of(l.points, l.count, name + ".points", name + ".count", 4,
+                                     "a closed limiting line needs at least 3 points and the "
+                                     "repeated first point")
+                             .points);
   }
-  if (p.adaptive_epsilon > 0.0) {
-    r.options.epsilon_max = p.adaptive_epsilon;
-    r.options.max_steps = p.max_steps;
-  } else {
-    r.options.max_steps = 0;
-  }
-  r.max_refinements = p.knots_auto != 0 ? 2 : 0;
+  q.target_points = p.target_points;
+  q.limiting_points = p.limiting_points;
+  q.tangency = static_cast<bspline_model::Tangency>(tangency);
+  q.relaxation = p.relaxation;
+  q.adaptive_epsilon = p.adaptive_epsilon;
+  q.max_steps = p.max_steps;
+  q.knots_auto = p.knots_auto != 0;
+  q.sliding = p.sliding != 0;
+  q.target_accuracy = p.target_accuracy;
+  q.twist_start = p.twist_start;
+  q.twist_end = p.twist_end;
+  bspline_model::CharlineSolve solve = bspline_model::solve_of(q);
+  r.feature = std::move(solve.feature);
+  r.options = solve.options;
+  r.max_refinements = solve.max_refinements;
   return r;
 }
 
@@ -241,6 +237,70 @@ int32_t stop_code(charline::StopReason reason) {
 }
 
 }  // namespace
+
+namespace {
+
+std::vector<double> flat(const std::vector<bspline_model::Vec3>& points) {
+  std::vector<double> out;
+  out.reserve(3 * points.size());
+  for (const auto& p : points) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+int32_t law_code(charline::DistributionLaw law) {
+  switch (law) {
+    case charline::DistributionLaw::parameter: return LINEA_CHARLINE_LAW_UNIFORM;
+    case charline::DistributionLaw::arc_length: return LINEA_CHARLINE_LAW_ARC_LENGTH;
+    case charline::DistributionLaw::curvature: return LINEA_CHARLINE_LAW_CURVATURE;
+  }
+  return LINEA_CHARLINE_LAW_ARC_LENGTH;
+}
+
+}  // namespace
+
+linea_charline_params charline_params_of(const bspline_model::CharlineParams& q,
+                                         linea_charline_storage& storage) {
+  linea_charline_storage store;
+  for (const auto& t : q.targets) {
+    store.target_points.push_back(flat(t.points));
+    store.initial_points.push_back(flat(t.initial));
+  }
+  for (const auto& line : q.limiting) store.limiting_points.push_back(flat(line));
+  for (std::size_t k = 1; k < q.targets.size(); ++k) {
+    const auto& initial = store.initial_points[k];
+    store.extra_targets.push_back({store.target_points[k].data(), q.targets[k].points.size(),
+                                   initial.empty() ? nullptr : initial.data(),
+                                   q.targets[k].initial.size()});
+  }
+  for (std::size_t k = 1; k < q.limiting.size(); ++k)
+    store.extra_limiting.push_back({store.limiting_points[k].data(), q.limiting[k].size()});
+  linea_charline_params p = charline_defaults();
+  p.target = store.target_points.front().data();
+  p.target_count = q.targets.front().points.size();
+  p.initial = store.initial_points.front().empty() ? nullptr : store.initial_points.front().data();
+  p.initial_count = q.targets.front().initial.size();
+  p.limiting = store.limiting_points.front().data();
+  p.limiting_count = q.limiting.front().size();
+  p.law = static_cast<linea_charline_law>(law_code(q.law));
+  p.target_points = q.target_points;
+  p.limiting_points = q.limiting_points;
+  p.tangency = static_cast<linea_charline_tangency>(q.tangency);
+  p.relaxation = q.relaxation;
+  p.adaptive_epsilon = q.adaptive_epsilon;
+  p.max_steps = q.max_steps;
+  p.knots_auto = q.knots_auto ? 1 : 0;
+  p.extra_targets = store.extra_targets.empty() ? nullptr : store.extra_targets.data();
+  p.extra_target_count = store.extra_targets.size();
+  p.sliding = q.sliding ? 1 : 0;
+  p.target_accuracy = q.target_accuracy;
+  p.twist_start = q.twist_start;
+  p.twist_end = q.twist_end;
+  p.extra_limiting = store.extra_limiting.empty() ? nullptr : store.extra_limiting.data();
+  p.extra_limiting_count = store.extra_limiting.size();
+  // Moving the vectors keeps their buffers, so the pointers above stay valid.
+  storage = std::move(store);
+  return p;
+}
 
 linea_charline_params charline_defaults() {
   linea_charline_params params;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "capi/handles.h"
+#include "core/bspline_model/charline_params.h"
 #include "core/charline/adaptive.h"
 #include "core/charline/character_line.h"
 #include "core/charline/report.h"
@@ -15,10 +17,16 @@ namespace linea::capi {
 
 // The caller's params, checked, as the core's feature and adaptive options.
 struct CharlineRequest {
+  bspline_model::CharlineParams params;  // as the caller gave them (what a history records)
   charline::CharacterLineFeature feature;
   charline::AdaptiveOptions options;
   int max_refinements = 2;
 };
+
+// The caller's struct of recorded params, its arrays in `storage` (see
+// linea_bspline_feature_params()).
+linea_charline_params charline_params_of(const bspline_model::CharlineParams& params,
+                                         linea_charline_storage& storage);
 
 // What linea_charline_params_init() writes.
 linea_charline_params charline_defaults();

@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "core/bspline/bspline_surface.h"
+#include "core/bspline_model/bspline_model.h"
 #include "core/mesh/region_edit.h"
 #include "core/model/feature_model.h"
 #include "core/subdiv/surface.h"
@@ -35,8 +36,19 @@ struct linea_surface_t {
   linea_params_storage params_storage{};
 };
 
+// The arrays linea_bspline_feature_params() hands out, owned by the surface.
+struct linea_charline_storage {
+  std::vector<std::vector<double>> target_points, initial_points, limiting_points;
+  std::vector<linea_charline_target> extra_targets;
+  std::vector<linea_charline_limiting> extra_limiting;
+};
+
+// `model` is the history that made `surface` (empty until the first
+// character line or control-point move); calls that change it go through it.
 struct linea_bspline_t {
   linea::bspline::BSplineSurface surface;
+  linea::bspline_model::BSplineModel model{};
+  linea_charline_storage params_storage{};
 };
 
 struct linea_diagnostics_t {

@@ -106,6 +106,7 @@ class HistoryKind(enum.IntEnum):
     SWEEP = 0
     VERTEX_MOVE = 1
     CREASE = 2
+    CHARACTER_LINE = 3
 
 
 class EntryState(enum.IntEnum):

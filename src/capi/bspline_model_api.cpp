@@ -1,0 +1,232 @@
+// C entry points of the B-spline feature model: the character-line history, its edits, undo/redo and model files.
+#include <linea/linea.h>
+
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "capi/charline_request.h"
+#include "capi/handles.h"
+#include "core/bspline_model/model_file.h"
+
+using linea::Error;
+using linea::Status;
+using linea::capi::bspline_of;
+using linea::capi::guarded;
+using linea::capi::HandleKind;
+using linea::capi::require;
+namespace bspline_model = linea::bspline_model;
+namespace sweep = linea::sweep;
+
+namespace {
+
+void require_charline(const bspline_model::Entry& entry, std::size_t index) {
+  if (entry.kind != bspline_model::EntryKind::character_line)
+    throw Error(Status::invalid_argument, "index: entry " + std::to_string(index) +
+                                              " is not a character line (see linea_feature_info.kind)");
+}
+
+// The host's names for the core's fields ("targets[0].target" is params.target).
+sweep::Diagnostic host_diagnostic(sweep::Diagnostic d) {
+  const std::string message = linea::capi::charline_host_message(d.parameter + ": " + d.message);
+  const std::size_t colon = message.find(": ");
+  if (colon != std::string::npos && !d.parameter.empty()) {
+    d.parameter = message.substr(0, colon);
+    d.message = message.substr(colon + 2);
+  }
+  return d;
+}
+
+std::string failure_message(const std::vector<sweep::Diagnostic>& items) {
+  const sweep::Diagnostic& first = items.front();
+  return (first.parameter.empty() ? "" : first.parameter + ": ") + first.message;
+}
+
+}  // namespace
+
+extern "C" {
+
+LINEA_API linea_status linea_bspline_feature_count(linea_bspline surface, size_t* count) {
+  return guarded([&] {
+    const auto& handle = bspline_of(surface);
+    require(count, "count");
+    *count = handle.model.size();
+  });
+}
+
+LINEA_API linea_status linea_bspline_feature_info(linea_bspline surface, size_t index, linea_feature_info* info) {
+  return guarded([&] {
+    const auto& handle = bspline_of(surface);
+    const bspline_model::Entry& entry = handle.model.entry(index);
+    const bspline_model::Applied& applied = handle.model.applied(index);
+    require(info, "info");
+    if (info->struct_size < offsetof(linea_feature_info, sharpness) + sizeof(double) ||
+        info->struct_size > (std::size_t{1} << 16))
+      throw Error(Status::invalid_argument, "info.struct_size: set it to sizeof(linea_feature_info) before the call");
+    linea_feature_info out;
+    std::memset(&out, 0, sizeof(out));
+    out.id = entry.id;
+    out.kind = entry.kind == bspline_model::EntryKind::character_line ? LINEA_HISTORY_CHARACTER_LINE
+                                                                     : LINEA_HISTORY_VERTEX_MOVE;
+    out.feature_class = LINEA_FEATURE_RIB;
+    out.state = static_cast<linea_entry_state>(applied.state);
+    out.diagnostic_count = applied.diagnostics.size();
+    if (entry.kind == bspline_model::EntryKind::control_point_move) {
+      out.vertex_count = 1;
+      for (int c = 0; c < 3; ++c) out.position[c] = entry.position[c];
+    } else if (applied.change.before_net) {
+      const auto& before = *applied.change.before_net;
+      const std::size_t old_count = static_cast<std::size_t>(before.count_u()) * before.count_v();
+      // The net after the entry: the next entry's "before", or the surface itself.
+      const std::size_t new_count = index + 1 < handle.model.size()
+                                        ? static_cast<std::size_t>(handle.model.applied(index + 1).count_u) *
+                                              handle.model.applied(index + 1).count_v
+                                        : static_cast<std::size_t>(handle.surface.count_u()) * handle.surface.count_v();
+      out.added_vertex_count = new_count > old_count ? new_count - old_count : 0;
+    }
+    linea::capi::copy_out(info, out);
+  });
+}
+
+LINEA_API linea_status linea_bspline_feature_control_point(linea_bspline surface, size_t index, int32_t* i,
+                                                           int32_t* j) {
+  return guarded([&] {
+    const auto& handle = bspline_of(surface);
+    const bspline_model::Entry& entry = handle.model.entry(index);
+    if (entry.kind != bspline_model::EntryKind::control_point_move)
+      throw Error(Status::invalid_argument, "index: entry " + std::to_string(index) +
+                                                " is not a control-point move (see linea_feature_info.kind)");
+    require(i, "i");
+    require(j, "j");
+    *i = entry.i;
+    *j = entry.j;
+  });
+}
+
+LINEA_API linea_status linea_bspline_feature_params(linea_bspline surface, size_t index,
+                                                    linea_charline_params* params) {
+  return guarded([&] {
+    auto& handle = bspline_of(surface);
+    const bspline_model::Entry& entry = handle.model.entry(index);
+    require_charline(entry, index);
+    require(params, "params");
+    *params = linea::capi::charline_params_of(entry.params, handle.params_storage);
+  });
+}
+
+LINEA_API linea_status linea_bspline_feature_diagnostics(linea_bspline surface, size_t index,
+                                                         linea_diagnostics* diagnostics) {
+  return guarded([&] {
+    const auto& handle = bspline_of(surface);
+    const bspline_model::Applied& applied = handle.model.applied(index);
+    require(diagnostics, "diagnostics");
+    auto list = std::make_unique<linea_diagnostics_t>();
+    for (const sweep::Diagnostic& d : applied.diagnostics) list->items.push_back(host_diagnostic(d));
+    linea::capi::publish(std::move(list), HandleKind::diagnostics, diagnostics);
+  });
+}
+
+LINEA_API linea_status linea_bspline_feature_set_params(linea_bspline surface, size_t index,
+                                                        const linea_charline_params* params,
+                                                        linea_charline_report* report,
+                                                        linea_diagnostics* diagnostics) {
+  return guarded([&] {
+    auto& handle = bspline_of(surface);
+    require_charline(handle.model.entry(index), index);
+    const linea::capi::ReportLines lines = linea::capi::check_charline_report(report);
+    const linea::capi::CharlineRequest request = linea::capi::charline_request_of(params);
+    const std::size_t line_count = request.feature.targets.size() + 1 + request.feature.extra_limiting.size();
+    linea::capi::require_line_capacity(lines, line_count);
+    // Made (and registered) before the edit, so that nothing allocates once the surface has changed.
+    std::vector<linea_charline_line_report> per_line;
+    per_line.reserve(line_count);
+    linea::capi::PendingHandle<linea_diagnostics_t> list(
+        diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr, HandleKind::diagnostics);
+    std::vector<sweep::Diagnostic> found = handle.model.set_params(handle.surface, index, request.params);
+    if (!found.empty()) {
+      for (auto& d : found) d = host_diagnostic(std::move(d));
+      const std::string message = failure_message(found);
+      if (list.get()) list.get()->items = std::move(found);
+      list.publish(diagnostics);
+      throw Error(Status::invalid_argument, message);
+    }
+    const linea_charline_report filled =
+        linea::capi::charline_report_of(handle.model.applied(index).report, lines, per_line);
+    linea::capi::copy_charline_report(report, filled, per_line);
+    list.publish(diagnostics);
+  });
+}
+
+LINEA_API linea_status linea_bspline_feature_suppress(linea_bspline surface, size_t index, int32_t suppressed) {
+  return guarded([&] {
+    auto& handle = bspline_of(surface);
+    handle.model.set_suppressed(handle.surface, index, suppressed != 0);
+  });
+}
+
+LINEA_API linea_status linea_bspline_feature_delete(linea_bspline surface, size_t index) {
+  return guarded([&] {
+    auto& handle = bspline_of(surface);
+    handle.model.remove(handle.surface, index);
+  });
+}
+
+LINEA_API linea_status linea_bspline_feature_move(linea_bspline surface, size_t from, size_t to) {
+  return guarded([&] {
+    auto& handle = bspline_of(surface);
+    handle.model.reorder(handle.surface, from, to);
+  });
+}
+
+LINEA_API linea_status linea_bspline_move_control_point(linea_bspline surface, int32_t i, int32_t j,
+                                                        const double* position) {
+  return guarded([&] {
+    auto& handle = bspline_of(surface);
+    require(position, "position");
+    handle.model.move_control_point(handle.surface, i, j, {position[0], position[1], position[2]});
+  });
+}
+
+LINEA_API linea_status linea_bspline_undo(linea_bspline surface) {
+  return guarded([&] {
+    auto& handle = bspline_of(surface);
+    handle.model.undo(handle.surface);
+  });
+}
+
+LINEA_API linea_status linea_bspline_redo(linea_bspline surface) {
+  return guarded([&] {
+    auto& handle = bspline_of(surface);
+    handle.model.redo(handle.surface);
+  });
+}
+
+LINEA_API linea_status linea_bspline_undo_count(linea_bspline surface, size_t* undo_count, size_t* redo_count) {
+  return guarded([&] {
+    const auto& handle = bspline_of(surface);
+    if (undo_count) *undo_count = handle.model.undo_count();
+    if (redo_count) *redo_count = handle.model.redo_count();
+  });
+}
+
+LINEA_API linea_status linea_bspline_save_model(linea_bspline surface, const char* path) {
+  return guarded([&] {
+    const auto& handle = bspline_of(surface);
+    require(path, "path");
+    bspline_model::save_model(handle.model, handle.surface, path);
+  });
+}
+
+LINEA_API linea_status linea_bspline_create_from_model(const char* path, linea_bspline* out) {
+  return guarded([&] {
+    require(path, "path");
+    require(out, "out");
+    bspline_model::LoadedModel loaded = bspline_model::load_model(path);
+    linea::capi::publish(std::unique_ptr<linea_bspline_t>(new linea_bspline_t{
+                             std::move(*loaded.surface), std::move(loaded.model), {}}),
+                         HandleKind::bspline, out);
+  });
+}
+
+}  // extern "C"

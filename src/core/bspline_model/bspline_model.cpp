@@ -1,0 +1,250 @@
+// The history of a B-spline surface: appending, editing, regenerating from the first affected entry, undo/redo.
+#include "core/bspline_model/bspline_model.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include "core/bspline_model/entry_application.h"
+#include "core/error.h"
+
+namespace linea::bspline_model {
+
+const Entry& BSplineModel::entry(std::size_t index) const {
+  check_index(index, "index");
+  return entries_[index];
+}
+
+const Applied& BSplineModel::applied(std::size_t index) const {
+  check_index(index, "index");
+  return applied_[index];
+}
+
+void BSplineModel::check_index(std::size_t index, const char* parameter) const {
+  if (index >= entries_.size())
+    throw Error(Status::out_of_range, std::string(parameter) + ": " + std::to_string(index) +
+                                          " is not an entry (the history has " +
+                                          std::to_string(entries_.size()) + ")");
+}
+
+// Back to the state before entry `from` by reverting the stored changes of
+// the entries after it (last first), then `entries[from..]` applied again.
+BSplineModel::Regenerated BSplineModel::regenerate(const bspline::BSplineSurface& current, std::size_t from,
+                                                   std::vector<Entry> entries) const {
+  Regenerated r;
+  r.surface = std::make_unique<bspline::BSplineSurface>(current);
+  for (std::size_t k = applied_.size(); k > from; --k) applied_[k - 1].change.revert(*r.surface);
+  for (std::size_t k = from; k < entries.size(); ++k) r.applied.push_back(apply_or_fail(*r.surface, entries[k]));
+  r.from = from;
+  r.entries = std::move(entries);
+  return r;
+}
+
+void BSplineModel::commit(bspline::BSplineSurface& current, Regenerated r) noexcept {
+  // The caller reserved room (see reserve_for), so nothing below allocates.
+  applied_.erase(applied_.begin() + static_cast<std::ptrdiff_t>(std::min(r.from, applied_.size())), applied_.end());
+  for (Applied& a : r.applied) applied_.push_back(std::move(a));
+  entries_ = std::move(r.entries);
+  current = std::move(*r.surface);
+}
+
+void BSplineModel::record(Step step) {
+  undo_.push_back(std::move(step));
+  redo_.clear();
+}
+
+void BSplineModel::append(bspline::BSplineSurface& current, Entry entry) {
+  auto base = base_ ? base_ : std::make_shared<const bspline::BSplineSurface>(current);
+  bspline::BSplineSurface next = current;
+  Applied applied = apply_strictly(next, entry);
+  std::vector<Entry> entries = entries_;
+  entries.push_back(entry);
+  applied_.reserve(applied_.size() + 1);
+  undo_.reserve(undo_.size() + 1);
+  Step step;
+  step.kind = Step::Kind::insert;
+  step.index = entries_.size();
+  step.after = entry;
+  // Nothing below throws.
+  base_ = std::move(base);
+  applied_.push_back(std::move(applied));
+  entries_ = std::move(entries);
+  current = std::move(next);
+  ++next_id_;
+  record(std::move(step));
+}
+
+void BSplineModel::apply_charline(bspline::BSplineSurface& current, const CharlineParams& params) {
+  Entry entry;
+  entry.id = next_id_;
+  entry.kind = EntryKind::character_line;
+  entry.params = params;
+  append(current, std::move(entry));
+}
+
+void BSplineModel::move_control_point(bspline::BSplineSurface& current, int32_t i, int32_t j, const Vec3& position) {
+  Entry entry;
+  entry.id = next_id_;
+  entry.kind = EntryKind::control_point_move;
+  entry.i = i;
+  entry.j = j;
+  entry.position = position;
+  append(current, std::move(entry));
+}
+
+std::vector<sweep::Diagnostic> BSplineModel::set_params(bspline::BSplineSurface& current, std::size_t index,
+                                                        const CharlineParams& params) {
+  check_index(index, "index");
+  if (entries_[index].kind != EntryKind::character_line)
+    throw Error(Status::invalid_argument, "index: entry " + std::to_string(index) + " is not a character line");
+  check_params(params);
+  std::vector<Entry> entries = entries_;
+  entries[index].params = params;
+  Regenerated r = regenerate(current, index, std::move(entries));
+  if (r.applied.front().state == EntryState::failed) return r.applied.front().diagnostics;
+  applied_.reserve(r.entries.size());
+  undo_.reserve(undo_.size() + 1);
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entries_[index];
+  step.after = r.entries[index];
+  commit(current, std::move(r));
+  record(std::move(step));
+  return {};
+}
+
+void BSplineModel::set_suppressed(bspline::BSplineSurface& current, std::size_t index, bool suppressed) {
+  check_index(index, "index");
+  if (entries_[index].suppressed == suppressed) return;
+  std::vector<Entry> entries = entries_;
+  entries[index].suppressed = suppressed;
+  Regenerated r = regenerate(current, index, std::move(entries));
+  applied_.reserve(r.entries.size());
+  undo_.reserve(undo_.size() + 1);
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entries_[index];
+  step.after = r.entries[index];
+  commit(current, std::move(r));
+  record(std::move(step));
+}
+
+void BSplineModel::remove(bspline::BSplineSurface& current, std::size_t index) {
+  check_index(index, "index");
+  std::vector<Entry> entries = entries_;
+  entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(index));
+  Regenerated r = regenerate(current, index, std::move(entries));
+  undo_.reserve(undo_.size() + 1);
+  Step step;
+  step.kind = Step::Kind::remove;
+  step.index = index;
+  step.before = entries_[index];
+  commit(current, std::move(r));
+  record(std::move(step));
+}
+
+void BSplineModel::reorder(bspline::BSplineSurface& current, std::size_t from, std::size_t to) {
+  check_index(from, "from");
+  check_index(to, "to");
+  if (from == to) return;
+  std::vector<Entry> entries = entries_;
+  Entry moved = entries[from];
+  entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(from));
+  entries.insert(entries.begin() + static_cast<std::ptrdiff_t>(to), std::move(moved));
+  const std::size_t first = std::min(from, to);
+  Regenerated r = regenerate(current, first, std::move(entries));
+  std::unordered_map<int32_t, EntryState> now;
+  for (std::size_t k = first; k < entries_.size(); ++k) now[entries_[k].id] = applied_[k].state;
+  for (std::size_t k = 0; k < r.applied.size(); ++k) {
+    const Entry& e = r.entries[first + k];
+    if (now[e.id] == EntryState::active && r.applied[k].state == EntryState::failed) {
+      const sweep::Diagnostic& d = r.applied[k].diagnostics.front();
+      throw Error(Status::invalid_argument, "to: entry " + std::to_string(e.id) +
+                                                " (id) would fail after the move: " + d.parameter + ": " + d.message);
+    }
+  }
+  applied_.reserve(r.entries.size());
+  undo_.reserve(undo_.size() + 1);
+  Step step;
+  step.kind = Step::Kind::reorder;
+  step.index = from;
+  step.to = to;
+  commit(current, std::move(r));
+  record(std::move(step));
+}
+
+std::vector<Entry> BSplineModel::stepped(const Step& step, bool forward, std::size_t& from) const {
+  std::vector<Entry> entries = entries_;
+  const auto at = [&](std::size_t k) { return entries.begin() + static_cast<std::ptrdiff_t>(k); };
+  switch (step.kind) {
+    case Step::Kind::insert:
+      if (forward) entries.insert(at(step.index), step.after);
+      else entries.erase(at(step.index));
+      from = step.index;
+      break;
+    case Step::Kind::remove:
+      if (forward) entries.erase(at(step.index));
+      else entries.insert(at(step.index), step.before);
+      from = step.index;
+      break;
+    case Step::Kind::replace:
+      entries[step.index] = forward ? step.after : step.before;
+      from = step.index;
+      break;
+    case Step::Kind::reorder: {
+      const std::size_t a = forward ? step.index : step.to, b = forward ? step.to : step.index;
+      Entry moved = entries[a];
+      entries.erase(at(a));
+      entries.insert(at(b), std::move(moved));
+      from = std::min(a, b);
+      break;
+    }
+  }
+  return entries;
+}
+
+void BSplineModel::undo(bspline::BSplineSurface& current) {
+  if (undo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to undo");
+  std::size_t from = 0;
+  std::vector<Entry> entries = stepped(undo_.back(), false, from);
+  Regenerated r = regenerate(current, from, std::move(entries));
+  applied_.reserve(r.entries.size());
+  redo_.reserve(redo_.size() + 1);
+  commit(current, std::move(r));
+  redo_.push_back(std::move(undo_.back()));
+  undo_.pop_back();
+}
+
+void BSplineModel::redo(bspline::BSplineSurface& current) {
+  if (redo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to redo");
+  std::size_t from = 0;
+  std::vector<Entry> entries = stepped(redo_.back(), true, from);
+  Regenerated r = regenerate(current, from, std::move(entries));
+  applied_.reserve(r.entries.size());
+  undo_.reserve(undo_.size() + 1);
+  commit(current, std::move(r));
+  if (redo_.back().kind == Step::Kind::insert) next_id_ = std::max(next_id_, redo_.back().after.id + 1);
+  undo_.push_back(std::move(redo_.back()));
+  redo_.pop_back();
+}
+
+BSplineModel BSplineModel::rebuild(std::shared_ptr<const bspline::BSplineSurface> base, std::vector<Entry> entries,
+                                   int32_t next_id, std::unique_ptr<bspline::BSplineSurface>& surface) {
+  BSplineModel model;
+  model.next_id_ = next_id;
+  if (entries.empty() && next_id == 1) {
+    surface = std::make_unique<bspline::BSplineSurface>(*base);
+    return model;
+  }
+  Regenerated r = model.regenerate(*base, 0, std::move(entries));
+  model.base_ = std::move(base);
+  model.applied_ = std::move(r.applied);
+  model.entries_ = std::move(r.entries);
+  surface = std::move(r.surface);
+  return model;
+}
+
+}  // namespace linea::bspline_model

@@ -1,0 +1,39 @@
+// One step of a B-spline surface's history: what the user defined, and what applying it gave.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/bspline_model/charline_params.h"
+#include "core/bspline_model/net_change.h"
+#include "core/charline/report.h"
+#include "core/sweep/diagnostic.h"
+
+namespace linea::bspline_model {
+
+// The numeric values are those of the C enum linea_history_kind.
+enum class EntryKind : int { control_point_move = 1, character_line = 3 };
+
+// The numeric values are those of the C enum linea_entry_state.
+enum class EntryState : int { active = 0, suppressed = 1, failed = 2 };
+
+// The defining data of an entry: everything a model file stores.
+struct Entry {
+  int32_t id = 0;  // stable and unique in its model
+  EntryKind kind = EntryKind::character_line;
+  bool suppressed = false;
+  CharlineParams params;  // character_line
+  int32_t i = 0, j = 0;   // control_point_move: the point (i, j) of the net just before it
+  Vec3 position{};        // control_point_move: where it goes
+};
+
+// What applying an entry gave on the surface as it stood before it.
+struct Applied {
+  EntryState state = EntryState::active;
+  std::vector<sweep::Diagnostic> diagnostics;  // why it failed (empty otherwise)
+  NetChange change;                            // what it changed (empty unless active)
+  charline::FeatureReport report;              // a character line's report
+  int32_t count_u = 0, count_v = 0;            // the net size before the entry
+};
+
+}  // namespace linea::bspline_model
