@@ -13,6 +13,9 @@ add_executable(linea_cli
   command_edit.cpp
   command_history.cpp
   model_files.cpp
+  model_kind.cpp
+  bspline_history.cpp
+  bspline_edit.cpp
   demo_models.cpp
   demo_steps.cpp
   enum_names.cpp

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "charline_report.h"
+#include "model_files.h"
 #include "surface_handle.h"
 
 namespace linea_cli {
@@ -32,7 +33,16 @@ void apply_subdiv_charline(const std::string& input, const linea_charline_params
                      "--tessellate: for a control mesh it is the number of refinement levels, 1.." +
                          std::to_string(max_levels) + " (" + std::to_string(out.levels) + " given)");
 
-  SurfaceHandle s = SurfaceHandle::from_file(input, nullptr);
+  // A surface records a character line (as control-point moves) only once it keeps a history.
+  const std::string unrecorded =
+      "--model-out: the surface keeps no history, so the character line would not be recorded; "
+      "start from a surface model file with features (--input MODEL.json, e.g. written by "
+      "`linea sweep --model-out`)";
+  if (!out.model_out.empty() && !is_model_path(input)) throw LineaError(LINEA_ERROR_INVALID_ARGUMENT, unrecorded);
+  SurfaceHandle s = open_surface(input);
+  std::size_t entries = 0;
+  check(linea_surface_feature_count(s.get(), &entries));
+  if (!out.model_out.empty() && entries == 0) throw LineaError(LINEA_ERROR_INVALID_ARGUMENT, unrecorded);
   CharlineReport r(params);
   check(linea_surface_apply_character_line(s.get(), &params, r.get()));
   r.write_json(report);
@@ -43,6 +53,10 @@ void apply_subdiv_charline(const std::string& input, const linea_charline_params
     check(linea_surface_refine(s.get(), out.levels), "--tessellate");
     check(linea_surface_write_file(s.get(), out.obj.c_str(), out.levels), out.obj);
     std::cout << "wrote " << out.obj << '\n';
+  }
+  if (!out.model_out.empty()) {
+    save_model(s.get(), out.model_out);
+    std::cout << "wrote " << out.model_out << '\n';
   }
   report["status"] = "ok";
   std::cout << "target deviation " << r->target_relative_deviation << " (relative), " << r->iterations

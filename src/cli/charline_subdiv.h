@@ -19,9 +19,12 @@ struct SubdivCharlineOutput {
   std::string obj;
   int32_t levels = 0;
   std::string iges;  // refused: IGES entity 128 is a B-spline export
+  // The surface model file of the result: only from a surface model input,
+  // whose history records the character line as control-point moves.
+  std::string model_out;
 };
 
-// Loads the mesh, applies linea_surface_apply_character_line() with `params`,
+// Loads the mesh (or surface model file), applies linea_surface_apply_character_line() with `params`,
 // fills the report's keys (the same as the B-spline variant's) and writes
 // the files. Throws LineaError (nothing written) on any refusal.
 void apply_subdiv_charline(const std::string& input, const linea_charline_params& params,

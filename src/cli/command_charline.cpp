@@ -19,6 +19,8 @@
 #include "bspline_handle.h"
 #include "charline_report.h"
 #include "charline_subdiv.h"
+#include "model_files.h"
+#include "model_kind.h"
 #include "option_checks.h"
 #include "surface_handle.h"
 
@@ -162,6 +164,7 @@ struct CharlineOptions {
   int32_t tessellate = 32;
   std::string iges;
   std::string report;
+  std::string model_out;  // the model file of the result (.json)
 };
 
 const std::map<std::string, linea_charline_law>& law_names() {
@@ -254,12 +257,17 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
   params.adaptive_epsilon = o.adaptive;
   params.max_steps = o.max_steps;
   params.knots_auto = o.knots == "auto" ? 1 : 0;
-  if (is_control_mesh_file(o.input))
-    return apply_subdiv_charline(o.input, params, {o.output, o.obj, o.tessellate, o.iges}, report);
+  const ModelKind kind = model_kind(o.input);
+  if (is_control_mesh_file(o.input) || kind == ModelKind::surface)
+    return apply_subdiv_charline(o.input, params, {o.output, o.obj, o.tessellate, o.iges, o.model_out}, report);
   if (is_control_mesh_file(o.output))
     throw LineaError(LINEA_ERROR_INVALID_ARGUMENT, "--output: a B-spline surface is written as .bspline");
   BSplineHandle s;
-  check(linea_bspline_create_from_file(o.input.c_str(), s.out()), o.input);
+  // A B-spline model file is extended: its history gets the character line.
+  if (kind == ModelKind::bspline)
+    check(linea_bspline_create_from_model(o.input.c_str(), s.out()), o.input);
+  else
+    check(linea_bspline_create_from_file(o.input.c_str(), s.out()), o.input);
   CharlineReport r(params);
   check(linea_bspline_apply_character_line(s.get(), &params, r.get()));
   r.write_json(report);
@@ -273,6 +281,10 @@ void apply_and_write(const CharlineOptions& o, nlohmann::ordered_json& report) {
   if (!o.iges.empty()) {
     check(linea_bspline_write_file(s.get(), o.iges.c_str(), 2), o.iges);
     std::cout << "wrote " << o.iges << '\n';
+  }
+  if (!o.model_out.empty()) {
+    check(linea_bspline_save_model(s.get(), o.model_out.c_str()), o.model_out);
+    std::cout << "wrote " << o.model_out << '\n';
   }
   report["status"] = "ok";
   std::cout << "target deviation " << r->target_relative_deviation << " (relative), "
@@ -343,7 +355,9 @@ Command register_charline_command(CLI::App& parent) {
   auto o = std::make_shared<CharlineOptions>();
   CLI::App* app = parent.add_subcommand(
       "charline", "Apply a character line to a B-spline surface (.bspline) or a Catmull-Clark control mesh (.obj)");
-  app->add_option("--input", o->input, "Input surface (.bspline, or an .obj control mesh)")->required();
+  app->add_option("--input", o->input,
+                  "Input surface (.bspline, or an .obj control mesh), or a model file (.json) to extend")
+      ->required();
   app->add_option("--target", o->targets,
                   "Target polyline \"x,y,z;x,y,z;...\"; repeat for several lines at once")
       ->required()
@@ -413,6 +427,10 @@ Command register_charline_command(CLI::App& parent) {
   app->add_option("--iges", o->iges, "Also write IGES (.igs)")
       ->check(extension_in({".igs", ".iges"}, "FILE"));
   app->add_option("--report", o->report, "Write a JSON report");
+  app->add_option("--model-out", o->model_out,
+                  "Write the model file (.json): the input's history (or the input as its base) "
+                  "with this character line")
+      ->check(extension_in({".json"}, "MODEL"));
   // Checked while parsing, so that these are usage errors.
   app->callback([o, twist] {
     if (o->initials.size() > o->targets.size())

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "bspline_edit.h"
 #include "command.h"
+#include "model_kind.h"
 #include "model_files.h"
 #include "sweep_names.h"
 #include "sweep_spec.h"
@@ -135,6 +137,14 @@ void apply_setting(SweepSpec& spec, const std::string& setting, bool& portions_r
 }
 
 int run_edit(const EditOptions& o) {
+  if (model_kind(o.model) == ModelKind::bspline)
+    return run_bspline_edit({o.model, o.output, o.feature, o.sets, o.suppress, o.unsuppress, o.remove});
+  for (const std::string& setting : o.sets) {
+    const std::string key = canonical_key(setting.substr(0, setting.find('=')));
+    const auto& keys = edit_keys();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      throw std::invalid_argument("--set: unknown key '" + key + "' for a sweep feature");
+  }
   const SurfaceHandle surface = open_surface(o.model);
   linea_surface s = surface.get();
   if (!o.sets.empty()) {
@@ -191,12 +201,17 @@ Command register_edit_command(CLI::App& parent) {
   app->add_option("--feature", o->feature, "The feature to edit (0 is the first)")->required();
   app->add_option("--set", o->sets,
                   "key=value with the keys of `linea sweep` without dashes (k, k0, k1, class, "
-                  "behaviour, section, directrix, level, crease, ...); repeat as needed")
+                  "behaviour, section, directrix, level, crease, ...), or for a B-spline model's "
+                  "character line those of `linea charline` (target, limiting, law, points, "
+                  "tangency, relax, adaptive, knots, ...); repeat as needed")
       ->check([](const std::string& setting) -> std::string {
         if (setting.find('=') == std::string::npos) return "write key=value, not '" + setting + "'";
         const std::string key = canonical_key(setting.substr(0, setting.find('=')));
         const auto& keys = edit_keys();
-        if (std::find(keys.begin(), keys.end(), key) == keys.end()) return "unknown key '" + key + "'";
+        const auto& charline_keys = bspline_edit_keys();
+        if (std::find(keys.begin(), keys.end(), key) == keys.end() &&
+            std::find(charline_keys.begin(), charline_keys.end(), key) == charline_keys.end())
+          return "unknown key '" + key + "'";
         return {};
       });
   auto* suppress = app->add_flag("--suppress", o->suppress, "Suppress the feature (kept in the history)");

@@ -5,14 +5,27 @@
 #include <memory>
 #include <string>
 
+#include "bspline_history.h"
 #include "command.h"
+#include "model_kind.h"
 #include "model_files.h"
 #include "surface_queries.h"
 
 namespace linea_cli {
 namespace {
 
+int run_bspline_history(const std::string& path) {
+  BSplineHandle surface;
+  open_bspline_model(path, surface);
+  const std::vector<HistoryLine> lines = read_bspline_history(surface.get());
+  std::cout << path << ": " << lines.size() << (lines.size() == 1 ? " entry" : " entries") << "; "
+            << net_text(surface.get()) << "\n";
+  print_bspline_history(std::cout, surface.get(), lines);
+  return 0;
+}
+
 int run_history(const std::string& path) {
+  if (model_kind(path) == ModelKind::bspline) return run_bspline_history(path);
   const SurfaceHandle surface = open_surface(path);
   const std::vector<HistoryLine> lines = read_history(surface.get());
   const LevelCounts counts = level_counts(surface.get(), 0);

@@ -67,6 +67,8 @@ std::string entry_name(const linea_feature_info& info) {
       return "vertex move";
     case LINEA_HISTORY_CREASE:
       return "crease";
+    case LINEA_HISTORY_CHARACTER_LINE:
+      return "character line";
   }
   return "entry";
 }
@@ -104,6 +106,8 @@ void print_history(std::ostream& out, const std::vector<HistoryLine>& lines) {
         if (line.vertices.size() == 2) out << "-" << line.vertices[1];
         out << " sharpness " << info.sharpness;
         break;
+      case LINEA_HISTORY_CHARACTER_LINE:
+        break;  // B-spline models print with print_bspline_history
     }
     out << '\n';
     for (const SweepDiagnostic& d : line.diagnostics)

@@ -8,7 +8,7 @@ if(CMAKE_VERSION VERSION_LESS 3.19)
   return()
 endif()
 
-foreach(cli_test demo info refine render render_analysis errors sweep sweep_invalid sweep_usage charline charline_subdiv model)
+foreach(cli_test demo info refine render render_analysis errors sweep sweep_invalid sweep_usage charline charline_subdiv model bspline_model)
   add_test(NAME cli.${cli_test}
     COMMAND "${CMAKE_COMMAND}"
             "-DLINEA=$<TARGET_FILE:linea_cli>"
