@@ -9,6 +9,7 @@ from . import _capi
 from ._arrays import HAVE_NUMPY
 from ._records import CharlineReport, EditSummary, FieldStatistics, SurfaceInfo
 from .bspline import BSpline, BSplineCounts, BSplinePoint, CharacterLine
+from .bspline_model import BSplineHistory
 from .enums import (Behaviour, Boundary, CharlineLaw, CharlineStop, CharlineTangency,
                     EntryState, FeatureClass, Field, HistoryKind, PatternKind, PortionLaw, Scheme,
                     SectionKind, Status)
@@ -21,7 +22,7 @@ from .surface import LevelCounts, LimitPoint, Surface
 from .sweep import Diagnostic, Diagnostics, Edit, Portion, Rotation, Sweep, Translation
 
 __all__ = [
-    "BSpline", "BSplineCounts", "BSplinePoint", "Behaviour", "Boundary", "BufferTooSmallError",
+    "BSpline", "BSplineCounts", "BSplineHistory", "BSplinePoint", "Behaviour", "Boundary", "BufferTooSmallError",
     "CancelledError", "CharacterLine", "CharlineLaw", "CharlineReport", "CharlineStop",
     "CharlineTangency", "Diagnostic", "Diagnostics", "Edit", "EditSummary", "EntryState",
     "FeatureClass", "FeatureInfo", "Field", "FieldStatistics", "FileError", "HAVE_NUMPY", "History",

@@ -5,6 +5,7 @@ import os
 from ctypes import byref, c_double, c_int32
 
 from . import _arrays, _capi, _records
+from . import bspline_model as _model
 from . import fields as _fields
 from ._handle import Handle
 from .enums import CharlineLaw, CharlineTangency
@@ -174,6 +175,41 @@ class BSpline(Handle):
         report.lines, report.line_capacity = lines, line.line_count
         call("linea_bspline_apply_character_line", self, byref(params), byref(report))
         return _records.charline_report(report)
+
+    # The feature model (see bspline_model.py)
+    @classmethod
+    def from_model(cls, path):
+        """A B-spline surface from a model file (base surface and history,
+        docs/feature-model.md), regenerated."""
+        handle = _capi.linea_bspline()
+        call("linea_bspline_create_from_model", os.fsencode(path), byref(handle))
+        return cls(handle)
+
+    @property
+    def history(self):
+        """The BSplineHistory of character lines and control-point moves, oldest first."""
+        return _model.BSplineHistory(self)
+
+    def move_control_point(self, i, j, position):
+        """Moves control point (i, j) to `position`, recorded in the history."""
+        _model.move_control_point(self, i, j, position)
+
+    def undo(self):
+        """Undoes the last history change; OutOfRangeError when there is none."""
+        call("linea_bspline_undo", self)
+
+    def redo(self):
+        """Redoes the last undone change; OutOfRangeError when there is none."""
+        call("linea_bspline_redo", self)
+
+    @property
+    def undo_count(self):
+        """How many changes can be undone and redone (an UndoCounts)."""
+        return _model.undo_count(self)
+
+    def save_model(self, path):
+        """Writes the model file: the base surface and the history as JSON (not the undo)."""
+        call("linea_bspline_save_model", self, os.fsencode(path))
 
     # Analysis and pictures: exact, from the derivatives. Grids of samples are uniform
     # over the parameter domain, ends included.
