@@ -1003,8 +1003,9 @@ typedef struct linea_charline_report {
 
 /** Deforms the surface so that it contains the target lines while the area
  * outside the limiting line stays as it is. On success the handle holds the
- * deformed surface (with more control points when knots were inserted); on
- * failure nothing changes.
+ * deformed surface (with more control points when knots were inserted) and
+ * the line is appended to the surface's history with all its parameters
+ * (see "Feature model of B-spline surfaces"); on failure nothing changes.
  * @param surface the surface to deform.
  * @param params the character line, initialised by linea_charline_params_init().
  * @param report NULL, or receives the report (set its struct_size first). */

@@ -2,7 +2,6 @@
 #include "core/bspline_model/model_file.h"
 
 #include <fstream>
-#include <sstream>
 #include <unordered_set>
 
 #include "core/bspline_model/json_fields.h"
@@ -200,12 +199,16 @@ LoadedModel parse_model(const std::string& text, const std::string& source) {
 }
 
 LoadedModel load_model(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) throw Error(Status::io_error, path + ": cannot open for reading");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw Error(Status::io_error, path + ": cannot read");
-  return parse_model(text.str(), path);
+  // Read into a string sized up front: a stream copy (`text << file.rdbuf()`)
+  // would swallow a failed allocation and hand a truncated file to the parser.
+  const std::streamoff size = file.tellg();
+  if (size < 0) throw Error(Status::io_error, path + ": cannot read");
+  std::string text(static_cast<std::size_t>(size), '\0');
+  file.seekg(0);
+  if (!file.read(text.data(), size)) throw Error(Status::io_error, path + ": cannot read");
+  return parse_model(text, path);
 }
 
 }  // namespace linea::bspline_model
