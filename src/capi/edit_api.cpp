@@ -48,6 +48,7 @@ LINEA_API linea_status linea_edit_get_summary(linea_edit edit, linea_edit_summar
     s.moved_face_count = e.edit.moved_faces.size();
     s.influence_face_count = e.influence_faces;
     s.insert_ms = e.insert_ms;
+    s.insertion_level = e.insertion_level;
     linea::capi::copy_out(summary, s);
   });
 }

@@ -63,6 +63,7 @@ struct linea_edit_t {
   std::vector<std::vector<int32_t>> added_loops;
   std::size_t influence_faces = 0;
   double insert_ms = 0.0;
+  int32_t insertion_level = 0;
 };
 
 namespace linea::capi {

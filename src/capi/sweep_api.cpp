@@ -41,6 +41,7 @@ std::unique_ptr<linea_edit_t> make_edit(const sweep::InsertionResult& result, sw
   edit->added_loops = std::move(added.loops);
   edit->influence_faces = result.influence_faces;
   edit->insert_ms = result.insert_ms;
+  edit->insertion_level = result.insertion_level;
   return edit;
 }
 

@@ -151,6 +151,7 @@ nlohmann::ordered_json initial_report(const SweepOptions& o) {
           {"moved_vertices", 0},
           {"influence_faces", 0},
           {"insert_ms", nullptr},
+          {"insertion_level", nullptr},
           {"refine_level", o.refine},
           {"output_vertices", nullptr},
           {"output_faces", nullptr}};
@@ -169,6 +170,7 @@ void record_edit(nlohmann::ordered_json& report, const SweepOutcome& outcome) {
   report["moved_vertices"] = s.moved_vertex_count;
   report["influence_faces"] = s.influence_face_count;
   report["insert_ms"] = s.insert_ms;
+  report["insertion_level"] = s.insertion_level;
 }
 
 // Everything but the report file; returns the exit status, throws on runtime failures.

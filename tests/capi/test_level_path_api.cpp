@@ -137,7 +137,35 @@ TEST(LevelPath, IsADirectrixOfAnInsertionAtThatLevel) {
   ASSERT_EQ(linea_edit_get_summary(edit, &summary), LINEA_OK);
   EXPECT_EQ(summary.vertices_before, 15u);  // the edit replaces the whole control mesh
   EXPECT_GT(summary.vertices_after, level_vertices);  // level 1 with the rib's vertices
+  EXPECT_EQ(summary.insertion_level, 1);
   linea_edit_release(edit);
+}
+
+TEST(LevelPath, ASectionTooWideForLevelOneGoesIntoTheControlMesh) {
+  SurfaceGuard g{create(flat_grid(4, 2))};
+  ASSERT_EQ(linea_surface_refine(g.s, 1), LINEA_OK);
+  const std::vector<int32_t> path = level_path(g.s, 1, {6, 7, 8}, false);
+  const double wide[] = {-0.6, 0, 0, 0, 0, 0.2, 0.6, 0, 0};  // level 1's ring: half a unit each side
+  linea_sweep_params p;
+  linea_sweep_params_init(&p);
+  p.section_points = wide;
+  p.section_point_count = 3;
+  p.directrix = path.data();
+  p.directrix_count = path.size();
+  p.insertion_level = 1;
+  linea_edit edit = nullptr;
+  ASSERT_EQ(linea_surface_insert_sweep(g.s, &p, &edit, nullptr), LINEA_OK) << linea_last_error_message();
+  linea_edit_summary summary;
+  summary.struct_size = sizeof(summary);
+  ASSERT_EQ(linea_edit_get_summary(edit, &summary), LINEA_OK);
+  EXPECT_EQ(summary.insertion_level, 0);
+  EXPECT_EQ(summary.vertices_before, 15u);
+  EXPECT_EQ(summary.vertices_after, 15u - 3u + 3u * 3u);  // the control mesh with the rib
+  linea_edit_release(edit);
+  linea_surface_info info;
+  info.struct_size = sizeof(info);
+  ASSERT_EQ(linea_surface_get_info(g.s, &info), LINEA_OK);
+  EXPECT_EQ(info.refined_level, 1);  // refined back to the density it was worked at
 }
 
 TEST(LevelPath, TheCheckOfALevelInsertionReadsLevelIndices) {

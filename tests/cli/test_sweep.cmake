@@ -61,6 +61,10 @@ foreach(key faces_before faces_after influence_faces insert_ms)
     linea_check_fail(${key} "'${value}' ${json_error}, expected a number > 0")
   endif()
 endforeach()
+string(JSON level ERROR_VARIABLE json_error GET "${report}" insertion_level)
+if(json_error OR NOT level EQUAL 0)
+  linea_check_fail(insertion_level "'${level}' ${json_error}, expected 0 (the control mesh)")
+endif()
 
 # The OBJ is the edited control mesh: its vertices are the report's, and the
 # section's top (z = 0.4) is among them, since the grid is flat.

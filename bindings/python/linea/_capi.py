@@ -137,6 +137,7 @@ class linea_edit_summary(Structure):
         ("moved_face_count", c_size_t),
         ("influence_face_count", c_size_t),
         ("insert_ms", c_double),
+        ("insertion_level", c_int32),
     ]
 
 

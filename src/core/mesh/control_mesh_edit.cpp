@@ -95,6 +95,10 @@ void ControlMesh::check_region(const RegionEdit& edit) const {
                                              " is still used by face " + std::to_string(f));
     }
   }
+  for (int32_t t : edit.new_holes) {
+    if (t < 0 || static_cast<std::size_t>(t) >= edit.new_faces.size())
+      refuse(Status::invalid_argument, "new_holes: " + std::to_string(t) + " is not a position in new_faces");
+  }
   for (const auto& p : edit.new_vertices) {
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       refuse(Status::invalid_argument, "new_vertices: a position is not finite");
@@ -259,6 +263,7 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
     hole_[slot] = 0;
     face_vertex_count_ += faces_[slot].size();
   }
+  for (int32_t t : edit.new_holes) hole_[report.added_faces[static_cast<std::size_t>(t)]] = 1;
   for (uint64_t key : vanished_creases) edge_sharpness_.erase(key);
   while (!staged_creases.empty()) {
     auto node = staged_creases.extract(staged_creases.begin());

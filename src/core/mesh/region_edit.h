@@ -18,6 +18,7 @@ struct RegionEdit {
   std::vector<std::array<double, 3>> new_vertices;
   std::vector<std::vector<int32_t>> new_faces;
   std::vector<CreaseEdge> new_creases;  // sharpness on edges of the new faces
+  std::vector<int32_t> new_holes;       // positions in new_faces of the faces tagged as holes
 };
 
 // What changed, in terms a host can apply to its own copy of the mesh.

@@ -2,6 +2,7 @@
 #include "core/subdiv/level_path.h"
 
 #include <string>
+#include <unordered_map>
 
 #include "core/error.h"
 
@@ -56,6 +57,33 @@ std::vector<int32_t> map_path_to_level(const OpenSubdiv::Far::TopologyRefiner& r
     path = std::move(child);
   }
   return path;
+}
+
+std::optional<std::vector<int32_t>> map_path_to_parent_level(const OpenSubdiv::Far::TopologyRefiner& refiner,
+                                                            int level, const std::vector<int32_t>& path,
+                                                            bool closed) {
+  const auto& parent = refiner.GetLevel(level - 1);
+  const std::size_t n = path.size();
+  // An open path of m parent vertices refines to 2m - 1 vertices, a closed one to 2m.
+  if (closed ? (n < 6 || n % 2 != 0) : (n < 3 || n % 2 == 0)) return std::nullopt;
+  std::unordered_map<int32_t, int32_t> parent_of;  // vertex child -> its parent vertex
+  for (int v = 0; v < parent.GetNumVertices(); ++v) parent_of.emplace(parent.GetVertexChildVertex(v), v);
+  // A closed path may start at an edge child: try both phases.
+  for (std::size_t phase = 0; phase < (closed ? 2u : 1u); ++phase) {
+    std::vector<int32_t> coarse;
+    bool runs_along_edges = true;
+    for (std::size_t i = phase; i < n + phase && runs_along_edges; i += 2) {
+      const auto it = parent_of.find(path[i % n]);
+      if (it == parent_of.end()) runs_along_edges = false;
+      else coarse.push_back(it->second);
+    }
+    for (std::size_t j = 0; runs_along_edges && j + (closed ? 0 : 1) < coarse.size(); ++j) {
+      const int32_t edge = parent.FindEdge(coarse[j], coarse[(j + 1) % coarse.size()]);
+      runs_along_edges = edge >= 0 && parent.GetEdgeChildVertex(edge) == path[(phase + 2 * j + 1) % n];
+    }
+    if (runs_along_edges) return coarse;
+  }
+  return std::nullopt;
 }
 
 }  // namespace linea::subdiv

@@ -4,6 +4,7 @@
 #include <opensubdiv/far/topologyRefiner.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/mesh/control_mesh.h"
@@ -22,5 +23,13 @@ std::vector<int32_t> checked_path(const mesh::ControlMesh& control, const std::v
 // level-0 path; `level` is 0..refiner.GetMaxLevel().
 std::vector<int32_t> map_path_to_level(const OpenSubdiv::Far::TopologyRefiner& refiner, int level,
                                        std::vector<int32_t> path, bool closed);
+
+// The inverse of one refinement step: the path of level `level - 1` whose
+// refinement is `path` (a path of `level`), or nothing when `path` does not
+// run along the children of that level's edges from vertex child to vertex
+// child. `level` is 1..refiner.GetMaxLevel().
+std::optional<std::vector<int32_t>> map_path_to_parent_level(const OpenSubdiv::Far::TopologyRefiner& refiner,
+                                                            int level, const std::vector<int32_t>& path,
+                                                            bool closed);
 
 }  // namespace linea::subdiv

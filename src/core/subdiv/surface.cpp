@@ -162,6 +162,20 @@ void Surface::level_faces(int32_t level, int32_t* sizes, int32_t* vertices) cons
   }
 }
 
+// OpenSubdiv tags the child faces of a hole as holes at every level.
+void Surface::level_faces_with_holes(int32_t level, mesh::MeshData& data) const {
+  const auto& topology = refined_->refiner().GetLevel(level);
+  data.face_sizes.clear();
+  data.face_vertices.clear();
+  data.holes.clear();
+  for (int f = 0; f < topology.GetNumFaces(); ++f) {
+    if (topology.IsFaceHole(f)) data.holes.push_back(static_cast<int32_t>(data.face_sizes.size()));
+    const auto loop = topology.GetFaceVertices(f);
+    data.face_sizes.push_back(loop.size());
+    data.face_vertices.insert(data.face_vertices.end(), loop.begin(), loop.end());
+  }
+}
+
 void Surface::level_creases(int32_t level, std::vector<mesh::CreaseEdge>& creases) const {
   check_level(level);
   if (level == 0) {
@@ -199,7 +213,7 @@ void Surface::level_corners(int32_t level, std::vector<mesh::CornerVertex>& corn
   }
 }
 
-mesh::MeshData Surface::level_mesh_data(int32_t level) const {
+mesh::MeshData Surface::level_mesh_data(int32_t level, bool keep_holes) const {
   mesh::MeshData data;
   if (level == 0) {
     data = control_.to_mesh_data();
@@ -211,6 +225,7 @@ mesh::MeshData Surface::level_mesh_data(int32_t level) const {
     level_faces(level, data.face_sizes.data(), data.face_vertices.data());
     level_creases(level, data.creases);
     level_corners(level, data.corners);
+    if (keep_holes) level_faces_with_holes(level, data);
   }
   data.scheme = options_.scheme;
   data.boundary = options_.boundary;
@@ -223,6 +238,13 @@ std::vector<int32_t> Surface::level_path(int32_t level, const std::vector<int32_
   std::vector<int32_t> checked = checked_path(control_, path, closed);
   if (level == 0) return checked;
   return map_path_to_level(refined_->refiner(), level, std::move(checked), closed);
+}
+
+std::optional<std::vector<int32_t>> Surface::parent_level_path(int32_t level, const std::vector<int32_t>& path,
+                                                               bool closed) const {
+  check_level(level);
+  if (level < 1) throw Error(Status::out_of_range, "level: level 0 has no parent level");
+  return map_path_to_parent_level(refined_->refiner(), level, path, closed);
 }
 
 mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/mesh/control_mesh.h"
@@ -58,10 +59,16 @@ class Surface {
   void level_faces(int32_t level, int32_t* sizes, int32_t* vertices) const;
   void level_creases(int32_t level, std::vector<mesh::CreaseEdge>& creases) const;
   void level_corners(int32_t level, std::vector<mesh::CornerVertex>& corners) const;
-  mesh::MeshData level_mesh_data(int32_t level) const;  // for writing files
+  // For writing files: a refined level without the faces of holes. With
+  // keep_holes, those faces are kept and tagged (to make the level a control mesh).
+  mesh::MeshData level_mesh_data(int32_t level, bool keep_holes = false) const;
   // The vertex path of `level` along the edges of a control-mesh vertex path
   // (subdiv/level_path.h); throws naming the level or path[i].
   std::vector<int32_t> level_path(int32_t level, const std::vector<int32_t>& path, bool closed) const;
+  // The path of level - 1 that refines to `path`, a path of `level` >= 1
+  // (subdiv/level_path.h), or nothing when there is none.
+  std::optional<std::vector<int32_t>> parent_level_path(int32_t level, const std::vector<int32_t>& path,
+                                                        bool closed) const;
 
   // Replaces a region of the control mesh (ControlMesh::replace_region) and
   // drops the refined levels, which the caller refines again when it needs
@@ -96,6 +103,7 @@ class Surface {
 
  private:
   void check_level(int32_t level) const;
+  void level_faces_with_holes(int32_t level, mesh::MeshData& data) const;
   void edit_creases(const std::function<void(mesh::ControlMesh&)>& edit);
   const LimitEvaluator& limit_evaluator() const;  // built on first use
   void invalidate();

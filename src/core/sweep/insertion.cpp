@@ -16,7 +16,7 @@ namespace linea::sweep {
 namespace {
 
 // The edit that makes `mesh` the control mesh of `surface`: every face and
-// vertex replaced, creases carried over (corners are set by the caller).
+// vertex replaced, creases and holes carried over (corners are set by the caller).
 mesh::RegionEdit whole_replacement(const subdiv::Surface& surface, const mesh::MeshData& mesh) {
   mesh::RegionEdit edit;
   const mesh::ControlMesh& old = surface.control_mesh();
@@ -34,6 +34,7 @@ mesh::RegionEdit whole_replacement(const subdiv::Surface& surface, const mesh::M
     at += static_cast<std::size_t>(size);
   }
   for (const auto& c : mesh.creases) edit.new_creases.push_back({c.v0 + base, c.v1 + base, c.sharpness});
+  edit.new_holes = mesh.holes;
   return edit;
 }
 
@@ -57,11 +58,7 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
                                       std::to_string(subdiv::Surface::max_level) + " at most"});
     return prepared;
   }
-  const int32_t working = surface.refined_level();
-  subdiv::Surface refined(surface);
-  refined.refine(k);
-  const mesh::MeshData level_data = refined.level_mesh_data(k);
-  subdiv::Surface level(level_data, surface.options());
+  subdiv::Surface level = level_surface(surface, k);
   FeatureParams at_level = params;
   at_level.insertion_level = 0;
   InsertionResult inner = insert_feature(level, at_level);
@@ -69,24 +66,77 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
     prepared.result = std::move(inner);
     return prepared;
   }
-  const mesh::MeshData edited = level.control_mesh().to_mesh_data();
-  auto next = std::make_unique<subdiv::Surface>(surface.control_mesh().to_mesh_data(), surface.options());
-  result.edit = next->replace_region(whole_replacement(*next, edited));
-  for (const auto& corner : edited.corners)
-    next->set_vertex_sharpness(result.edit.added_vertices[static_cast<std::size_t>(corner.vertex)], corner.sharpness);
-  if (working > k) next->refine(working - k);
-  prepared.replacement = std::move(next);
+  prepared.replacement = replace_by_level(surface, k, level.control_mesh(), result.edit);
   result.influence_faces = inner.influence_faces;
+  result.insertion_level = k;
   result.directrix = std::move(inner.directrix);
   result.section_loop = std::move(inner.section_loop);
   prepared.prepare_ms = elapsed_ms(start);
   return prepared;
 }
 
+bool only_too_wide(const std::vector<Diagnostic>& diagnostics) {
+  return diagnostics.size() == 1 && diagnostics.front().code == DiagnosticCode::section_wider_than_ring;
+}
+
+// SPEC 2.7: a section wider than level k's 1-ring goes into the finest
+// coarser level whose ring holds it, rather than failing. A directrix curve
+// is snapped at each level anew; a vertex path is carried down while it runs
+// along the children of the coarser level's edges. A mixed behaviour's
+// portions start at positions of the asked level's path, which a coarser
+// path does not have: it stays at level k. When no level holds the section,
+// level k's diagnostic is the answer.
+PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const FeatureParams& given) {
+  PreparedInsertion asked = prepare_at_level(surface, given);
+  if (!only_too_wide(asked.result.diagnostics) || given.scaling.behaviour == Behaviour::mixed) return asked;
+  FeatureParams params = given;
+  std::unique_ptr<subdiv::Surface> refined;  // the levels a vertex path is carried down through
+  if (!params.directrix.vertices.empty()) {
+    const DirectrixPath path = normalise_directrix(params.directrix);
+    params.directrix.vertices = path.vertices;
+    params.directrix.closed = path.closed;
+    refined = std::make_unique<subdiv::Surface>(surface);
+    refined->refine(given.insertion_level);
+  }
+  for (int32_t level = given.insertion_level - 1; level >= 0; --level) {
+    if (refined) {
+      auto coarser = refined->parent_level_path(level + 1, params.directrix.vertices, params.directrix.closed);
+      if (!coarser) break;
+      params.directrix.vertices = std::move(*coarser);
+    }
+    params.insertion_level = level;
+    PreparedInsertion attempt = prepare_at_level(surface, params);
+    if (attempt.result.diagnostics.empty()) return attempt;
+    if (!only_too_wide(attempt.result.diagnostics)) break;
+  }
+  return asked;
+}
+
 }  // namespace
 
+subdiv::Surface level_surface(const subdiv::Surface& surface, int32_t level) {
+  subdiv::Surface refined(surface);
+  refined.refine(level);
+  return subdiv::Surface(refined.level_mesh_data(level, true), surface.options());
+}
+
+std::unique_ptr<subdiv::Surface> replace_by_level(const subdiv::Surface& surface, int32_t level,
+                                                  const mesh::ControlMesh& edited, mesh::TopologyEdit& edit) {
+  const mesh::MeshData data = edited.to_mesh_data();
+  auto next = std::make_unique<subdiv::Surface>(surface.control_mesh().to_mesh_data(), surface.options());
+  edit = next->replace_region(whole_replacement(*next, data));
+  for (const auto& corner : data.corners)
+    next->set_vertex_sharpness(edit.added_vertices[static_cast<std::size_t>(corner.vertex)], corner.sharpness);
+  if (surface.refined_level() > level) next->refine(surface.refined_level() - level);
+  return next;
+}
+
+mesh::TopologyEdit plan_replacement(const subdiv::Surface& surface, const mesh::ControlMesh& edited) {
+  return surface.control_mesh().plan_region(whole_replacement(surface, edited.to_mesh_data()));
+}
+
 PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& given) {
-  if (given.insertion_level > 0) return prepare_at_level(surface, given);
+  if (given.insertion_level > 0) return prepare_at_fitting_level(surface, given);
   const auto start = std::chrono::steady_clock::now();
   PreparedInsertion prepared;
   InsertionResult& result = prepared.result;

@@ -21,6 +21,9 @@ struct InsertionResult {
   // Boss, pocket: the edge loop the closed section snapped onto, in indices
   // before the edit (the directrix above stays empty for them).
   std::vector<int32_t> section_loop;
+  // The level the feature went into: the one asked for, or a coarser one
+  // when the section was too wide for the asked level's 1-ring.
+  int32_t insertion_level = 0;
 };
 
 // Checks every parameter (all failures at once), builds the feature and
@@ -30,12 +33,29 @@ struct InsertionResult {
 // inserts it into level k of the refined surface: that mesh, with the
 // feature, becomes the control mesh (the edit replaces every vertex and
 // face), directrix indices and curve snapping refer to level k, and a
-// surface that was refined to n > k is refined to n - k again.
+// surface that was refined to n > k is refined to n - k again. When the
+// section is too wide for level k's 1-ring, the feature goes into the finest
+// coarser level whose ring holds it (the directrix curve snapped there, or
+// the vertex path carried down when it runs along the children of that
+// level's edges), refined back to the same density; result.insertion_level
+// says which. A section too wide for every level is refused.
 // A boss or pocket's closed section is snapped onto an edge loop and the
 // region inside it swept along the directrix curve (region_sweep.h).
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
 // an edge path first; result.directrix holds the path used.
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
+
+// Level `level` of `surface` as a surface of its own: that level's mesh
+// (creases, corners and holes included) is its control mesh.
+subdiv::Surface level_surface(const subdiv::Surface& surface, int32_t level);
+// The surface whose control mesh is `edited` (level `level` of `surface`
+// with features in it), made by replacing every vertex and face of
+// `surface`'s control mesh (`edit` receives that replacement), and refined
+// back to the density `surface` was refined to.
+std::unique_ptr<subdiv::Surface> replace_by_level(const subdiv::Surface& surface, int32_t level,
+                                                  const mesh::ControlMesh& edited, mesh::TopologyEdit& edit);
+// The edit replace_by_level makes, without making the surface.
+mesh::TopologyEdit plan_replacement(const subdiv::Surface& surface, const mesh::ControlMesh& edited);
 
 // insert_feature in two steps, for callers that must make their own outputs
 // before the surface changes (the C API's handles): prepare_insertion builds

@@ -133,6 +133,44 @@ void add_prefixed(std::vector<Diagnostic>& out, std::size_t member, std::vector<
   }
 }
 
+// SPEC 2.4 for a pattern: the members go into level k as a pattern of that
+// level's mesh (checked and built there, all or nothing), and level k with
+// every member becomes the control mesh, refined back. The first member's
+// edit replaces the whole control mesh by level k with that member in it;
+// each later member's edit is its own, on the mesh the ones before it made,
+// so a host applying them in turn gets the surface's mesh.
+PreparedPattern prepare_pattern_at_level(const subdiv::Surface& surface, const FeatureParams& params,
+                                         const std::vector<DirectrixParams>& selections) {
+  const int32_t k = params.insertion_level;
+  if (k > subdiv::Surface::max_level) {
+    PreparedPattern refused;
+    refused.result.diagnostics.push_back({DiagnosticCode::insertion_level_invalid, "insertion_level",
+                                          "the insertion level is " + std::to_string(k) +
+                                              "; the surface refines to level " +
+                                              std::to_string(subdiv::Surface::max_level) + " at most"});
+    return refused;
+  }
+  subdiv::Surface level = level_surface(surface, k);
+  FeatureParams at_level = params;
+  at_level.insertion_level = 0;
+  PreparedPattern prepared = prepare_pattern_insertion(level, at_level, selections);
+  if (!prepared.result.diagnostics.empty()) return prepared;
+  subdiv::Surface first(level);  // level k with the first member alone, for its edit
+  FeatureParams first_member = at_level;
+  first_member.directrix = selections.front();
+  if (!insert_feature(first, first_member).diagnostics.empty())
+    throw Error(Status::internal_error, "pattern: member 0 was valid in the pattern but not alone");
+  commit_pattern_insertion(level, prepared);
+  prepared.combined = {};
+  mesh::TopologyEdit whole;
+  prepared.replacement = replace_by_level(surface, k, level.control_mesh(), whole);
+  InsertionResult& first_insertion = prepared.result.insertions.front();
+  first_insertion.edit = plan_replacement(surface, first.control_mesh());
+  prepared.added.front() = added_geometry(first.control_mesh(), first_insertion.edit);
+  for (InsertionResult& insertion : prepared.result.insertions) insertion.insertion_level = k;
+  return prepared;
+}
+
 }  // namespace
 
 PreparedPattern prepare_pattern_insertion(const subdiv::Surface& surface, const FeatureParams& params,
@@ -143,6 +181,7 @@ PreparedPattern prepare_pattern_insertion(const subdiv::Surface& surface, const 
     result.diagnostics.push_back({DiagnosticCode::directrix_too_short, "selections", "a pattern needs at least one selection"});
     return prepared;
   }
+  if (params.insertion_level > 0) return prepare_pattern_at_level(surface, params, selections);
   const mesh::ControlMesh& mesh = surface.control_mesh();
   // Members interact when one replaces a face another reads.
   std::vector<Neighbourhood> around;
@@ -184,11 +223,10 @@ PreparedPattern prepare_pattern_insertion(const subdiv::Surface& surface, const 
     add_prefixed(result.diagnostics, k, std::move(found));
   }
   if (!result.diagnostics.empty()) return prepared;
-  if (params.insertion_level <= 0 && !sweeps_region(params.feature_class) && plan_at_once(mesh, built, prepared))
+  if (!sweeps_region(params.feature_class) && plan_at_once(mesh, built, prepared))
     return prepared;
   // Otherwise the members go in one after the other, on a copy that the
-  // commit moves in (all or nothing; the copy costs O(mesh), as a level-k
-  // insertion does anyway). Later selections follow any vertex an earlier
+  // commit moves in (all or nothing; the copy costs O(mesh)). Later selections follow any vertex an earlier
   // insertion moved (features add more than they remove, so in practice none moves).
   auto copy = std::make_unique<subdiv::Surface>(surface);
   std::vector<DirectrixParams> pending = selections;
