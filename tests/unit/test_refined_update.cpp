@@ -105,6 +105,26 @@ TEST(RefinedUpdate, MovingControlPointsKeepsTheLevelsAndEqualsAFullRefinement) {
   }
 }
 
+TEST(RefinedUpdate, MovingMostControlPointsInterpolatesEveryLevelAgain) {
+  subdiv::Surface s = creased_surface();
+  s.refine(levels);
+  std::vector<int32_t> vertices;
+  std::vector<mesh::Point3> positions;
+  for (int32_t v = 0; v < static_cast<int32_t>(s.control_mesh().vertex_count()) / 2; ++v) {
+    vertices.push_back(v);
+    mesh::Point3 p = s.control_mesh().position(v);
+    p[2] += 0.1 * (v % 3);
+    positions.push_back(p);
+  }
+  std::unique_ptr<subdiv::RefinedLevels> held = s.release_refined_levels();
+  move_control_vertices(s, vertices, positions);
+  const std::size_t recomputed = s.restore_refined_levels(std::move(held), vertices);
+  std::size_t refined = 0;
+  for (int l = 1; l <= levels; ++l) refined += s.level_vertex_count(l);
+  EXPECT_EQ(recomputed, refined);  // half the mesh moved: every level again, on the kept topology
+  expect_as_refined_afresh(s);
+}
+
 TEST(RefinedUpdate, ALocalRebuildAndTheUndoOfAMoveKeepTheLevels) {
   subdiv::Surface s = creased_surface();
   FeatureModel model;

@@ -5,6 +5,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/error.h"
 #include "core/subdiv/osd_topology.h"
 
 namespace linea::subdiv {
@@ -128,7 +129,7 @@ RefinedUpdate plan_refined_update(const RefinedLevels& levels, const mesh::Contr
   update.positions.resize(static_cast<std::size_t>(top) + 1);
   if (moved.empty()) return update;
   std::vector<double> base;
-  const auto whole = [&] {
+  const auto interpolate_all = [&] {
     update = RefinedUpdate{};
     update.whole = true;
     control.copy_positions(base);
@@ -137,13 +138,18 @@ RefinedUpdate plan_refined_update(const RefinedLevels& levels, const mesh::Contr
   };
   // A local update walks the rings of every moved vertex; beyond a quarter of
   // the mesh, interpolating every level again (the topology stays) is cheaper.
-  if (moved.size() > control.vertex_count() / 4) return whole();
+  if (moved.size() > control.vertex_count() / 4) return interpolate_all();
 
   const std::vector<std::vector<int32_t>> affected = affected_vertices(global, moved);
   std::vector<int32_t> global_vertices;
   const std::vector<int32_t> faces = faces_around(control, moved, 3);
   const mesh::MeshData data = control.extract_faces(faces, global_vertices);
-  const std::unique_ptr<Far::TopologyRefiner> patch = make_topology_refiner(data, options);
+  std::unique_ptr<Far::TopologyRefiner> patch;
+  try {
+    patch = make_topology_refiner(data, options);
+  } catch (const Error&) {
+    return interpolate_all();  // OpenSubdiv refused the patch's topology: not expected of a piece of a valid mesh
+  }
   patch->RefineUniform(Far::TopologyRefiner::UniformOptions(top));
   std::vector<std::vector<double>> patch_positions;
   interpolate_positions(*patch, data.positions, patch_positions);
@@ -159,7 +165,7 @@ RefinedUpdate plan_refined_update(const RefinedLevels& levels, const mesh::Contr
     const auto level = static_cast<std::size_t>(l + 1);
     for (int32_t v : affected[level]) {
       const auto it = local.find(v);
-      if (it == local.end()) return whole();  // not expected: the patch holds every affected vertex
+      if (it == local.end()) return interpolate_all();  // not expected: the patch holds every affected vertex
       update.vertices[level].push_back(v);
       const double* value = patch_positions[level].data() + 3 * static_cast<std::size_t>(it->second);
       update.positions[level].insert(update.positions[level].end(), value, value + 3);
