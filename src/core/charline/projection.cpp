@@ -63,9 +63,6 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
     }
     const double step_u = -(h11 * gu - h01 * gv) / det;
     const double step_v = -(h00 * gv - h01 * gu) / det;
-    // A step this small is round-off: trying it (and halving it while
-    // rounding makes f look larger) would move (u, v) by less than it.
-    if (std::abs(step_u) + std::abs(step_v) < 1e-15 * span) break;
     double scale = 1.0;
     bool moved = false;
     for (int halving = 0; halving < 30; ++halving, scale *= 0.5) {
