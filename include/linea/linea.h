@@ -1253,7 +1253,7 @@ LINEA_API linea_status linea_surface_feature_delete(linea_surface surface, size_
 LINEA_API linea_status linea_surface_feature_move(linea_surface surface, size_t from, size_t to);
 
 /** Moves control vertex @p vertex to @p position, recorded in the history.
- * Indices do not change; the refined levels are dropped.
+ * Indices do not change; the refined levels are kept and updated where it moved.
  * @param surface the surface.
  * @param vertex a control-vertex index.
  * @param position 3 finite coordinates. */
