@@ -1,8 +1,10 @@
-// Writes the model-file seed corpus: small models saved by Linea itself (a rib, a crease, a moved vertex, a pattern).
+// Writes the model-file seed corpus: small models saved by Linea itself (surface and B-spline histories).
 #include <linea/linea.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "support/test_meshes.h"
 
@@ -31,6 +33,41 @@ bool rib(linea_surface s, const int32_t* path, size_t count, linea_feature_class
   return linea_surface_insert_sweep(s, &p, nullptr, nullptr) == LINEA_OK;
 }
 
+// A 6 x 6 cubic plate over [0, 1]^2 with a short lifted character line and a
+// moved control point (`lines` false: the plate alone, nothing recorded).
+bool bspline_model(const std::string& path, bool lines) {
+  std::vector<double> points;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) points.insert(points.end(), {i / 5.0, j / 5.0, 0.0});
+  linea_bspline b = nullptr;
+  if (linea_bspline_create(3, 3, 6, 6, nullptr, 0, nullptr, 0, points.data(), nullptr, &b) != LINEA_OK) return false;
+  bool ok = true;
+  if (lines) {
+    const double target[] = {0.4, 0.5, 0.05, 0.6, 0.5, 0.05};
+    std::vector<double> limiting;
+    for (int k = 0; k <= 16; ++k) {
+      const double a = 2.0 * 3.14159265358979323846 * (k % 16) / 16.0;
+      limiting.insert(limiting.end(), {0.5 + 0.3 * std::cos(a), 0.5 + 0.3 * std::sin(a), 0.0});
+    }
+    linea_charline_params p;
+    linea_charline_params_init(&p);
+    p.target = target;
+    p.target_count = 2;
+    p.limiting = limiting.data();
+    p.limiting_count = limiting.size() / 3;
+    p.target_points = 4;
+    p.limiting_points = 12;
+    p.adaptive_epsilon = 0.0;
+    p.knots_auto = 0;
+    const double lifted[] = {0.0, 0.0, 0.1};
+    ok = linea_bspline_apply_character_line(b, &p, nullptr) == LINEA_OK &&
+         linea_bspline_move_control_point(b, 0, 0, lifted) == LINEA_OK;
+  }
+  ok = ok && linea_bspline_save_model(b, path.c_str()) == LINEA_OK;
+  linea_bspline_release(b);
+  return ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,6 +89,8 @@ int main(int argc, char** argv) {
   failures += linea_surface_save_model(s, (dir + "/history.json").c_str()) != LINEA_OK;
   linea_surface_release(s);
   linea_surface_release(plain);
+  failures += !bspline_model(dir + "/bspline_plain.json", false);
+  failures += !bspline_model(dir + "/bspline_history.json", true);
   if (failures) std::fprintf(stderr, "make_model_seeds: %d calls failed: %s\n", failures, linea_last_error_message());
   return failures ? 1 : 0;
 }
