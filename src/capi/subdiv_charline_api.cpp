@@ -7,7 +7,6 @@
 
 #include "capi/charline_request.h"
 #include "capi/handles.h"
-#include "core/model/vertex_move.h"
 #include "core/subdiv/refined_levels.h"
 #include "core/subdiv_charline/subdiv_character_line.h"
 
@@ -85,12 +84,10 @@ LINEA_API linea_status linea_surface_apply_character_line(linea_surface surface,
     linea::subdiv::Surface deformed(current);
     linea::model::FeatureModel model = handle.model;
     // One update of the refined levels for every moved vertex, not one per move.
+    // A character line is an edit like a sweep: the history records it (the
+    // first one starts the recording), as a control-point move per vertex.
     auto levels = deformed.release_refined_levels();
-    if (model.recording()) {
-      for (std::size_t k = 0; k < moved.size(); ++k) model.move_vertex(deformed, moved[k], positions[k]);
-    } else if (!moved.empty()) {
-      linea::model::move_control_vertices(deformed, moved, positions);
-    }
+    for (std::size_t k = 0; k < moved.size(); ++k) model.move_vertex(deformed, moved[k], positions[k]);
     deformed.restore_refined_levels(std::move(levels), moved);
     deformed.refine(current.refined_level());  // when the update ran out of memory
     std::vector<linea_charline_line_report> per_line;

@@ -33,16 +33,9 @@ void apply_subdiv_charline(const std::string& input, const linea_charline_params
                      "--tessellate: for a control mesh it is the number of refinement levels, 1.." +
                          std::to_string(max_levels) + " (" + std::to_string(out.levels) + " given)");
 
-  // A surface records a character line (as control-point moves) only once it keeps a history.
-  const std::string unrecorded =
-      "--model-out: the surface keeps no history, so the character line would not be recorded; "
-      "start from a surface model file with features (--input MODEL.json, e.g. written by "
-      "`linea sweep --model-out`)";
-  if (!out.model_out.empty() && !is_model_path(input)) throw LineaError(LINEA_ERROR_INVALID_ARGUMENT, unrecorded);
+  // The surface records the character line (as control-point moves): --model-out
+  // starts a model from a plain mesh, or extends the model given as --input.
   SurfaceHandle s = open_surface(input);
-  std::size_t entries = 0;
-  check(linea_surface_feature_count(s.get(), &entries));
-  if (!out.model_out.empty() && entries == 0) throw LineaError(LINEA_ERROR_INVALID_ARGUMENT, unrecorded);
   CharlineReport r(params);
   check(linea_surface_apply_character_line(s.get(), &params, r.get()));
   r.write_json(report);

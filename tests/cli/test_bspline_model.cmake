@@ -96,16 +96,14 @@ if(EXISTS "${WORK_DIR}/bad.json")
   linea_check_fail(refused_edit_wrote "bad.json was written")
 endif()
 
-# The subdivision variant records only on a surface that keeps a history.
+# The subdivision variant starts a model from a plain mesh: its moves are the history.
 linea_write_grid_obj("${WORK_DIR}/grid.obj" 10 10)
-linea_run(subdiv_model_out_from_mesh 1 charline --input grid.obj --target "4,5,0.3\\;6,5,0.3"
-  --limiting "8,5,0\\;5,8,0\\;2,5,0\\;5,2,0\\;8,5,0" --output g.obj --model-out g.json)
-if(NOT RUN_ERR MATCHES "--model-out")
-  linea_check_fail(subdiv_model_out_text "${RUN_ERR}")
-endif()
-if(EXISTS "${WORK_DIR}/g.json" OR EXISTS "${WORK_DIR}/g.obj")
-  linea_check_fail(subdiv_model_out_wrote "a file was written")
-endif()
+linea_run(subdiv_model_out_from_mesh 0 charline --input grid.obj --target "4,5,0.3\\;6,5,0.3"
+  --limiting "8,5,0\\;5,8,0\\;2,5,0\\;5,2,0\\;8,5,0" --points 4 --limiting-points 12 --adaptive 0
+  --output g.obj --model-out g.json)
+linea_check(subdiv_history_from_mesh ARGS history g.json STDOUT "\n0  vertex move  active  id 1")
+linea_check(subdiv_apply_from_mesh ARGS apply g.json -o g_applied.obj STDOUT "wrote g_applied\\.obj")
+expect_same_file(subdiv_apply_from_mesh_equals_charline g.obj g_applied.obj)
 
 # On a surface model with a history the character line is recorded as control-point moves.
 linea_run(rib 0 sweep --input grid.obj --output rib.obj --class rib --directrix 102,103,104,105
