@@ -1027,7 +1027,7 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
  * Only control-vertex positions change: vertex and face indices, creases
  * and holes stay, so a host can update its positions in place. The change
  * is recorded in the surface's history (one control-point move per moved
- * vertex) when it keeps one. The params are those of the B-spline call but
+ * vertex; the first edit starts it). The params are those of the B-spline call but
  * sliding, twist_start/twist_end and target_accuracy, refused with
  * ::LINEA_ERROR_UNSUPPORTED like a scheme other than Catmull-Clark; knots
  * are never inserted (knots_added is 0). On failure nothing changes.
