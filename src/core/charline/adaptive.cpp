@@ -38,13 +38,55 @@ LinePoint sample_at(const curves::Polyline& polyline, double total, double fract
 
 }  // namespace
 
+namespace {
+
+// The measurement's Newton tolerance, relative to the domain: far below any
+// deviation bound, far above round-off.
+constexpr double kSettled = 1e-12;
+
+// The foot point interpolated in fraction between the previous samples
+// around `fraction` (tried one turn either way on a closed line); false when
+// the previous measurement does not reach that far.
+bool previous_foot(const std::vector<FootPoint>& feet, bool closed, double fraction, double& u,
+                   double& v) {
+  if (feet.empty()) return false;
+  for (const double shift : {0.0, -1.0, 1.0}) {
+    const double f = fraction + shift;
+    if (f < feet.front().fraction || f > feet.back().fraction) {
+      if (!closed) return false;
+      continue;
+    }
+    const auto at = std::lower_bound(feet.begin(), feet.end(), f,
+                                     [](const FootPoint& p, double x) { return p.fraction < x; });
+    if (at == feet.begin() || at->fraction == f) {
+      u = at->u;
+      v = at->v;
+      return true;
+    }
+    const FootPoint& a = *(at - 1);
+    const double t = (f - a.fraction) / (at->fraction - a.fraction);
+    u = a.u + t * (at->u - a.u);
+    v = a.v + t * (at->v - a.v);
+    return true;
+  }
+  return false;
+}
+
+bool on_boundary(const bspline::BSplineSurface& surface, const SurfaceProjection& p) {
+  return p.u <= surface.u_start() || p.u >= surface.u_end() || p.v <= surface.v_start() ||
+         p.v >= surface.v_end();
+}
+
+}  // namespace
+
 LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const PlannedLine& line,
-                                int samples_per_interval) {
+                                int samples_per_interval, const LineDeviation* previous) {
   LineDeviation result;
   const std::size_t n = line.points.size();
   if (n == 0) return result;
   const double total = curves::length(line.geometry);
   const std::size_t intervals = line.geometry.closed ? n : n - 1;
+  result.feet.reserve(intervals * static_cast<std::size_t>(samples_per_interval + 1));
   for (std::size_t a = 0; a < intervals; ++a) {
     const PlannedPoint& p = line.points[a];
     const PlannedPoint& q = line.points[(a + 1) % n];
@@ -55,8 +97,18 @@ LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const P
       const double t = static_cast<double>(s) / samples_per_interval;
       const double fraction = fa + t * (fb - fa);
       const LinePoint sample = sample_at(line.geometry, total, fraction);
-      const SurfaceProjection projection =
-          project_point_from(deformed, sample.point, p.u + t * (q.u - p.u), p.v + t * (q.v - p.v));
+      const double cold_u = p.u + t * (q.u - p.u), cold_v = p.v + t * (q.v - p.v);
+      double u0 = cold_u, v0 = cold_v;
+      const bool warm = previous != nullptr &&
+                        previous_foot(previous->feet, line.geometry.closed, fraction, u0, v0);
+      SurfaceProjection projection =
+          project_point_from(deformed, sample.point, u0, v0, kSettled);
+      if (warm && (!projection.converged || on_boundary(deformed, projection))) {
+        const SurfaceProjection cold =
+            project_point_from(deformed, sample.point, cold_u, cold_v, kSettled);
+        if (cold.distance < projection.distance) projection = cold;
+      }
+      result.feet.push_back({fraction, projection.u, projection.v});
       if (projection.distance > interval.max_distance) {
         interval.max_distance = projection.distance;
         interval.worst_fraction = sample.fraction;
@@ -79,11 +131,16 @@ double largest(const std::vector<LineDeviation>& deviations) {
   return d;
 }
 
+// `previous` is the last measurement (empty before the first): each line
+// starts from its foot points.
 std::vector<LineDeviation> measure_all(const bspline::BSplineSurface& deformed,
-                                       const FeaturePlan& plan, int samples) {
+                                       const FeaturePlan& plan, int samples,
+                                       const std::vector<LineDeviation>& previous = {}) {
   std::vector<LineDeviation> result;
-  for (const PlannedLine& line : plan.lines)
-    result.push_back(measure_deviation(deformed, line, samples));
+  for (std::size_t i = 0; i < plan.lines.size(); ++i) {
+    result.push_back(measure_deviation(deformed, plan.lines[i], samples,
+                                       i < previous.size() ? &previous[i] : nullptr));
+  }
   return result;
 }
 
@@ -271,7 +328,7 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
     }
     result.amplification = next_amplification;
     result.deviations = measure_all(original.with_control_points(next.control_points), plan,
-                                    options.samples_per_interval);
+                                    options.samples_per_interval, result.deviations);
     result.solve = std::move(next);
     result.steps = steps;
     result.constraints_added = added_total;

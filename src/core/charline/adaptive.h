@@ -51,20 +51,36 @@ struct IntervalDeviation {
   double max_distance = 0.0;    // absolute
   double worst_fraction = 0.0;  // arc-length fraction of the worst sample
 };
+// Where a sample of the line landed on the surface; fraction is unwrapped
+// (a closed line's closing interval runs past 1), so samples are sorted.
+struct FootPoint {
+  double fraction = 0.0;
+  double u = 0.0;
+  double v = 0.0;
+};
 struct LineDeviation {
   double max_distance = 0.0;    // absolute, over the whole line
   double worst_fraction = 0.0;  // arc-length fraction of the worst sample
   // One entry per interval between consecutive constraint points.
   std::vector<IntervalDeviation> intervals;
+  // Every sample's foot point, in order: the next measurement starts there.
+  std::vector<FootPoint> feet;
 };
 
 // Samples the line's geometry samples_per_interval times between every two
 // consecutive constraint points (ends included; for a closed line also from
 // the last point round to the first) and projects each sample onto
 // `deformed`, starting Newton from the (u, v) interpolated between the two
-// points, which keeps it in the right valley and cheap.
+// points, which keeps it in the right valley and cheap. Newton stops once
+// its step is below 1e-12 of the domain (the distance is settled long
+// before round-off). With `previous` (a measurement of the same line on a
+// nearby surface, e.g. the previous adaptive step) each sample starts from
+// the foot point interpolated between the previous samples around it
+// instead; where that Newton does not converge or ends on the domain
+// boundary, the start between the two points is tried as well and the
+// nearer foot point kept.
 LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const PlannedLine& line,
-                                int samples_per_interval);
+                                int samples_per_interval, const LineDeviation* previous = nullptr);
 
 struct AdaptiveResult {
   fdm::SolveResult solve;                 // the accepted solve

@@ -25,7 +25,7 @@ double squared_distance(const bspline::BSplineSurface& surface, const Vec3& quer
 }  // namespace
 
 SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, const Vec3& query,
-                                     double u0, double v0) {
+                                     double u0, double v0, double settled) {
   if (!curves::is_finite(query)) {
     throw Error(Status::invalid_argument, "query: the point is not finite");
   }
@@ -39,6 +39,7 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   // evaluation of its own.
   Vec3 at{};
   double f = 0.0;
+  bool converged = false;
   for (int iteration = 0; iteration < 100; ++iteration) {
     const bspline::SurfacePoint sp = surface.evaluate(u, v);
     if (iteration == 0) {
@@ -63,6 +64,13 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
     }
     const double step_u = -(h11 * gu - h01 * gv) / det;
     const double step_v = -(h00 * gv - h01 * gu) / det;
+    // Quadratic convergence: what this step would still change is below
+    // the tolerance, and trying it (halving while rounding makes f look
+    // larger) costs several evaluations.
+    if (std::abs(step_u) + std::abs(step_v) < settled * span) {
+      converged = true;
+      break;
+    }
     double scale = 1.0;
     bool moved = false;
     for (int halving = 0; halving < 30; ++halving, scale *= 0.5) {
@@ -81,14 +89,17 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
         break;
       }
     }
-    if (!moved) break;
-    if (std::abs(scale * step_u) + std::abs(scale * step_v) < 1e-15 * span) break;
+    if (!moved || std::abs(scale * step_u) + std::abs(scale * step_v) < 1e-15 * span) {
+      converged = true;
+      break;
+    }
   }
   SurfaceProjection result;
   result.u = u;
   result.v = v;
   result.point = at;
   result.distance = norm(sub(result.point, query));
+  result.converged = converged;
   return result;
 }
 

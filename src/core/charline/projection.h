@@ -16,6 +16,10 @@ struct SurfaceProjection {
   double v = 0.0;
   Vec3 point{};
   double distance = 0.0;
+  // Newton ended at a minimum (its step fell below the tolerance or could
+  // not lower the distance), not at the iteration limit or on a degenerate
+  // tangent plane.
+  bool converged = false;
 };
 
 // The closest point to `query`: the best of a grid_size x grid_size grid of
@@ -31,8 +35,13 @@ SurfaceProjection project_point(const bspline::BSplineSurface& surface, const Ve
 // into the domain): the full Hessian where it is positive definite, the
 // Gauss-Newton one elsewhere, with step halving so that f never grows.
 // Converges quadratically near a regular minimum (about 1e-15 in u, v).
+// With settled > 0 Newton stops as soon as a step is below settled times the
+// larger domain extent instead of running down to round-off: the distance is
+// then exact to far better than that (it is flat at the minimum), at a
+// fraction of the evaluations. settled = 0 keeps every round-off step, which
+// the plan needs (its points on knot lines must land bit-for-bit).
 SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, const Vec3& query,
-                                     double u0, double v0);
+                                     double u0, double v0, double settled = 0.0);
 
 // project_point for every point of the polyline, in order.
 std::vector<SurfaceProjection> project_polyline(const bspline::BSplineSurface& surface,
