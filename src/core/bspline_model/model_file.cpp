@@ -4,11 +4,14 @@
 #include <fstream>
 #include <unordered_set>
 
-#include "core/bspline_model/json_fields.h"
 #include "core/error.h"
+#include "core/io/json_fields.h"
 
 namespace linea::bspline_model {
 namespace {
+
+using io::Json;
+using io::JsonFields;
 
 const std::vector<std::string> law_names = {"uniform", "arclength", "curvature"};
 const std::vector<std::string> tangency_names = {"none", "target", "limiting", "both"};

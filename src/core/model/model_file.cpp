@@ -2,20 +2,18 @@
 #include "core/model/model_file.h"
 
 #include <algorithm>
-#include <cmath>
 #include <fstream>
-#include <limits>
 #include <sstream>
 #include <unordered_set>
 
-#include <nlohmann/json.hpp>
-
 #include "core/error.h"
+#include "core/io/json_fields.h"
 
 namespace linea::model {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using io::Json;
+using io::JsonFields;
 
 constexpr const char* format_name = "linea-model";
 
@@ -140,102 +138,16 @@ Json entry_json(const Entry& e) {
   return out;
 }
 
-// Reads fields of the parsed document; every failure names the field.
-class FieldReader {
- public:
-  explicit FieldReader(std::string source) : source_(std::move(source)) {}
+// A persistent vertex id [owner, local] (docs/feature-model.md), checked as the history can hold it.
+VertexId read_vertex_id(const JsonFields& r, const Json& value, const std::string& field) {
+  if (!value.is_array() || value.size() != 2) r.fail(field, "expected a vertex id [owner, local]");
+  const VertexId id{r.integer(value[0], field + "[0]"), r.integer(value[1], field + "[1]")};
+  if (id.owner < 0) r.fail(field + "[0]", "the owner must be 0 (the base) or an entry id");
+  if (id.local < 0) r.fail(field + "[1]", "the local index must not be negative");
+  return id;
+}
 
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw Error(Status::parse_error, source_ + ": " + field + ": " + what);
-  }
-
-  const Json& member(const Json& object, const std::string& key, const std::string& path) const {
-    if (!object.is_object()) fail(path, "expected an object");
-    const auto it = object.find(key);
-    if (it == object.end()) fail(join(path, key), "missing");
-    return *it;
-  }
-
-  const Json& array(const Json& object, const std::string& key, const std::string& path) const {
-    const Json& value = member(object, key, path);
-    if (!value.is_array()) fail(join(path, key), "expected an array");
-    return value;
-  }
-
-  double number(const Json& value, const std::string& field) const {
-    if (!value.is_number()) fail(field, "expected a number");
-    const double x = value.get<double>();
-    if (!std::isfinite(x)) fail(field, "expected a finite number");
-    return x;
-  }
-  double number(const Json& object, const std::string& key, const std::string& path) const {
-    return number(member(object, key, path), join(path, key));
-  }
-
-  int32_t integer(const Json& value, const std::string& field) const {
-    if (!value.is_number_integer()) fail(field, "expected an integer");
-    const auto x = value.get<int64_t>();
-    if (x < std::numeric_limits<int32_t>::min() || x > std::numeric_limits<int32_t>::max())
-      fail(field, "does not fit a 32-bit integer");
-    return static_cast<int32_t>(x);
-  }
-  int32_t integer(const Json& object, const std::string& key, const std::string& path) const {
-    return integer(member(object, key, path), join(path, key));
-  }
-
-  bool boolean(const Json& object, const std::string& key, const std::string& path) const {
-    const Json& value = member(object, key, path);
-    if (!value.is_boolean()) fail(join(path, key), "expected true or false");
-    return value.get<bool>();
-  }
-
-  std::string text(const Json& object, const std::string& key, const std::string& path) const {
-    const Json& value = member(object, key, path);
-    if (!value.is_string()) fail(join(path, key), "expected a string");
-    return value.get<std::string>();
-  }
-
-  // One of `names` (their index), else a failure listing them.
-  int choice(const Json& object, const std::string& key, const std::string& path,
-             const std::vector<std::string>& names) const {
-    const std::string value = text(object, key, path);
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == value) return static_cast<int>(i);
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    fail(join(path, key), "'" + value + "' is not one of " + list);
-  }
-
-  std::array<double, 3> point(const Json& value, const std::string& field) const {
-    if (!value.is_array() || value.size() != 3) fail(field, "expected 3 coordinates [x, y, z]");
-    return {number(value[0], field + "[0]"), number(value[1], field + "[1]"), number(value[2], field + "[2]")};
-  }
-
-  std::vector<sweep::Vec3> points(const Json& object, const std::string& key, const std::string& path) const {
-    const Json& list = array(object, key, path);
-    std::vector<sweep::Vec3> out;
-    for (std::size_t i = 0; i < list.size(); ++i) out.push_back(point(list[i], index(join(path, key), i)));
-    return out;
-  }
-
-  VertexId vertex_id(const Json& value, const std::string& field) const {
-    if (!value.is_array() || value.size() != 2) fail(field, "expected a vertex id [owner, local]");
-    const VertexId id{integer(value[0], field + "[0]"), integer(value[1], field + "[1]")};
-    if (id.owner < 0) fail(field + "[0]", "the owner must be 0 (the base) or an entry id");
-    if (id.local < 0) fail(field + "[1]", "the local index must not be negative");
-    return id;
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-  static std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
- private:
-  std::string source_;
-};
-
-std::shared_ptr<const subdiv::Surface> read_base(const FieldReader& r, const Json& doc, const std::string& source) {
+std::shared_ptr<const subdiv::Surface> read_base(const JsonFields& r, const Json& doc, const std::string& source) {
   const Json& options = r.member(doc, "options", "");
   subdiv::SurfaceOptions o;
   o.scheme = static_cast<mesh::Scheme>(
@@ -246,33 +158,33 @@ std::shared_ptr<const subdiv::Surface> read_base(const FieldReader& r, const Jso
   mesh::MeshData data;
   const Json& positions = r.array(base, "positions", "base");
   for (std::size_t v = 0; v < positions.size(); ++v) {
-    const auto p = r.point(positions[v], FieldReader::index("base.positions", v));
+    const auto p = r.point(positions[v], JsonFields::index("base.positions", v));
     data.positions.insert(data.positions.end(), p.begin(), p.end());
   }
   const Json& faces = r.array(base, "faces", "base");
   for (std::size_t f = 0; f < faces.size(); ++f) {
-    const std::string field = FieldReader::index("base.faces", f);
+    const std::string field = JsonFields::index("base.faces", f);
     if (!faces[f].is_array()) r.fail(field, "expected an array of vertex indices");
     data.face_sizes.push_back(static_cast<int32_t>(faces[f].size()));
     for (std::size_t k = 0; k < faces[f].size(); ++k)
-      data.face_vertices.push_back(r.integer(faces[f][k], FieldReader::index(field, k)));
+      data.face_vertices.push_back(r.integer(faces[f][k], JsonFields::index(field, k)));
   }
   const Json& creases = r.array(base, "creases", "base");
   for (std::size_t i = 0; i < creases.size(); ++i) {
-    const std::string field = FieldReader::index("base.creases", i);
+    const std::string field = JsonFields::index("base.creases", i);
     if (!creases[i].is_array() || creases[i].size() != 3) r.fail(field, "expected [v0, v1, sharpness]");
     data.creases.push_back({r.integer(creases[i][0], field + "[0]"), r.integer(creases[i][1], field + "[1]"),
                             r.number(creases[i][2], field + "[2]")});
   }
   const Json& corners = r.array(base, "corners", "base");
   for (std::size_t i = 0; i < corners.size(); ++i) {
-    const std::string field = FieldReader::index("base.corners", i);
+    const std::string field = JsonFields::index("base.corners", i);
     if (!corners[i].is_array() || corners[i].size() != 2) r.fail(field, "expected [vertex, sharpness]");
     data.corners.push_back({r.integer(corners[i][0], field + "[0]"), r.number(corners[i][1], field + "[1]")});
   }
   const Json& holes = r.array(base, "holes", "base");
   for (std::size_t i = 0; i < holes.size(); ++i)
-    data.holes.push_back(r.integer(holes[i], FieldReader::index("base.holes", i)));
+    data.holes.push_back(r.integer(holes[i], JsonFields::index("base.holes", i)));
   try {
     return std::make_shared<const subdiv::Surface>(data, o);
   } catch (const Error& error) {
@@ -280,28 +192,28 @@ std::shared_ptr<const subdiv::Surface> read_base(const FieldReader& r, const Jso
   }
 }
 
-sweep::FeatureParams read_sweep(const FieldReader& r, const Json& e, const std::string& path,
+sweep::FeatureParams read_sweep(const JsonFields& r, const Json& e, const std::string& path,
                                 std::vector<VertexId>& vertices) {
   sweep::FeatureParams p;
   p.feature_class = static_cast<sweep::FeatureClass>(
       r.choice(e, "class", path, {"rib", "groove", "bump", "cavity", "boss", "pocket"}));
-  const std::string section_path = FieldReader::join(path, "section");
+  const std::string section_path = JsonFields::join(path, "section");
   const Json& section = r.member(e, "section", path);
   p.section.points = r.points(section, "points", section_path);
   p.section.kind = r.choice(section, "kind", section_path, {"polyline", "cubic_bspline"}) == 0
                        ? sweep::SectionKind::polyline
                        : sweep::SectionKind::cubic_bspline;
   p.section.closed = r.boolean(section, "closed", section_path);
-  const std::string directrix_path = FieldReader::join(path, "directrix");
+  const std::string directrix_path = JsonFields::join(path, "directrix");
   const Json& directrix = r.member(e, "directrix", path);
   const Json& ids = r.array(directrix, "vertices", directrix_path);
   for (std::size_t k = 0; k < ids.size(); ++k)
-    vertices.push_back(r.vertex_id(ids[k], FieldReader::index(directrix_path + ".vertices", k)));
+    vertices.push_back(read_vertex_id(r, ids[k], JsonFields::index(directrix_path + ".vertices", k)));
   p.directrix.closed = r.boolean(directrix, "closed", directrix_path);
   p.directrix.curve = r.points(directrix, "curve", directrix_path);
   p.directrix.snap_curve = r.points(directrix, "snap_curve", directrix_path);
   p.directrix.snap_tolerance = r.number(directrix, "snap_tolerance", directrix_path);
-  const std::string scaling_path = FieldReader::join(path, "scaling");
+  const std::string scaling_path = JsonFields::join(path, "scaling");
   const Json& scaling = r.member(e, "scaling", path);
   p.scaling.behaviour = static_cast<sweep::Behaviour>(
       r.choice(scaling, "behaviour", scaling_path, {"constant", "monotone", "mixed"}));
@@ -310,7 +222,7 @@ sweep::FeatureParams read_sweep(const FieldReader& r, const Json& e, const std::
   p.scaling.k1 = r.number(scaling, "k1", scaling_path);
   const Json& portions = r.array(scaling, "portions", scaling_path);
   for (std::size_t i = 0; i < portions.size(); ++i) {
-    const std::string portion_path = FieldReader::index(scaling_path + ".portions", i);
+    const std::string portion_path = JsonFields::index(scaling_path + ".portions", i);
     sweep::Portion q;
     q.start = r.integer(portions[i], "start", portion_path);
     q.law = r.choice(portions[i], "law", portion_path, {"constant", "monotone"}) == 0 ? sweep::PortionLaw::constant
@@ -327,7 +239,7 @@ sweep::FeatureParams read_sweep(const FieldReader& r, const Json& e, const std::
   return p;
 }
 
-Entry read_entry(const FieldReader& r, const Json& e, const std::string& path) {
+Entry read_entry(const JsonFields& r, const Json& e, const std::string& path) {
   Entry entry;
   entry.id = r.integer(e, "id", path);
   if (entry.id < 1) r.fail(path + ".id", "entry ids start at 1");
@@ -338,14 +250,14 @@ Entry read_entry(const FieldReader& r, const Json& e, const std::string& path) {
       entry.params = read_sweep(r, e, path, entry.vertices);
       break;
     case EntryKind::vertex_move:
-      entry.vertices = {r.vertex_id(r.member(e, "vertex", path), path + ".vertex")};
+      entry.vertices = {read_vertex_id(r, r.member(e, "vertex", path), path + ".vertex")};
       entry.position = r.point(r.member(e, "position", path), path + ".position");
       break;
     case EntryKind::crease: {
       const Json& ids = r.array(e, "vertices", path);
       if (ids.size() != 1 && ids.size() != 2) r.fail(path + ".vertices", "expected 1 (a corner) or 2 (an edge) vertex ids");
       for (std::size_t k = 0; k < ids.size(); ++k)
-        entry.vertices.push_back(r.vertex_id(ids[k], FieldReader::index(path + ".vertices", k)));
+        entry.vertices.push_back(read_vertex_id(r, ids[k], JsonFields::index(path + ".vertices", k)));
       entry.sharpness = r.number(e, "sharpness", path);
       break;
     }
@@ -390,7 +302,7 @@ LoadedModel parse_model(const std::string& text, const std::string& source) {
   } catch (const nlohmann::json::parse_error& error) {
     throw Error(Status::parse_error, source + ": not JSON: " + error.what());
   }
-  const FieldReader r(source);
+  const JsonFields r(source);
   if (!doc.is_object()) r.fail("document", "expected a JSON object");
   if (r.text(doc, "format", "") != format_name) r.fail("format", std::string("expected \"") + format_name + "\"");
   const int32_t version = r.integer(doc, "version", "");
@@ -404,7 +316,7 @@ LoadedModel parse_model(const std::string& text, const std::string& source) {
   std::vector<Entry> entries;
   std::unordered_set<int32_t> ids;
   for (std::size_t i = 0; i < features.size(); ++i) {
-    const std::string path = FieldReader::index("features", i);
+    const std::string path = JsonFields::index("features", i);
     entries.push_back(read_entry(r, features[i], path));
     if (!ids.insert(entries.back().id).second) r.fail(path + ".id", "repeats the id of an earlier entry");
     if (entries.back().id >= next_id) r.fail(path + ".id", "must be below next_id");
