@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "core/charline/projection.h"
@@ -154,8 +155,8 @@ std::string sci(double x) {
 // Inserts a point at `fraction` into the line's sorted points; false when a
 // point is already there (the worst sample is a constraint point: adding it
 // again would be a redundant row and cannot help).
-bool insert_point(const bspline::BSplineSurface& original, PlannedLine& line, double fraction,
-                  double min_spacing) {
+bool insert_point(const bspline::BSplineSurface& original, const ProjectionSeeds& seeds,
+                  PlannedLine& line, double fraction, double min_spacing) {
   auto& pts = line.points;
   auto at = std::lower_bound(pts.begin(), pts.end(), fraction,
                              [](const PlannedPoint& p, double f) { return p.fraction < f; });
@@ -166,7 +167,7 @@ bool insert_point(const bspline::BSplineSurface& original, PlannedLine& line, do
   const PlannedPoint& before = at == pts.begin() ? pts.back() : *(at - 1);
   const PlannedPoint& after = at == pts.end() ? pts.front() : *at;
   const bool tangency = before.tangency && after.tangency;
-  const PlannedPoint p = plan_point(original, line, fraction, tangency);
+  const PlannedPoint p = plan_point(original, line, fraction, tangency, &seeds);
   // The local knot span: refined areas allow denser points.
   const auto& ku = original.knots_u();
   const auto& kv = original.knots_v();
@@ -257,6 +258,8 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
   AdaptiveResult best = result;
   int stalled = 0;
   int steps = 0;
+  // The inserted points are planned on `original`: one seed grid for all.
+  std::optional<ProjectionSeeds> seeds;
   int added_total = 0;
   while (true) {
     const double current = largest(result.deviations);
@@ -283,7 +286,9 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
       // step converges far more slowly and oscillates more.
       for (const IntervalDeviation& interval : result.deviations[i].intervals) {
         if (interval.max_distance <= result.epsilon) continue;
-        if (insert_point(original, plan.lines[i], interval.worst_fraction, options.min_spacing))
+        if (!seeds) seeds.emplace(original);
+        if (insert_point(original, *seeds, plan.lines[i], interval.worst_fraction,
+                         options.min_spacing))
           ++added;
       }
     }

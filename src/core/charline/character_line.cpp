@@ -104,7 +104,10 @@ bool inside_polygon(const std::vector<fdm::ParamPoint>& polygon, double u, doubl
 }
 
 PlannedPoint plan_point(const bspline::BSplineSurface& surface, const PlannedLine& line,
-                        double fraction, bool tangency) {
+                        double fraction, bool tangency, const ProjectionSeeds* seeds) {
+  const auto project = [&](const Vec3& query) {
+    return seeds ? seeds->project(query) : project_point(surface, query);
+  };
   const LinePoint lp = point_at_fraction(line.geometry, fraction);
   PlannedPoint result;
   result.fraction = lp.fraction;
@@ -116,9 +119,9 @@ PlannedPoint plan_point(const bspline::BSplineSurface& surface, const PlannedLin
     projection.v = std::clamp(uv[1], surface.v_start(), surface.v_end());
     projection.point = surface.point(projection.u, projection.v);
   } else if (line.initial) {
-    projection = project_point(surface, point_at_fraction(*line.initial, fraction).point);
+    projection = project(point_at_fraction(*line.initial, fraction).point);
   } else {
-    projection = project_point(surface, lp.point);
+    projection = project(lp.point);
   }
   result.u = projection.u;
   result.v = projection.v;
@@ -162,9 +165,9 @@ namespace {
 // One limiting line, checked (closed, deduplicated closing point) and
 // planned; its (u, v) polygon is appended to `area`. Errors are named
 // `prefix` + "line" / "count".
-PlannedLine plan_limiting(const bspline::BSplineSurface& surface, const LimitingLine& input,
-                          const std::string& name, const std::string& prefix,
-                          fdm::ParamArea& area) {
+PlannedLine plan_limiting(const bspline::BSplineSurface& surface, const ProjectionSeeds& seeds,
+                          const LimitingLine& input, const std::string& name,
+                          const std::string& prefix, fdm::ParamArea& area) {
   curves::Polyline limit = input.line;
   for (std::size_t k = 0; k < limit.points.size(); ++k) {
     if (!curves::is_finite(limit.points[k])) {
@@ -190,12 +193,12 @@ PlannedLine plan_limiting(const bspline::BSplineSurface& surface, const Limiting
       distribute_named(limit, input.law, input.count, prefix + "line", prefix + "count");
   std::vector<fdm::ParamPoint> polygon;
   for (const Vec3& p : limit.points) {
-    const SurfaceProjection projection = project_point(surface, p);
+    const SurfaceProjection projection = seeds.project(p);
     polygon.push_back({projection.u, projection.v});
   }
   area.push_back(std::move(polygon));
   for (const LinePoint& lp : limit_points) {
-    limiting.points.push_back(plan_point(surface, limiting, lp.fraction, input.tangency));
+    limiting.points.push_back(plan_point(surface, limiting, lp.fraction, input.tangency, &seeds));
   }
   return limiting;
 }
@@ -217,11 +220,13 @@ FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
   }
 
   FeaturePlan plan;
+  // Every point of the plan is projected onto the same surface.
+  const ProjectionSeeds seeds(surface);
   std::vector<PlannedLine> limiting;
   limiting.push_back(
-      plan_limiting(surface, feature.limiting, "limiting", "limiting.", plan.area));
+      plan_limiting(surface, seeds, feature.limiting, "limiting", "limiting.", plan.area));
   for (std::size_t k = 0; k < feature.extra_limiting.size(); ++k) {
-    limiting.push_back(plan_limiting(surface, feature.extra_limiting[k],
+    limiting.push_back(plan_limiting(surface, seeds, feature.extra_limiting[k],
                                      "limiting " + std::to_string(k + 1),
                                      "extra_limiting[" + std::to_string(k) + "].", plan.area));
   }
@@ -263,7 +268,7 @@ FeaturePlan plan_feature(const bspline::BSplineSurface& surface,
       const bool tangency =
           t.condition == Condition::position_tangency && j >= relaxed && j < count - relaxed;
       PlannedPoint p =
-          plan_point(surface, line, points[static_cast<std::size_t>(j)].fraction, tangency);
+          plan_point(surface, line, points[static_cast<std::size_t>(j)].fraction, tangency, &seeds);
       if (!fdm::inside_area(plan.area, {p.u, p.v})) {
         fail(prefix + "target: constraint point " + std::to_string(j) + " at (u, v) = " +
              uv_text(p.u, p.v) + " lies outside " + area_name);

@@ -140,10 +140,14 @@ constexpr int max_accuracy_points = 100000;
 // The twist angle of `line` at arc-length fraction `fraction` (linear law).
 double twist_at(const PlannedLine& line, double fraction);
 
+class ProjectionSeeds;
+
 // The constraint point of `line` at arc-length fraction `fraction`, found
 // the same way plan_feature finds the others (used by the adaptive loop).
+// `seeds`, when given, is the projection seed grid of `surface` (kept by
+// callers that plan many points on it; the result is the same).
 PlannedPoint plan_point(const bspline::BSplineSurface& surface, const PlannedLine& line,
-                        double fraction, bool tangency);
+                        double fraction, bool tangency, const ProjectionSeeds* seeds = nullptr);
 
 // The bar network with the plan's fixed nodes.
 fdm::BarNetwork build_network(const bspline::BSplineSurface& surface,

@@ -16,12 +16,6 @@ using curves::dot;
 using curves::norm;
 using curves::sub;
 
-double squared_distance(const bspline::BSplineSurface& surface, const Vec3& query, double u,
-                        double v) {
-  const Vec3 r = sub(surface.point(u, v), query);
-  return dot(r, r);
-}
-
 }  // namespace
 
 SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, const Vec3& query,
@@ -103,31 +97,47 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   return result;
 }
 
-SurfaceProjection project_point(const bspline::BSplineSurface& surface, const Vec3& query,
-                                int grid_size) {
-  if (!curves::is_finite(query)) {
-    throw Error(Status::invalid_argument, "query: the point is not finite");
-  }
+ProjectionSeeds::ProjectionSeeds(const bspline::BSplineSurface& surface, int grid_size)
+    : surface_(surface) {
   if (grid_size < 2) {
     throw Error(Status::invalid_argument, "grid_size: must be at least 2");
   }
-  double best = std::numeric_limits<double>::infinity();
-  double best_u = surface.u_start(), best_v = surface.v_start();
+  seeds_.reserve(static_cast<std::size_t>(grid_size) * static_cast<std::size_t>(grid_size));
   for (int a = 0; a < grid_size; ++a) {
     const double u =
         surface.u_start() + (surface.u_end() - surface.u_start()) * a / (grid_size - 1);
     for (int b = 0; b < grid_size; ++b) {
       const double v =
           surface.v_start() + (surface.v_end() - surface.v_start()) * b / (grid_size - 1);
-      const double f = squared_distance(surface, query, u, v);
-      if (f < best) {
-        best = f;
-        best_u = u;
-        best_v = v;
-      }
+      seeds_.push_back({u, v, surface.point(u, v)});
     }
   }
-  return project_point_from(surface, query, best_u, best_v);
+}
+
+SurfaceProjection ProjectionSeeds::project(const Vec3& query) const {
+  if (!curves::is_finite(query)) {
+    throw Error(Status::invalid_argument, "query: the point is not finite");
+  }
+  double best = std::numeric_limits<double>::infinity();
+  double best_u = surface_.u_start(), best_v = surface_.v_start();
+  for (const Seed& seed : seeds_) {
+    const Vec3 r = sub(seed.point, query);
+    const double f = dot(r, r);
+    if (f < best) {
+      best = f;
+      best_u = seed.u;
+      best_v = seed.v;
+    }
+  }
+  return project_point_from(surface_, query, best_u, best_v);
+}
+
+SurfaceProjection project_point(const bspline::BSplineSurface& surface, const Vec3& query,
+                                int grid_size) {
+  if (!curves::is_finite(query)) {
+    throw Error(Status::invalid_argument, "query: the point is not finite");
+  }
+  return ProjectionSeeds(surface, grid_size).project(query);
 }
 
 std::vector<SurfaceProjection> project_polyline(const bspline::BSplineSurface& surface,

@@ -31,6 +31,26 @@ struct SurfaceProjection {
 SurfaceProjection project_point(const bspline::BSplineSurface& surface, const Vec3& query,
                                 int grid_size = 12);
 
+// project_point's seed grid of one surface, evaluated once: project() gives
+// project_point's result (bit for bit) without re-evaluating the grid, for
+// the many points planned on the same surface. Holds a reference to the
+// surface, which must outlive it. Errors: Error(invalid_argument)
+// "grid_size: ..." (< 2); project(): "query: ..." (not finite).
+class ProjectionSeeds {
+ public:
+  explicit ProjectionSeeds(const bspline::BSplineSurface& surface, int grid_size = 12);
+  SurfaceProjection project(const Vec3& query) const;
+
+ private:
+  struct Seed {
+    double u;
+    double v;
+    Vec3 point;
+  };
+  const bspline::BSplineSurface& surface_;
+  std::vector<Seed> seeds_;
+};
+
 // Newton's method on f(u, v) = |S(u, v) - query|^2 / 2 from (u0, v0) (clamped
 // into the domain): the full Hessian where it is positive definite, the
 // Gauss-Newton one elsewhere, with step halving so that f never grows.
