@@ -8,6 +8,7 @@
 
 #include "capi/charline_request.h"
 #include "capi/handles.h"
+#include "capi/model_calls.h"
 #include "core/bspline_model/model_file.h"
 
 using linea::Error;
@@ -17,6 +18,7 @@ using linea::capi::guarded;
 using linea::capi::HandleKind;
 using linea::capi::require;
 namespace bspline_model = linea::bspline_model;
+namespace model_calls = linea::capi::model_calls;
 namespace sweep = linea::sweep;
 
 namespace {
@@ -48,11 +50,7 @@ std::string failure_message(const std::vector<sweep::Diagnostic>& items) {
 extern "C" {
 
 LINEA_API linea_status linea_bspline_feature_count(linea_bspline surface, size_t* count) {
-  return guarded([&] {
-    const auto& handle = bspline_of(surface);
-    require(count, "count");
-    *count = handle.model.size();
-  });
+  return model_calls::feature_count(surface, count);
 }
 
 LINEA_API linea_status linea_bspline_feature_info(linea_bspline surface, size_t index, linea_feature_info* info) {
@@ -60,10 +58,7 @@ LINEA_API linea_status linea_bspline_feature_info(linea_bspline surface, size_t 
     const auto& handle = bspline_of(surface);
     const bspline_model::Entry& entry = handle.model.entry(index);
     const bspline_model::Applied& applied = handle.model.applied(index);
-    require(info, "info");
-    if (info->struct_size < offsetof(linea_feature_info, sharpness) + sizeof(double) ||
-        info->struct_size > (std::size_t{1} << 16))
-      throw Error(Status::invalid_argument, "info.struct_size: set it to sizeof(linea_feature_info) before the call");
+    model_calls::require_feature_info(info);
     linea_feature_info out;
     std::memset(&out, 0, sizeof(out));
     out.id = entry.id;
@@ -159,24 +154,15 @@ LINEA_API linea_status linea_bspline_feature_set_params(linea_bspline surface, s
 }
 
 LINEA_API linea_status linea_bspline_feature_suppress(linea_bspline surface, size_t index, int32_t suppressed) {
-  return guarded([&] {
-    auto& handle = bspline_of(surface);
-    handle.model.set_suppressed(handle.surface, index, suppressed != 0);
-  });
+  return model_calls::feature_suppress(surface, index, suppressed);
 }
 
 LINEA_API linea_status linea_bspline_feature_delete(linea_bspline surface, size_t index) {
-  return guarded([&] {
-    auto& handle = bspline_of(surface);
-    handle.model.remove(handle.surface, index);
-  });
+  return model_calls::feature_delete(surface, index);
 }
 
 LINEA_API linea_status linea_bspline_feature_move(linea_bspline surface, size_t from, size_t to) {
-  return guarded([&] {
-    auto& handle = bspline_of(surface);
-    handle.model.reorder(handle.surface, from, to);
-  });
+  return model_calls::feature_move(surface, from, to);
 }
 
 LINEA_API linea_status linea_bspline_move_control_point(linea_bspline surface, int32_t i, int32_t j,
@@ -188,45 +174,20 @@ LINEA_API linea_status linea_bspline_move_control_point(linea_bspline surface, i
   });
 }
 
-LINEA_API linea_status linea_bspline_undo(linea_bspline surface) {
-  return guarded([&] {
-    auto& handle = bspline_of(surface);
-    handle.model.undo(handle.surface);
-  });
-}
+LINEA_API linea_status linea_bspline_undo(linea_bspline surface) { return model_calls::undo(surface); }
 
-LINEA_API linea_status linea_bspline_redo(linea_bspline surface) {
-  return guarded([&] {
-    auto& handle = bspline_of(surface);
-    handle.model.redo(handle.surface);
-  });
-}
+LINEA_API linea_status linea_bspline_redo(linea_bspline surface) { return model_calls::redo(surface); }
 
 LINEA_API linea_status linea_bspline_undo_count(linea_bspline surface, size_t* undo_count, size_t* redo_count) {
-  return guarded([&] {
-    const auto& handle = bspline_of(surface);
-    if (undo_count) *undo_count = handle.model.undo_count();
-    if (redo_count) *redo_count = handle.model.redo_count();
-  });
+  return model_calls::undo_count(surface, undo_count, redo_count);
 }
 
 LINEA_API linea_status linea_bspline_save_model(linea_bspline surface, const char* path) {
-  return guarded([&] {
-    const auto& handle = bspline_of(surface);
-    require(path, "path");
-    bspline_model::save_model(handle.model, handle.surface, path);
-  });
+  return model_calls::save_model(surface, path, bspline_model::save_model);
 }
 
 LINEA_API linea_status linea_bspline_create_from_model(const char* path, linea_bspline* out) {
-  return guarded([&] {
-    require(path, "path");
-    require(out, "out");
-    bspline_model::LoadedModel loaded = bspline_model::load_model(path);
-    linea::capi::publish(std::unique_ptr<linea_bspline_t>(new linea_bspline_t{
-                             std::move(*loaded.surface), std::move(loaded.model), {}}),
-                         HandleKind::bspline, out);
-  });
+  return model_calls::create_from_model(path, out, bspline_model::load_model, HandleKind::bspline);
 }
 
 }  // extern "C"

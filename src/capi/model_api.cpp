@@ -7,6 +7,7 @@
 #include <string>
 
 #include "capi/handles.h"
+#include "capi/model_calls.h"
 #include "capi/sweep_params.h"
 #include "core/model/model_file.h"
 
@@ -17,6 +18,7 @@ using linea::capi::HandleKind;
 using linea::capi::require;
 using linea::capi::surface_of;
 namespace model = linea::model;
+namespace model_calls = linea::capi::model_calls;
 namespace sweep = linea::sweep;
 
 namespace {
@@ -92,11 +94,7 @@ std::string failure_message(const std::vector<sweep::Diagnostic>& items) {
 extern "C" {
 
 LINEA_API linea_status linea_surface_feature_count(linea_surface surface, size_t* count) {
-  return guarded([&] {
-    const auto& handle = surface_of(surface);
-    require(count, "count");
-    *count = handle.model.size();
-  });
+  return model_calls::feature_count(surface, count);
 }
 
 LINEA_API linea_status linea_surface_feature_info(linea_surface surface, size_t index, linea_feature_info* info) {
@@ -104,10 +102,7 @@ LINEA_API linea_status linea_surface_feature_info(linea_surface surface, size_t 
     const auto& handle = surface_of(surface);
     const model::Entry& entry = entry_of(handle, index);
     const model::Applied& applied = handle.model.applied(index);
-    require(info, "info");
-    if (info->struct_size < offsetof(linea_feature_info, sharpness) + sizeof(double) ||
-        info->struct_size > (std::size_t{1} << 16))
-      throw Error(Status::invalid_argument, "info.struct_size: set it to sizeof(linea_feature_info) before the call");
+    model_calls::require_feature_info(info);
     linea_feature_info out;
     std::memset(&out, 0, sizeof(out));
     out.id = entry.id;
@@ -182,24 +177,15 @@ LINEA_API linea_status linea_surface_feature_set_params(linea_surface surface, s
 }
 
 LINEA_API linea_status linea_surface_feature_suppress(linea_surface surface, size_t index, int32_t suppressed) {
-  return guarded([&] {
-    auto& handle = surface_of(surface);
-    handle.model.set_suppressed(handle.surface, index, suppressed != 0);
-  });
+  return model_calls::feature_suppress(surface, index, suppressed);
 }
 
 LINEA_API linea_status linea_surface_feature_delete(linea_surface surface, size_t index) {
-  return guarded([&] {
-    auto& handle = surface_of(surface);
-    handle.model.remove(handle.surface, index);
-  });
+  return model_calls::feature_delete(surface, index);
 }
 
 LINEA_API linea_status linea_surface_feature_move(linea_surface surface, size_t from, size_t to) {
-  return guarded([&] {
-    auto& handle = surface_of(surface);
-    handle.model.reorder(handle.surface, from, to);
-  });
+  return model_calls::feature_move(surface, from, to);
 }
 
 LINEA_API linea_status linea_surface_move_vertex(linea_surface surface, int32_t vertex, const double* position) {
@@ -210,45 +196,20 @@ LINEA_API linea_status linea_surface_move_vertex(linea_surface surface, int32_t 
   });
 }
 
-LINEA_API linea_status linea_surface_undo(linea_surface surface) {
-  return guarded([&] {
-    auto& handle = surface_of(surface);
-    handle.model.undo(handle.surface);
-  });
-}
+LINEA_API linea_status linea_surface_undo(linea_surface surface) { return model_calls::undo(surface); }
 
-LINEA_API linea_status linea_surface_redo(linea_surface surface) {
-  return guarded([&] {
-    auto& handle = surface_of(surface);
-    handle.model.redo(handle.surface);
-  });
-}
+LINEA_API linea_status linea_surface_redo(linea_surface surface) { return model_calls::redo(surface); }
 
 LINEA_API linea_status linea_surface_undo_count(linea_surface surface, size_t* undo_count, size_t* redo_count) {
-  return guarded([&] {
-    const auto& handle = surface_of(surface);
-    if (undo_count) *undo_count = handle.model.undo_count();
-    if (redo_count) *redo_count = handle.model.redo_count();
-  });
+  return model_calls::undo_count(surface, undo_count, redo_count);
 }
 
 LINEA_API linea_status linea_surface_save_model(linea_surface surface, const char* path) {
-  return guarded([&] {
-    const auto& handle = surface_of(surface);
-    require(path, "path");
-    model::save_model(handle.model, handle.surface, path);
-  });
+  return model_calls::save_model(surface, path, model::save_model);
 }
 
 LINEA_API linea_status linea_surface_create_from_model(const char* path, linea_surface* out) {
-  return guarded([&] {
-    require(path, "path");
-    require(out, "out");
-    model::LoadedModel loaded = model::load_model(path);
-    linea::capi::publish(std::unique_ptr<linea_surface_t>(new linea_surface_t{
-                             std::move(*loaded.surface), std::move(loaded.model), {}}),
-                         HandleKind::surface, out);
-  });
+  return model_calls::create_from_model(path, out, model::load_model, HandleKind::surface);
 }
 
 }  // extern "C"
