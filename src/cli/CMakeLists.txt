@@ -11,6 +11,7 @@ add_executable(linea_cli
   charline_subdiv.cpp
   command_apply.cpp
   command_edit.cpp
+  edit_settings.cpp
   command_history.cpp
   model_files.cpp
   model_kind.cpp

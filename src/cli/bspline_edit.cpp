@@ -69,43 +69,17 @@ CharlineSpec spec_of(linea_bspline surface, std::size_t index) {
   return spec;
 }
 
-std::string canonical_key(std::string key) {
-  std::replace(key.begin(), key.end(), '_', '-');
-  return key;
-}
-
-double parse_number(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size() || !std::isfinite(x))
-    throw std::invalid_argument(key + ": '" + value + "' is not a number");
+// A character line's numbers must be finite ("inf" and "nan" are refused as not numbers).
+double parse_finite(const std::string& key, const std::string& value) {
+  const double x = parse_number(key, value);
+  if (!std::isfinite(x)) throw std::invalid_argument(key + ": '" + value + "' is not a number");
   return x;
 }
 
 int32_t parse_count(const std::string& key, const std::string& value) {
-  const double x = parse_number(key, value);
+  const double x = parse_finite(key, value);
   if (x != std::floor(x) || std::abs(x) > 1e9) throw std::invalid_argument(key + ": '" + value + "' is not a whole number");
   return static_cast<int32_t>(x);
-}
-
-bool parse_bool(const std::string& key, const std::string& value) {
-  if (value == "true" || value == "1" || value == "yes") return true;
-  if (value == "false" || value == "0" || value == "no") return false;
-  throw std::invalid_argument(key + ": write true or false, not '" + value + "'");
-}
-
-template <typename Value>
-Value parse_name(const std::string& key, const std::string& value, const std::map<std::string, Value>& names) {
-  const auto it = names.find(value);
-  if (it != names.end()) return it->second;
-  std::string list;
-  for (const auto& [name, v] : names) list += (list.empty() ? "" : ", ") + name;
-  throw std::invalid_argument(key + ": '" + value + "' is not one of " + list);
 }
 
 // Repeated list keys (target, initial, limiting): the first one replaces the stored list.
@@ -139,14 +113,14 @@ void apply_setting(CharlineSpec& spec, const std::string& setting, Resets& reset
     p.target_points = parse_count(key, value);
     p.target_accuracy = 0.0;  // a count instead of an accuracy
   } else if (key == "accuracy") {
-    p.target_accuracy = parse_number(key, value);
+    p.target_accuracy = parse_finite(key, value);
   } else if (key == "sliding") {
     p.sliding = parse_bool(key, value) ? 1 : 0;
   } else if (key == "twist") {
     const auto comma = value.find(',');
     if (comma == std::string::npos) throw std::invalid_argument(key + ": write A0,A1 (degrees), not '" + value + "'");
-    p.twist_start = parse_number(key, value.substr(0, comma));
-    p.twist_end = parse_number(key, value.substr(comma + 1));
+    p.twist_start = parse_finite(key, value.substr(0, comma));
+    p.twist_end = parse_finite(key, value.substr(comma + 1));
   } else if (key == "limiting-points") {
     p.limiting_points = parse_count(key, value);
   } else if (key == "tangency") {
@@ -156,9 +130,9 @@ void apply_setting(CharlineSpec& spec, const std::string& setting, Resets& reset
                                             {"limiting", LINEA_CHARLINE_TANGENCY_LIMITING},
                                             {"both", LINEA_CHARLINE_TANGENCY_BOTH}});
   } else if (key == "relax") {
-    p.relaxation = parse_number(key, value);
+    p.relaxation = parse_finite(key, value);
   } else if (key == "adaptive") {
-    p.adaptive_epsilon = parse_number(key, value);
+    p.adaptive_epsilon = parse_finite(key, value);
   } else if (key == "max-steps") {
     p.max_steps = parse_count(key, value);
   } else if (key == "knots") {
@@ -202,17 +176,9 @@ int run_bspline_edit(const ModelEdit& o) {
     }
     linea_diagnostics_release(list);
     check(status, "--set");
-    std::cout << "feature " << o.feature << ": " << o.sets.size() << (o.sets.size() == 1 ? " setting" : " settings")
-              << " changed\n";
+    print_settings_changed(std::cout, o);
   }
-  if (o.suppress || o.unsuppress) {
-    check(linea_bspline_feature_suppress(s, o.feature, o.suppress ? 1 : 0), "--feature");
-    std::cout << "feature " << o.feature << (o.suppress ? ": suppressed\n" : ": restored\n");
-  }
-  if (o.remove) {
-    check(linea_bspline_feature_delete(s, o.feature), "--feature");
-    std::cout << "feature " << o.feature << ": deleted\n";
-  }
+  apply_history_flags(s, o, linea_bspline_feature_suppress, linea_bspline_feature_delete);
   warn_failed(std::cerr, read_bspline_history(s));
   check(linea_bspline_save_model(s, o.output.c_str()), o.output);
   std::cout << "wrote " << o.output << '\n';

@@ -1,18 +1,12 @@
 // `linea edit` on a B-spline model file: a character line's settings, suppress, delete.
 #pragma once
 
-#include <cstddef>
 #include <string>
 #include <vector>
 
-namespace linea_cli {
+#include "edit_settings.h"
 
-struct ModelEdit {
-  std::string model, output;
-  std::size_t feature = 0;
-  std::vector<std::string> sets;  // "key=value" with the `linea charline` option names
-  bool suppress = false, unsuppress = false, remove = false;
-};
+namespace linea_cli {
 
 // The keys: the `linea charline` option names without dashes ('_' may stand for '-').
 const std::vector<std::string>& bspline_edit_keys();

@@ -24,14 +24,7 @@ std::vector<HistoryLine> read_bspline_history(linea_bspline surface) {
     }
     linea_diagnostics list = nullptr;
     check(linea_bspline_feature_diagnostics(surface, i, &list));
-    std::size_t found = 0;
-    check(linea_diagnostics_count(list, &found));
-    for (std::size_t k = 0; k < found; ++k) {
-      int32_t code = 0;
-      const char *parameter = nullptr, *message = nullptr;
-      check(linea_diagnostics_get(list, k, &code, &parameter, &message));
-      line.diagnostics.push_back({linea_diagnostic_code_name(code), parameter, message});
-    }
+    line.diagnostics = diagnostics_of(list);
     linea_diagnostics_release(list);
   }
   return lines;

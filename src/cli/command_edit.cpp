@@ -10,6 +10,7 @@
 
 #include "bspline_edit.h"
 #include "command.h"
+#include "edit_settings.h"
 #include "model_kind.h"
 #include "model_files.h"
 #include "sweep_names.h"
@@ -21,14 +22,6 @@ namespace {
 
 constexpr int exit_invalid = 1;  // the library refused the edit (as `linea sweep` does)
 
-struct EditOptions {
-  std::string model;
-  std::string output;
-  std::size_t feature = 0;
-  std::vector<std::string> sets;
-  bool suppress = false, unsuppress = false, remove = false;
-};
-
 // The keys are the `linea sweep` option names without dashes; '_' may stand for '-'.
 const std::vector<std::string>& edit_keys() {
   static const std::vector<std::string> keys{
@@ -36,38 +29,6 @@ const std::vector<std::string>& edit_keys() {
       "closed-section", "behaviour", "k", "k0", "k1", "portion", "alpha", "no-width-scaling",
       "no-height-scaling", "level", "crease"};
   return keys;
-}
-
-std::string canonical_key(std::string key) {
-  std::replace(key.begin(), key.end(), '_', '-');
-  return key;
-}
-
-bool parse_bool(const std::string& key, const std::string& value) {
-  if (value == "true" || value == "1" || value == "yes") return true;
-  if (value == "false" || value == "0" || value == "no") return false;
-  throw std::invalid_argument(key + ": write true or false, not '" + value + "'");
-}
-
-double parse_number(const std::string& key, const std::string& value) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size()) throw std::invalid_argument(key + ": '" + value + "' is not a number");
-  return x;
-}
-
-template <typename Enum>
-Enum parse_name(const std::string& key, const std::string& value, const std::map<std::string, Enum>& names) {
-  const auto it = names.find(value);
-  if (it != names.end()) return it->second;
-  std::string list;
-  for (const auto& [name, v] : names) list += (list.empty() ? "" : ", ") + name;
-  throw std::invalid_argument(key + ": '" + value + "' is not one of " + list);
 }
 
 // The stored parameters of the feature, copied into owned arrays.
@@ -136,9 +97,9 @@ void apply_setting(SweepSpec& spec, const std::string& setting, bool& portions_r
   }
 }
 
-int run_edit(const EditOptions& o) {
+int run_edit(const ModelEdit& o) {
   if (model_kind(o.model) == ModelKind::bspline)
-    return run_bspline_edit({o.model, o.output, o.feature, o.sets, o.suppress, o.unsuppress, o.remove});
+    return run_bspline_edit(o);
   for (const std::string& setting : o.sets) {
     const std::string key = canonical_key(setting.substr(0, setting.find('=')));
     const auto& keys = edit_keys();
@@ -155,15 +116,8 @@ int run_edit(const EditOptions& o) {
     linea_diagnostics list = nullptr;
     const linea_status status = linea_surface_feature_set_params(s, o.feature, &params, &list);
     if (status == LINEA_ERROR_INVALID_ARGUMENT && list != nullptr) {
-      std::size_t count = 0;
-      check(linea_diagnostics_count(list, &count));
-      std::vector<SweepDiagnostic> found;
-      for (std::size_t k = 0; k < count; ++k) {
-        int32_t code = 0;
-        const char *parameter = nullptr, *message = nullptr;
-        check(linea_diagnostics_get(list, k, &code, &parameter, &message));
-        found.push_back({linea_diagnostic_code_name(code), parameter, message});
-      }
+      const std::vector<SweepDiagnostic> found = diagnostics_of(list);
+      const std::size_t count = found.size();
       linea_diagnostics_release(list);
       print_diagnostics(std::cerr, found);
       std::cerr << "linea: error: feature " << o.feature << " was not changed (" << count
@@ -173,17 +127,9 @@ int run_edit(const EditOptions& o) {
     }
     linea_diagnostics_release(list);
     check(status, "--set");
-    std::cout << "feature " << o.feature << ": " << o.sets.size() << (o.sets.size() == 1 ? " setting" : " settings")
-              << " changed\n";
+    print_settings_changed(std::cout, o);
   }
-  if (o.suppress || o.unsuppress) {
-    check(linea_surface_feature_suppress(s, o.feature, o.suppress ? 1 : 0), "--feature");
-    std::cout << "feature " << o.feature << (o.suppress ? ": suppressed\n" : ": restored\n");
-  }
-  if (o.remove) {
-    check(linea_surface_feature_delete(s, o.feature), "--feature");
-    std::cout << "feature " << o.feature << ": deleted\n";
-  }
+  apply_history_flags(s, o, linea_surface_feature_suppress, linea_surface_feature_delete);
   warn_failed(std::cerr, read_history(s));
   save_model(s, o.output);
   std::cout << "wrote " << o.output << '\n';
@@ -193,7 +139,7 @@ int run_edit(const EditOptions& o) {
 }  // namespace
 
 Command register_edit_command(CLI::App& parent) {
-  auto o = std::make_shared<EditOptions>();
+  auto o = std::make_shared<ModelEdit>();
   CLI::App* app = parent.add_subcommand(
       "edit", "Change, suppress or delete a feature of a model file; later features are rebuilt");
   app->add_option("MODEL", o->model, "Model file (.json)")->required();

@@ -11,16 +11,7 @@ namespace {
 std::vector<SweepDiagnostic> entry_diagnostics(linea_surface surface, std::size_t index) {
   linea_diagnostics list = nullptr;
   check(linea_surface_feature_diagnostics(surface, index, &list));
-  std::vector<SweepDiagnostic> out;
-  std::size_t count = 0;
-  check(linea_diagnostics_count(list, &count));
-  for (std::size_t k = 0; k < count; ++k) {
-    int32_t code = 0;
-    const char* parameter = nullptr;
-    const char* message = nullptr;
-    check(linea_diagnostics_get(list, k, &code, &parameter, &message));
-    out.push_back({linea_diagnostic_code_name(code), parameter, message});
-  }
+  std::vector<SweepDiagnostic> out = diagnostics_of(list);
   linea_diagnostics_release(list);
   return out;
 }
@@ -57,6 +48,20 @@ std::vector<HistoryLine> read_history(linea_surface surface) {
     line.diagnostics = entry_diagnostics(surface, i);
   }
   return lines;
+}
+
+std::vector<SweepDiagnostic> diagnostics_of(linea_diagnostics list) {
+  std::vector<SweepDiagnostic> out;
+  std::size_t count = 0;
+  check(linea_diagnostics_count(list, &count));
+  for (std::size_t k = 0; k < count; ++k) {
+    int32_t code = 0;
+    const char* parameter = nullptr;
+    const char* message = nullptr;
+    check(linea_diagnostics_get(list, k, &code, &parameter, &message));
+    out.push_back({linea_diagnostic_code_name(code), parameter, message});
+  }
+  return out;
 }
 
 std::string entry_name(const linea_feature_info& info) {

@@ -30,6 +30,9 @@ struct HistoryLine {
 
 std::vector<HistoryLine> read_history(linea_surface surface);
 
+// Every item of a diagnostics list (the list stays the caller's to release).
+std::vector<SweepDiagnostic> diagnostics_of(linea_diagnostics list);
+
 // "rib", "vertex move", "crease"; "active", "suppressed", "failed".
 std::string entry_name(const linea_feature_info& info);
 std::string state_name(linea_entry_state state);
