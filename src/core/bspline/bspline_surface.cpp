@@ -192,12 +192,18 @@ class Table {
 void BSplineSurface::derivatives_into(double u, double v, int order, Vec3* skl) const {
   const int span_u = knots_u_.find_span(u, "u");
   const int span_v = knots_v_.find_span(v, "v");
-  const int p = degree_u();
-  const int q = degree_v();
   KnotVector::BasisTable nu;
   KnotVector::BasisTable nv;
   knots_u_.basis_function_derivatives(span_u, u, order, nu);
   knots_v_.basis_function_derivatives(span_v, v, order, nv);
+  sum_derivatives(span_u, nu, span_v, nv, order, skl);
+}
+
+void BSplineSurface::sum_derivatives(int span_u, const KnotVector::BasisTable& nu, int span_v,
+                                     const KnotVector::BasisTable& nv, int order,
+                                     Vec3* skl) const {
+  const int p = degree_u();
+  const int q = degree_v();
   const bool rational = is_rational();
   const auto size = static_cast<std::size_t>(order + 1);
   std::fill(skl, skl + size * size, Vec3{0.0, 0.0, 0.0});
@@ -357,8 +363,10 @@ Curvature BSplineSurface::curvature(double u, double v) const {
   return c;
 }
 
-std::optional<double> BSplineSurface::try_gaussian(double u, double v) const {
-  const SurfacePoint s = evaluate(u, v);
+namespace {
+
+// The Gaussian curvature from one evaluation, nullopt on a degenerate tangent plane.
+std::optional<double> gaussian_of(const SurfacePoint& s) {
   const Eigen::Vector3d pu = to_eigen(s.du);
   const Eigen::Vector3d pv = to_eigen(s.dv);
   const Eigen::Vector3d cross = pu.cross(pv);
@@ -371,6 +379,44 @@ std::optional<double> BSplineSurface::try_gaussian(double u, double v) const {
   const double nn = to_eigen(s.dvv).dot(n);
   return (l * nn - m * m) / (length * length);
 }
+
+}  // namespace
+
+std::optional<double> BSplineSurface::try_gaussian(double u, double v) const {
+  return gaussian_of(evaluate(u, v));
+}
+
+BSplineSurface::Basis BSplineSurface::basis_u(double u) const {
+  Basis b;
+  b.span = knots_u_.find_span(u, "u");
+  knots_u_.basis_function_derivatives(b.span, u, 2, b.n);
+  return b;
+}
+
+BSplineSurface::Basis BSplineSurface::basis_v(double v) const {
+  Basis b;
+  b.span = knots_v_.find_span(v, "v");
+  knots_v_.basis_function_derivatives(b.span, v, 2, b.n);
+  return b;
+}
+
+SurfacePoint BSplineSurface::evaluate(const Basis& bu, const Basis& bv) const {
+  std::array<Vec3, 9> d;
+  sum_derivatives(bu.span, bu.n, bv.span, bv.n, 2, d.data());
+  SurfacePoint s;
+  s.position = d[0];
+  s.du = d[3];
+  s.dv = d[1];
+  s.duu = d[6];
+  s.duv = d[4];
+  s.dvv = d[2];
+  return s;
+}
+
+std::optional<double> BSplineSurface::try_gaussian(const Basis& bu, const Basis& bv) const {
+  return gaussian_of(evaluate(bu, bv));
+}
+
 
 BasisWeights BSplineSurface::basis_weights(double u, double v) const {
   const int span_u = knots_u_.find_span(u, "u");

@@ -127,11 +127,28 @@ class BSplineSurface {
   // The non-zero basis coefficients of P, Pu and Pv at (u, v) (see BasisWeights).
   BasisWeights basis_weights(double u, double v) const;
 
+  // The basis functions and their first and second derivatives at one u (or
+  // one v), for evaluations on a grid: the samples of a row share their u
+  // basis, those of a column their v basis. Checks like evaluate().
+  struct Basis {
+    int span = 0;
+    KnotVector::BasisTable n;
+  };
+  Basis basis_u(double u) const;
+  Basis basis_v(double v) const;
+  // evaluate(u, v) and try_gaussian(u, v) from basis_u(u) and basis_v(v):
+  // the same sums, so the same result bit for bit.
+  SurfacePoint evaluate(const Basis& bu, const Basis& bv) const;
+  std::optional<double> try_gaussian(const Basis& bu, const Basis& bv) const;
+
  private:
   // derivatives() into skl[k * (order + 1) + l] (order + 1)^2 entries, the
   // intermediate tables on the stack up to order 2 (what point(), evaluate()
   // and normals need), so a sample costs no heap allocation.
   void derivatives_into(double u, double v, int order, Vec3* skl) const;
+  // The sums of derivatives_into from the basis tables of (u, v).
+  void sum_derivatives(int span_u, const KnotVector::BasisTable& nu, int span_v,
+                       const KnotVector::BasisTable& nv, int order, Vec3* skl) const;
 
   KnotVector knots_u_;
   KnotVector knots_v_;

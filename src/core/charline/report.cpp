@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 
 #include "core/error.h"
 #include "core/fdm/influence.h"
@@ -38,8 +39,15 @@ FeatureReport make_report(const bspline::BSplineSurface& deformed, const Feature
   }
   double k_min = std::numeric_limits<double>::infinity();
   double k_max = -std::numeric_limits<double>::infinity();
+  // The interior samples lie on a grid: each u (each v) recurs along a
+  // whole row (column), so its basis functions are computed once.
+  std::unordered_map<double, bspline::BSplineSurface::Basis> basis_u, basis_v;
   for (const fdm::ParamPoint& uv : fdm::sample_area(deformed, plan.area, samples_per_span)) {
-    const std::optional<double> k = deformed.try_gaussian(uv[0], uv[1]);
+    auto bu = basis_u.find(uv[0]);
+    if (bu == basis_u.end()) bu = basis_u.emplace(uv[0], deformed.basis_u(uv[0])).first;
+    auto bv = basis_v.find(uv[1]);
+    if (bv == basis_v.end()) bv = basis_v.emplace(uv[1], deformed.basis_v(uv[1])).first;
+    const std::optional<double> k = deformed.try_gaussian(bu->second, bv->second);
     if (!k) continue;  // a degenerate tangent plane
     k_min = std::min(k_min, *k);
     k_max = std::max(k_max, *k);
