@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-#include <unordered_set>
 
 #include "core/error.h"
 #include "core/io/json_fields.h"
+#include "core/io/model_document.h"
 
 namespace linea::model {
 namespace {
@@ -287,40 +287,15 @@ std::string model_to_text(const FeatureModel& model, const subdiv::Surface& curr
 }
 
 void save_model(const FeatureModel& model, const subdiv::Surface& current, const std::string& path) {
-  const std::string text = model_to_text(model, current);
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw Error(Status::io_error, path + ": cannot open for writing");
-  file << text;
-  file.close();
-  if (!file) throw Error(Status::io_error, path + ": cannot write");
+  io::write_model_text(path, model_to_text(model, current));
 }
 
 LoadedModel parse_model(const std::string& text, const std::string& source) {
-  Json doc;
-  try {
-    doc = Json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw Error(Status::parse_error, source + ": not JSON: " + error.what());
-  }
+  const Json doc = io::parse_model_document(text, source, format_name, model_file_version);
   const JsonFields r(source);
-  if (!doc.is_object()) r.fail("document", "expected a JSON object");
-  if (r.text(doc, "format", "") != format_name) r.fail("format", std::string("expected \"") + format_name + "\"");
-  const int32_t version = r.integer(doc, "version", "");
-  if (version != model_file_version)
-    throw Error(Status::unsupported, source + ": version: " + std::to_string(version) +
-                                         " is not supported (this Linea reads version " +
-                                         std::to_string(model_file_version) + ")");
   std::shared_ptr<const subdiv::Surface> base = read_base(r, doc, source);
   const int32_t next_id = r.integer(doc, "next_id", "");
-  const Json& features = r.array(doc, "features", "");
-  std::vector<Entry> entries;
-  std::unordered_set<int32_t> ids;
-  for (std::size_t i = 0; i < features.size(); ++i) {
-    const std::string path = JsonFields::index("features", i);
-    entries.push_back(read_entry(r, features[i], path));
-    if (!ids.insert(entries.back().id).second) r.fail(path + ".id", "repeats the id of an earlier entry");
-    if (entries.back().id >= next_id) r.fail(path + ".id", "must be below next_id");
-  }
+  std::vector<Entry> entries = io::read_entries<Entry>(r, doc, next_id, read_entry);
   LoadedModel loaded;
   loaded.model = FeatureModel::rebuild(std::move(base), std::move(entries), next_id, loaded.surface);
   return loaded;
