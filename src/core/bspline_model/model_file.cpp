@@ -145,18 +145,8 @@ Entry read_entry(const JsonFields& r, const Json& e, const std::string& path) {
 
 std::string model_to_text(const BSplineModel& model, const bspline::BSplineSurface& current) {
   const bspline::BSplineSurface& base = model.recording() ? *model.base() : current;
-  // One top-level field per line and one entry per line: the history reads
-  // (and diffs) line by line while the base surface stays compact.
-  std::string out = "{\n";
-  out += "\"format\": " + Json(model_file_format).dump() + ",\n";
-  out += "\"version\": " + std::to_string(model_file_version) + ",\n";
-  out += "\"base\": " + base_json(base).dump() + ",\n";
-  out += "\"next_id\": " + std::to_string(model.next_id()) + ",\n";
-  out += "\"features\": [";
-  for (std::size_t i = 0; i < model.size(); ++i)
-    out += std::string(i == 0 ? "\n" : ",\n") + entry_json(model.entry(i)).dump();
-  out += model.size() == 0 ? "]\n}\n" : "\n]\n}\n";
-  return out;
+  return io::model_text(model_file_format, model_file_version, {{"base", base_json(base)}}, model.next_id(),
+                        model.size(), [&](std::size_t i) { return entry_json(model.entry(i)); });
 }
 
 void save_model(const BSplineModel& model, const bspline::BSplineSurface& current, const std::string& path) {

@@ -3,7 +3,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
 #include <unordered_set>
 #include <vector>
 
@@ -31,6 +33,13 @@ std::vector<Entry> read_entries(const JsonFields& r, const Json& doc, int32_t ne
   }
   return entries;
 }
+
+// The model file's text: "format", "version", then @p fields in their order, "next_id"
+// and "features" (@p count entries, entry i as `entry(i)`). One top-level field per
+// line and one entry per line: the history reads (and diffs) line by line while the
+// base stays compact.
+std::string model_text(const char* format, int32_t version, const std::vector<std::pair<const char*, Json>>& fields,
+                       int32_t next_id, std::size_t count, const std::function<Json(std::size_t)>& entry);
 
 // Writes @p text to @p path: Error(io_error) "PATH: cannot open for writing" or "PATH: cannot write".
 void write_model_text(const std::string& path, const std::string& text);

@@ -271,19 +271,8 @@ std::string model_to_text(const FeatureModel& model, const subdiv::Surface& curr
   const subdiv::Surface& base = model.recording() ? *model.base() : current;
   const Json options{{"scheme", scheme_name(base.options().scheme)},
                      {"boundary", boundary_name(base.options().boundary)}};
-  // One top-level field per line and one entry per line: the history reads
-  // (and diffs) line by line while the base mesh stays compact.
-  std::string out = "{\n";
-  out += "\"format\": " + Json(format_name).dump() + ",\n";
-  out += "\"version\": " + std::to_string(model_file_version) + ",\n";
-  out += "\"options\": " + options.dump() + ",\n";
-  out += "\"base\": " + base_json(base).dump() + ",\n";
-  out += "\"next_id\": " + std::to_string(model.next_id()) + ",\n";
-  out += "\"features\": [";
-  for (std::size_t i = 0; i < model.size(); ++i)
-    out += std::string(i == 0 ? "\n" : ",\n") + entry_json(model.entry(i)).dump();
-  out += model.size() == 0 ? "]\n}\n" : "\n]\n}\n";
-  return out;
+  return io::model_text(format_name, model_file_version, {{"options", options}, {"base", base_json(base)}},
+                        model.next_id(), model.size(), [&](std::size_t i) { return entry_json(model.entry(i)); });
 }
 
 void save_model(const FeatureModel& model, const subdiv::Surface& current, const std::string& path) {
