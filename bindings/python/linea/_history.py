@@ -5,8 +5,8 @@ from ctypes import byref, c_size_t
 
 from . import _capi, _records
 from .enums import EntryState, FeatureClass, HistoryKind
-from .errors import InvalidArgumentError, call, check, invalid_argument
-from .sweep import Diagnostics
+from .errors import call, invalid_argument
+from .sweep import Diagnostics, _insert
 
 UndoCounts = collections.namedtuple("UndoCounts", "undo redo")
 FeatureInfo = collections.namedtuple("FeatureInfo", [
@@ -65,16 +65,8 @@ class EntryHistory:
     def _set_params(self, index, params, *more):
         """<_PREFIX>_feature_set_params(surface, index, params, *more, diagnostics); a
         refusal raises InvalidArgumentError with the diagnostics as `.diagnostics`."""
-        name = self._PREFIX + "_feature_set_params"
-        diagnostics = _capi.linea_diagnostics()
-        status = getattr(_capi, name)(self._surface, _index(index, len(self)), byref(params),
-                                      *more, byref(diagnostics))
-        with Diagnostics(diagnostics) as found:
-            try:
-                check(status, name)
-            except InvalidArgumentError as error:
-                error.diagnostics = list(found) if diagnostics else []
-                raise
+        _insert(self._PREFIX + "_feature_set_params", self._surface, _index(index, len(self)),
+                byref(params), *more)
 
     def suppress(self, index, suppressed=True):
         """Switches an entry off (or back on with suppressed=False) and regenerates."""
