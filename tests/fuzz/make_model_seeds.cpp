@@ -1,6 +1,7 @@
 // Writes the model-file seed corpus: small models saved by Linea itself (surface and B-spline histories).
 #include <linea/linea.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -33,14 +34,19 @@ bool rib(linea_surface s, const int32_t* path, size_t count, linea_feature_class
   return linea_surface_insert_sweep(s, &p, nullptr, nullptr) == LINEA_OK;
 }
 
-// A 6 x 6 cubic plate over [0, 1]^2 with a short lifted character line and a
-// moved control point (`lines` false: the plate alone, nothing recorded).
+// A flat 10 x 10 cubic plate over [0, 1]^2 (control points at the Greville
+// abscissae of its clamped uniform knots) with a short lifted character line
+// and a moved control point (`lines` false: the plate alone, nothing recorded).
 bool bspline_model(const std::string& path, bool lines) {
+  constexpr int n = 10;
+  auto knot = [](int k) { return std::min(1.0, std::max(0.0, (k - 3) / double(n - 3))); };
   std::vector<double> points;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) points.insert(points.end(), {i / 5.0, j / 5.0, 0.0});
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      points.insert(points.end(), {(knot(i + 1) + knot(i + 2) + knot(i + 3)) / 3.0,
+                                   (knot(j + 1) + knot(j + 2) + knot(j + 3)) / 3.0, 0.0});
   linea_bspline b = nullptr;
-  if (linea_bspline_create(3, 3, 6, 6, nullptr, 0, nullptr, 0, points.data(), nullptr, &b) != LINEA_OK) return false;
+  if (linea_bspline_create(3, 3, n, n, nullptr, 0, nullptr, 0, points.data(), nullptr, &b) != LINEA_OK) return false;
   bool ok = true;
   if (lines) {
     const double target[] = {0.4, 0.5, 0.05, 0.6, 0.5, 0.05};
