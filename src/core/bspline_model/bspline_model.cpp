@@ -42,11 +42,18 @@ BSplineModel::Regenerated BSplineModel::regenerate(const bspline::BSplineSurface
 }
 
 void BSplineModel::commit(bspline::BSplineSurface& current, Regenerated r) noexcept {
-  // The caller reserved room (see reserve_for), so nothing below allocates.
+  // The caller reserved room (commit_step does), so nothing below allocates.
   applied_.erase(applied_.begin() + static_cast<std::ptrdiff_t>(std::min(r.from, applied_.size())), applied_.end());
   for (Applied& a : r.applied) applied_.push_back(std::move(a));
   entries_ = std::move(r.entries);
   current = std::move(*r.surface);
+}
+
+void BSplineModel::commit_step(bspline::BSplineSurface& current, Regenerated regenerated, Step step) {
+  applied_.reserve(std::max(applied_.size(), regenerated.entries.size()));
+  undo_.reserve(undo_.size() + 1);
+  commit(current, std::move(regenerated));
+  record(std::move(step));
 }
 
 void BSplineModel::record(Step step) {
@@ -103,15 +110,8 @@ std::vector<sweep::Diagnostic> BSplineModel::set_params(bspline::BSplineSurface&
   entries[index].params = params;
   Regenerated r = regenerate(current, index, std::move(entries));
   if (r.applied.front().state == EntryState::failed) return r.applied.front().diagnostics;
-  applied_.reserve(r.entries.size());
-  undo_.reserve(undo_.size() + 1);
-  Step step;
-  step.kind = Step::Kind::replace;
-  step.index = index;
-  step.before = entries_[index];
-  step.after = r.entries[index];
-  commit(current, std::move(r));
-  record(std::move(step));
+  Step step = replacement_of(index, r.entries[index]);
+  commit_step(current, std::move(r), std::move(step));
   return {};
 }
 
@@ -121,15 +121,8 @@ void BSplineModel::set_suppressed(bspline::BSplineSurface& current, std::size_t 
   std::vector<Entry> entries = entries_;
   entries[index].suppressed = suppressed;
   Regenerated r = regenerate(current, index, std::move(entries));
-  applied_.reserve(r.entries.size());
-  undo_.reserve(undo_.size() + 1);
-  Step step;
-  step.kind = Step::Kind::replace;
-  step.index = index;
-  step.before = entries_[index];
-  step.after = r.entries[index];
-  commit(current, std::move(r));
-  record(std::move(step));
+  Step step = replacement_of(index, r.entries[index]);
+  commit_step(current, std::move(r), std::move(step));
 }
 
 void BSplineModel::remove(bspline::BSplineSurface& current, std::size_t index) {
@@ -137,13 +130,11 @@ void BSplineModel::remove(bspline::BSplineSurface& current, std::size_t index) {
   std::vector<Entry> entries = entries_;
   entries.erase(entries.begin() + static_cast<std::ptrdiff_t>(index));
   Regenerated r = regenerate(current, index, std::move(entries));
-  undo_.reserve(undo_.size() + 1);
   Step step;
   step.kind = Step::Kind::remove;
   step.index = index;
   step.before = entries_[index];
-  commit(current, std::move(r));
-  record(std::move(step));
+  commit_step(current, std::move(r), std::move(step));
 }
 
 void BSplineModel::reorder(bspline::BSplineSurface& current, std::size_t from, std::size_t to) {
@@ -166,14 +157,20 @@ void BSplineModel::reorder(bspline::BSplineSurface& current, std::size_t from, s
                                                 " (id) would fail after the move: " + d.parameter + ": " + d.message);
     }
   }
-  applied_.reserve(r.entries.size());
-  undo_.reserve(undo_.size() + 1);
   Step step;
   step.kind = Step::Kind::reorder;
   step.index = from;
   step.to = to;
-  commit(current, std::move(r));
-  record(std::move(step));
+  commit_step(current, std::move(r), std::move(step));
+}
+
+BSplineModel::Step BSplineModel::replacement_of(std::size_t index, const Entry& after) const {
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entries_[index];
+  step.after = after;
+  return step;
 }
 
 std::vector<Entry> BSplineModel::stepped(const Step& step, bool forward, std::size_t& from) const {

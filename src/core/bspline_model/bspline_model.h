@@ -76,7 +76,10 @@ class BSplineModel {
   Regenerated regenerate(const bspline::BSplineSurface& current, std::size_t from, std::vector<Entry> entries) const;
   void commit(bspline::BSplineSurface& current, Regenerated regenerated) noexcept;
   void append(bspline::BSplineSurface& current, Entry entry);
+  // Room for the commit and its undo step, then both (after every check).
+  void commit_step(bspline::BSplineSurface& current, Regenerated regenerated, Step step);
   void record(Step step);
+  Step replacement_of(std::size_t index, const Entry& after) const;  // entries_[index] becomes `after`
   void check_index(std::size_t index, const char* parameter) const;
   // The entries after `step` is done (forward) or undone, and the first position it touches.
   std::vector<Entry> stepped(const Step& step, bool forward, std::size_t& from) const;
