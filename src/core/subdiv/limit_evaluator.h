@@ -13,6 +13,8 @@
 
 namespace linea::subdiv {
 
+class ChildFaceEvaluation;
+
 // A limit point with its first and second partial derivatives (no normal).
 struct LimitSecondSample {
   std::array<double, 3> position{};
@@ -27,6 +29,9 @@ struct LimitSecondSample {
 class LimitEvaluator {
  public:
   LimitEvaluator(const mesh::MeshData& base, const SurfaceOptions& options);
+  ~LimitEvaluator();
+  LimitEvaluator(const LimitEvaluator&) = delete;
+  LimitEvaluator& operator=(const LimitEvaluator&) = delete;
 
   // (u, v) in the face's Bfr::Parameterization.
   LimitSample evaluate(int32_t face, double u, double v) const;
@@ -44,14 +49,20 @@ class LimitEvaluator {
                                    const double uv[2]) const;
   LimitSecondSample evaluate_second_initialised(const OpenSubdiv::Bfr::Surface<double>& surface,
                                                 const double uv[2]) const;
+  void check_face(int32_t face) const;
   void init_surface(int32_t face, OpenSubdiv::Bfr::Surface<double>& surface) const;
   // Throws unless (u, v) lies in the face's parameter domain.
-  static void check_domain(const OpenSubdiv::Bfr::Surface<double>& surface, int32_t face, double u,
-                           double v);
+  static void check_domain(const OpenSubdiv::Bfr::Parameterization& param, int32_t face, double u, double v);
+  // Faces that Bfr would misread (subdiv/fold_hazard.h) go one level down.
+  bool goes_down(int32_t face) const;
+  OpenSubdiv::Bfr::Parameterization parameterization(int32_t face) const;
+  LimitSecondSample evaluate_down(int32_t face, double u, double v) const;
 
   std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> refiner_;
   std::unique_ptr<OpenSubdiv::Bfr::RefinerSurfaceFactory<>> factory_;
   std::vector<double> positions_;  // 3 per control vertex, as when built
+  std::vector<char> goes_down_;     // per face, see goes_down()
+  std::unique_ptr<ChildFaceEvaluation> down_;  // only when some face goes down
 };
 
 }  // namespace linea::subdiv

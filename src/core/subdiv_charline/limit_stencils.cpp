@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/subdiv/fold_hazard.h"
 #include "core/subdiv/osd_topology.h"
 
 namespace linea::subdiv_charline {
@@ -27,7 +28,8 @@ LimitStencils::LimitStencils(const mesh::MeshData& data, const subdiv::SurfaceOp
       refiner_(subdiv::make_topology_refiner(data, options)),
       factory_(std::make_unique<Bfr::RefinerSurfaceFactory<>>(*refiner_)),
       surfaces_(data.face_count()),
-      support_(data.face_count()) {
+      support_(data.face_count()),
+      fold_hazard_(subdiv::faces_with_fold_hazard(refiner_->GetLevel(0))) {
   std::size_t offset = 0;
   loops_.reserve(data.face_count());
   for (int32_t size : data.face_sizes) {
@@ -39,7 +41,8 @@ LimitStencils::LimitStencils(const mesh::MeshData& data, const subdiv::SurfaceOp
 
 bool LimitStencils::has_limit(int face) const {
   if (face < 0 || face >= face_count_) return false;
-  return loops_[static_cast<std::size_t>(face)].size() == 4 && factory_->FaceHasLimitSurface(face);
+  return loops_[static_cast<std::size_t>(face)].size() == 4 && !fold_hazard_[static_cast<std::size_t>(face)] &&
+         factory_->FaceHasLimitSurface(face);
 }
 
 const Bfr::Surface<double>& LimitStencils::surface(int face) const {
@@ -47,7 +50,8 @@ const Bfr::Surface<double>& LimitStencils::surface(int face) const {
     throw Error(Status::invalid_argument,
                 "face: " + std::to_string(face) +
                     " is not a quad with a limit surface (holes, boundary faces under the 'none' "
-                    "rule and non-quad faces are not evaluated)");
+                    "rule, non-quad faces and faces folded round a valence-2 vertex at the boundary next "
+                    "to a crease are not evaluated)");
   }
   auto& slot = surfaces_[static_cast<std::size_t>(face)];
   if (!slot) {

@@ -46,7 +46,8 @@ Vec3 apply(const std::vector<double>& weights, const std::vector<int>& nodes,
 // control points. The Bfr surfaces of the faces are built on first use.
 //
 // Only quad faces are evaluated (the parameterisation the projection
-// walks); other faces answer has_limit() = false.
+// walks), and not those whose Bfr patch OpenSubdiv 3.5 would build wrongly
+// (subdiv/fold_hazard.h); other faces answer has_limit() = false.
 class LimitStencils {
  public:
   LimitStencils(const mesh::MeshData& data, const subdiv::SurfaceOptions& options);
@@ -73,6 +74,7 @@ class LimitStencils {
   std::unique_ptr<OpenSubdiv::Bfr::RefinerSurfaceFactory<>> factory_;
   mutable std::vector<std::unique_ptr<OpenSubdiv::Bfr::Surface<double>>> surfaces_;
   mutable std::vector<std::vector<int>> support_;
+  std::vector<char> fold_hazard_;  // faces Bfr would misread (subdiv/fold_hazard.h): not evaluated
 };
 
 }  // namespace linea::subdiv_charline
