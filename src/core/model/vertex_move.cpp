@@ -72,16 +72,20 @@ void move_control_vertices(subdiv::Surface& surface, const std::vector<int32_t>&
 }
 
 mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position) {
-  move_control_vertices(surface, {vertex}, {position});
-  // The edit an owner records: the vertex and its faces, each at its old index.
-  mesh::TopologyEdit report;
   const mesh::ControlMesh& mesh = surface.control_mesh();
+  if (vertex < 0 || static_cast<std::size_t>(vertex) >= mesh.vertex_count())
+    throw Error(Status::out_of_range, "vertex: " + std::to_string(vertex) + " is not a control vertex (the mesh has " +
+                                          std::to_string(mesh.vertex_count()) + ")");
+  // The edit an owner records: the vertex and its faces, each at its old
+  // index. Made first: once the vertex has moved nothing may fail.
+  mesh::TopologyEdit report;
   report.vertices_before = report.vertices_after = mesh.vertex_count();
   report.faces_before = report.faces_after = mesh.face_count();
   report.removed_vertices = report.added_vertices = {vertex};
   report.removed_faces = mesh.vertex_faces(vertex);
   std::sort(report.removed_faces.begin(), report.removed_faces.end());
   report.added_faces = report.removed_faces;
+  move_control_vertices(surface, {vertex}, {position});
   return report;
 }
 
