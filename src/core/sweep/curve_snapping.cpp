@@ -99,12 +99,18 @@ int32_t half_way_vertex(const mesh::ControlMesh& mesh, const curves::Polyline& c
 
 }  // namespace
 
+std::string curve_snapping_problem(const curves::Polyline& curve, double tolerance) {
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) return "the snapping tolerance must be a positive number";
+  if (curve.points.size() < 2) return "a curve needs at least 2 points";
+  for (const auto& p : curve.points)
+    if (!curves::is_finite(p)) return "a point of the curve is not finite";
+  return {};
+}
+
 SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve,
                                 double tolerance) {
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) refuse("the snapping tolerance must be a positive number");
-  if (curve.points.size() < 2) refuse("a curve needs at least 2 points");
-  for (const auto& p : curve.points)
-    if (!curves::is_finite(p)) refuse("a point of the curve is not finite");
+  const std::string problem = curve_snapping_problem(curve, tolerance);
+  if (!problem.empty()) refuse(problem);
   SnappedPath snapped;
   snapped.closed = curve.closed;
   const int32_t start = nearest_vertex(mesh, curve.points.front());
@@ -132,8 +138,7 @@ SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Pol
     }
   }
   if (snapped.vertices.size() < 2) {
-    refuse("no path of mesh edges stays within " + std::to_string(tolerance) +
-           " of the curve (embedding a curve that no edge path follows is not supported yet)");
+    refuse("no path of mesh edges stays within " + std::to_string(tolerance) + " of the curve");
   }
   for (int32_t v : snapped.vertices)
     snapped.max_distance = std::max(snapped.max_distance, curves::closest_point(curve, mesh.position(v)).distance);

@@ -1,7 +1,9 @@
 // Inserting a sweep-like feature into a surface: checks, construction, local edit, report.
 #include "core/sweep/insertion.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <unordered_map>
 
@@ -42,6 +44,57 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// A rib, groove, bump or cavity whose directrix is a curve to snap onto edges.
+bool snaps_a_curve(const FeatureParams& params) {
+  return !sweeps_region(params.feature_class) && params.directrix.vertices.empty() &&
+         !params.directrix.snap_curve.empty();
+}
+
+// Level 0: the directrix curve snapped onto the control mesh's edges, the
+// checks, and the feature built as a local edit of the control mesh.
+PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const FeatureParams& given) {
+  const auto start = std::chrono::steady_clock::now();
+  PreparedInsertion prepared;
+  InsertionResult& result = prepared.result;
+  FeatureParams params = given;
+  if (snaps_a_curve(params)) {
+    try {
+      const SnappedPath snapped = snap_curve_to_edges(
+          surface.control_mesh(), {params.directrix.snap_curve, params.directrix.closed},
+          params.directrix.snap_tolerance);
+      params.directrix.vertices = snapped.vertices;
+      params.directrix.closed = snapped.closed;
+    } catch (const Error& error) {
+      const std::string text = error.what();
+      result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "directrix_curve",
+                                    text.substr(text.find(": ") + 2)});
+      return prepared;
+    }
+  }
+  result.diagnostics = check_feature(params, surface.control_mesh());
+  if (!result.diagnostics.empty()) return prepared;
+  try {
+    FeatureEdit feature;
+    if (sweeps_region(params.feature_class)) {
+      SectionRegion region;
+      feature = build_region_sweep_edit(surface.control_mesh(), params, region);
+      result.section_loop = region.loop;
+    } else {
+      const DirectrixPath path = normalise_directrix(params.directrix);
+      feature = build_feature_edit(surface.control_mesh(), params, surface.vertex_limit_normals(path.vertices));
+      result.directrix = path.vertices;
+    }
+    result.edit = surface.control_mesh().plan_region(feature.edit);
+    prepared.region = std::move(feature.edit);
+    result.influence_faces = feature.influence_faces;
+  } catch (const FeatureBuildError& error) {
+    result.diagnostics.push_back(error.diagnostic());
+  }
+  prepared.prepare_ms = elapsed_ms(start);
+  return prepared;
+}
+
+
 // SPEC 2.4: the feature goes into level k of the refined surface, which
 // becomes the surface's control mesh, refined back to the density the caller
 // worked at (level n - k of the new control mesh, when it had been refined to n).
@@ -61,11 +114,12 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
   subdiv::Surface level = level_surface(surface, k);
   FeatureParams at_level = params;
   at_level.insertion_level = 0;
-  InsertionResult inner = insert_feature(level, at_level);
-  if (!inner.diagnostics.empty()) {
-    prepared.result = std::move(inner);
-    return prepared;
-  }
+  // Straight into level k's control mesh: the fallbacks to other levels are
+  // the caller's (a curve refined again here would land at no level of `surface`).
+  PreparedInsertion inner_prepared = prepare_in_control_mesh(level, at_level);
+  if (!inner_prepared.result.diagnostics.empty()) return inner_prepared;
+  commit_insertion(level, inner_prepared);
+  InsertionResult& inner = inner_prepared.result;
   prepared.replacement = replace_by_level(surface, k, level.control_mesh(), result.edit);
   result.influence_faces = inner.influence_faces;
   result.insertion_level = k;
@@ -112,6 +166,89 @@ PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const
   return asked;
 }
 
+// A directrix curve that no edge path of the level tried follows within the
+// tolerance: a curve without a malformed point or tolerance, refused by snapping alone.
+bool curve_did_not_snap(const FeatureParams& params, const std::vector<Diagnostic>& diagnostics) {
+  return snaps_a_curve(params) && diagnostics.size() == 1 &&
+         diagnostics.front().code == DiagnosticCode::feature_not_buildable &&
+         diagnostics.front().parameter == "directrix_curve" &&
+         curve_snapping_problem({params.directrix.snap_curve, params.directrix.closed},
+                                params.directrix.snap_tolerance)
+             .empty();
+}
+
+// The faces level `level` of a surface with control mesh `mesh` has: an
+// n-gon gives n quads at level 1, and each quad 4 at every further level.
+double level_face_estimate(const mesh::ControlMesh& mesh, int32_t level) {
+  if (level == 0) return static_cast<double>(mesh.face_count());
+  return static_cast<double>(mesh.face_vertex_count()) * std::pow(4.0, level - 1);
+}
+
+// The finest level a directrix curve is refined to when it does not snap at
+// level `asked`, and why no finer one is (for the refusal's sentence).
+struct CurveLevels {
+  int32_t finest = 0;
+  std::string limit;
+};
+
+CurveLevels curve_levels(const subdiv::Surface& surface, int32_t asked) {
+  for (int32_t finest = asked;; ++finest) {
+    const int32_t next = finest + 1;
+    if (next - asked > max_curve_refinement_levels)
+      return {finest, std::to_string(max_curve_refinement_levels) + " levels finer than the insertion level are the most tried"};
+    if (next > subdiv::Surface::max_level)
+      return {finest, "level " + std::to_string(subdiv::Surface::max_level) + " is the last refinement level"};
+    const double faces = level_face_estimate(surface.control_mesh(), next);
+    if (next > surface.refined_level() && faces > static_cast<double>(max_curve_refinement_faces)) {
+      return {finest, "level " + std::to_string(next) + " would have " + std::to_string(static_cast<long long>(faces)) +
+                          " faces, more than the " + std::to_string(max_curve_refinement_faces) +
+                          " a curve is refined to"};
+    }
+  }
+}
+
+// SPEC 2.7: a directrix curve that no edge path of level k follows within
+// the tolerance goes into the first finer level whose edges do (the whole
+// surface refined uniformly: level k+j replaces the control mesh, as any
+// level-k insertion does), refined back to the density the caller works at.
+// The curve's level wins over the section's: a section too wide for the ring
+// at that level is refused there, since the coarser levels hold no edge path
+// along the curve. A mixed behaviour's portions start at positions of level
+// k's path, which finer paths do not share: it is not refined. `refused` is
+// level k's answer, completed with the levels tried when no level takes the curve.
+PreparedInsertion prepare_at_finer_level(const subdiv::Surface& surface, const FeatureParams& given,
+                                         PreparedInsertion refused) {
+  const int32_t asked = std::max(given.insertion_level, 0);
+  Diagnostic& reason = refused.result.diagnostics.front();
+  const std::string at_asked = " at level " + std::to_string(asked);
+  if (given.scaling.behaviour == Behaviour::mixed) {
+    reason.message += at_asked +
+                      "; finer levels are not tried for a mixed behaviour, whose portions start at positions "
+                      "of the insertion level's path";
+    return refused;
+  }
+  const CurveLevels levels = curve_levels(surface, asked);
+  FeatureParams params = given;
+  for (int32_t level = asked + 1; level <= levels.finest; ++level) {
+    params.insertion_level = level;
+    PreparedInsertion attempt = prepare_at_level(surface, params);
+    if (attempt.result.diagnostics.empty()) return attempt;
+    if (!curve_did_not_snap(params, attempt.result.diagnostics)) {
+      // The curve snapped here, but the feature does not fit this level.
+      for (Diagnostic& d : attempt.result.diagnostics)
+        d.message += " (at level " + std::to_string(level) +
+                     ", the first level whose edges follow the directrix curve within the tolerance)";
+      return attempt;
+    }
+  }
+  if (levels.finest == asked)
+    reason.message += at_asked + "; no finer level was tried (" + levels.limit + ")";
+  else
+    reason.message += at_asked + ", nor at any finer level down to level " + std::to_string(levels.finest) + " (" +
+                      levels.limit + ")";
+  return refused;
+}
+
 }  // namespace
 
 subdiv::Surface level_surface(const subdiv::Surface& surface, int32_t level) {
@@ -136,46 +273,12 @@ mesh::TopologyEdit plan_replacement(const subdiv::Surface& surface, const mesh::
 }
 
 PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& given) {
-  if (given.insertion_level > 0) return prepare_at_fitting_level(surface, given);
   const auto start = std::chrono::steady_clock::now();
-  PreparedInsertion prepared;
-  InsertionResult& result = prepared.result;
-  FeatureParams params = given;
-  if (!sweeps_region(params.feature_class) && params.directrix.vertices.empty() &&
-      !params.directrix.snap_curve.empty()) {
-    try {
-      const SnappedPath snapped = snap_curve_to_edges(
-          surface.control_mesh(), {params.directrix.snap_curve, params.directrix.closed},
-          params.directrix.snap_tolerance);
-      params.directrix.vertices = snapped.vertices;
-      params.directrix.closed = snapped.closed;
-    } catch (const Error& error) {
-      const std::string text = error.what();
-      result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "directrix_curve",
-                                    text.substr(text.find(": ") + 2)});
-      return prepared;
-    }
-  }
-  result.diagnostics = check_feature(params, surface.control_mesh());
-  if (!result.diagnostics.empty()) return prepared;
-  try {
-    FeatureEdit feature;
-    if (sweeps_region(params.feature_class)) {
-      SectionRegion region;
-      feature = build_region_sweep_edit(surface.control_mesh(), params, region);
-      result.section_loop = region.loop;
-    } else {
-      const DirectrixPath path = normalise_directrix(params.directrix);
-      feature = build_feature_edit(surface.control_mesh(), params, surface.vertex_limit_normals(path.vertices));
-      result.directrix = path.vertices;
-    }
-    result.edit = surface.control_mesh().plan_region(feature.edit);
-    prepared.region = std::move(feature.edit);
-    result.influence_faces = feature.influence_faces;
-  } catch (const FeatureBuildError& error) {
-    result.diagnostics.push_back(error.diagnostic());
-  }
-  prepared.prepare_ms = elapsed_ms(start);
+  PreparedInsertion prepared =
+      given.insertion_level > 0 ? prepare_at_fitting_level(surface, given) : prepare_in_control_mesh(surface, given);
+  if (!curve_did_not_snap(given, prepared.result.diagnostics)) return prepared;
+  prepared = prepare_at_finer_level(surface, given, std::move(prepared));
+  prepared.prepare_ms = elapsed_ms(start);  // the levels where the curve did not snap included
   return prepared;
 }
 

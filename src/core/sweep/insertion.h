@@ -1,6 +1,7 @@
 // Inserting a sweep-like feature into a surface: checks, construction, local edit, report.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -21,10 +22,19 @@ struct InsertionResult {
   // Boss, pocket: the edge loop the closed section snapped onto, in indices
   // before the edit (the directrix above stays empty for them).
   std::vector<int32_t> section_loop;
-  // The level the feature went into: the one asked for, or a coarser one
-  // when the section was too wide for the asked level's 1-ring.
+  // The level the feature went into: the one asked for, a coarser one when
+  // the section was too wide for the asked level's 1-ring, or a finer one
+  // when the directrix curve followed no edge path of the asked level.
   int32_t insertion_level = 0;
 };
+
+// A directrix curve that does not snap at the insertion level k is tried at
+// levels k+1, k+2, ... up to this many levels finer, ...
+inline constexpr int32_t max_curve_refinement_levels = 3;
+// ... never beyond subdiv::Surface::max_level, and never at a level with more
+// faces than this (the size of the largest mesh Linea's insertion benchmark
+// edits), unless the surface is already refined to that level.
+inline constexpr std::size_t max_curve_refinement_faces = std::size_t{1} << 20;
 
 // Checks every parameter (all failures at once), builds the feature and
 // applies it as one local edit of the control mesh. On any diagnostic the
@@ -42,7 +52,15 @@ struct InsertionResult {
 // A boss or pocket's closed section is snapped onto an edge loop and the
 // region inside it swept along the directrix curve (region_sweep.h).
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
-// an edge path first; result.directrix holds the path used.
+// an edge path first; result.directrix holds the path used. A curve that no
+// edge path of level k follows within the tolerance is inserted at the first
+// finer level whose edges do (the whole surface refined uniformly, within the
+// limits above), refined back to the density the surface was refined to;
+// result.insertion_level says which. The curve's level wins over the
+// section's: a section too wide for that level's ring is refused (the
+// coarser levels hold no path along the curve), and a mixed behaviour is not
+// refined. A curve that snaps at no level tried is refused naming
+// directrix_curve, with the finest level tried.
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
 
 // Level `level` of `surface` as a surface of its own: that level's mesh
