@@ -74,6 +74,19 @@ TEST(SweepCurveRefinementApi, ACurveHalfWayBetweenRowsGoesIntoLevelOne) {
   EXPECT_EQ(info.refined_level, 1);  // refined back to the density of level 2
 }
 
+TEST(SweepCurveRefinementApi, UndoAndRedoReplayTheRefinedInsertion) {
+  SurfaceGuard g{linea::test::create(linea::test::flat_grid(4, 4))};
+  const uint64_t before = linea::test::surface_hash(g.s);
+  Rib rib({1, 1, 0, 3, 3, 0}, 0.2);  // the diagonal of two faces: at level 2
+  ASSERT_EQ(linea_surface_insert_sweep(g.s, &rib.params, nullptr, nullptr), LINEA_OK) << linea_last_error_message();
+  const uint64_t inserted = linea::test::surface_hash(g.s);
+  EXPECT_EQ(info_of(g.s).vertex_count, 289u - 17u + 4u * 17u);
+  ASSERT_EQ(linea_surface_undo(g.s), LINEA_OK);
+  EXPECT_EQ(linea::test::surface_hash(g.s), before);
+  ASSERT_EQ(linea_surface_redo(g.s), LINEA_OK);  // the curve is snapped again, at level 2 again
+  EXPECT_EQ(linea::test::surface_hash(g.s), inserted);
+}
+
 TEST(SweepCurveRefinementApi, ACurveFarFromTheSurfaceIsRefusedAndChangesNothing) {
   SurfaceGuard g{linea::test::create(linea::test::flat_grid(4, 4))};
   ASSERT_EQ(linea_surface_refine(g.s, 1), LINEA_OK);

@@ -94,7 +94,6 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
   return prepared;
 }
 
-
 // SPEC 2.4: the feature goes into level k of the refined surface, which
 // becomes the surface's control mesh, refined back to the density the caller
 // worked at (level n - k of the new control mesh, when it had been refined to n).
