@@ -439,7 +439,7 @@ typedef struct linea_edit_summary {
   size_t moved_face_count;        /**< Kept faces whose index changed. */
   size_t influence_face_count;    /**< Faces of the directrix 1-ring replaced. */
   double insert_ms;               /**< Time of the insertion alone, in milliseconds. */
-  int32_t insertion_level;        /**< The level the feature went into: the one asked for, or a coarser one whose 1-ring holds a section too wide for it. */
+  int32_t insertion_level;        /**< The level the feature went into: the one asked for, a coarser one whose 1-ring holds a section too wide for it, or a finer one where a directrix curve found an edge path. */
 } linea_edit_summary;
 
 /** Checks a feature's parameters against a surface without changing it.

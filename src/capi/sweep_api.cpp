@@ -106,10 +106,12 @@ LINEA_API linea_status linea_surface_check_sweep(linea_surface surface,
     const auto& s = surface_of(surface).surface;
     require(diagnostics, "diagnostics");
     const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
-    if (feature.insertion_level > 0) {
-      // A level-k directrix refers to level k, which exists only once built:
-      // a trial insertion on a copy checks it (level-k insertion replaces the
-      // whole control mesh anyway, so the copy costs no more than the insertion).
+    if (feature.insertion_level > 0 || sweep::snaps_a_curve(feature)) {
+      // A level-k directrix refers to level k, which exists only once built,
+      // and a directrix curve becomes a path only once snapped (perhaps at a
+      // finer level): a trial insertion on a copy checks either (level-k
+      // insertion replaces the whole control mesh anyway, so the copy costs
+      // no more than the insertion).
       linea::subdiv::Surface trial(s);
       publish_diagnostics(sweep::insert_feature(trial, feature).diagnostics, diagnostics);
       return;

@@ -110,4 +110,29 @@ TEST(SweepCurveRefinementApi, ACurveFarFromTheSurfaceIsRefusedAndChangesNothing)
   EXPECT_EQ(linea::test::surface_hash(g.s), before);
 }
 
+// Checking a curve directrix snaps it as the insertion would, finer levels
+// included, and changes nothing.
+TEST(SweepCurveRefinementApi, CheckSweepSnapsTheCurveLikeTheInsertion) {
+  SurfaceGuard g{linea::test::create(linea::test::flat_grid(4, 4))};
+  const uint64_t before = linea::test::surface_hash(g.s);
+  Rib near({0.5, 1.5, 0, 3.5, 1.5, 0}, 0.2);
+  linea_diagnostics found = nullptr;
+  ASSERT_EQ(linea_surface_check_sweep(g.s, &near.params, &found), LINEA_OK) << linea_last_error_message();
+  size_t count = 1;
+  ASSERT_EQ(linea_diagnostics_count(found, &count), LINEA_OK);
+  EXPECT_EQ(count, 0u);
+  linea_diagnostics_release(found);
+  Rib far({0.5, 1.5, 5, 3.5, 1.5, 5}, 0.2);
+  ASSERT_EQ(linea_surface_check_sweep(g.s, &far.params, &found), LINEA_OK) << linea_last_error_message();
+  ASSERT_EQ(linea_diagnostics_count(found, &count), LINEA_OK);
+  ASSERT_EQ(count, 1u);
+  int32_t code = 0;
+  const char* parameter = nullptr;
+  const char* message = nullptr;
+  ASSERT_EQ(linea_diagnostics_get(found, 0, &code, &parameter, &message), LINEA_OK);
+  EXPECT_STREQ(parameter, "directrix_curve");
+  linea_diagnostics_release(found);
+  EXPECT_EQ(linea::test::surface_hash(g.s), before);
+}
+
 }  // namespace

@@ -135,4 +135,10 @@ inline const char* behaviour_name(Behaviour b) {
   return "unknown";
 }
 
+// A rib, groove, bump or cavity whose directrix is a curve to snap onto edges.
+inline bool snaps_a_curve(const FeatureParams& params) {
+  return !sweeps_region(params.feature_class) && params.directrix.vertices.empty() &&
+         !params.directrix.snap_curve.empty();
+}
+
 }  // namespace linea::sweep

@@ -44,12 +44,6 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// A rib, groove, bump or cavity whose directrix is a curve to snap onto edges.
-bool snaps_a_curve(const FeatureParams& params) {
-  return !sweeps_region(params.feature_class) && params.directrix.vertices.empty() &&
-         !params.directrix.snap_curve.empty();
-}
-
 // Level 0: the directrix curve snapped onto the control mesh's edges, the
 // checks, and the feature built as a local edit of the control mesh.
 PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const FeatureParams& given) {
