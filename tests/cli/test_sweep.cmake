@@ -110,5 +110,15 @@ linea_check(curve_far EXIT 1 ARGS sweep -i grid.obj -o far.obj --class rib
 if(EXISTS "${WORK_DIR}/far.obj")
   linea_check_fail(curve_output "far.obj was written")
 endif()
+# A curve half-way between rows 2 and 3 follows no edge of the control mesh:
+# it goes in one level finer, along level 1's row 5, which the report says.
+linea_check(curve_finer ARGS sweep -i grid.obj -o finer.obj --class rib
+  --directrix-curve "2,2.5,0;8,2.5,0" --snap-tolerance 0.2 --section "${tent}" --report finer.json
+  STDOUT "wrote finer\\.obj")
+file(READ "${WORK_DIR}/finer.json" finer_report)
+string(JSON finer_level GET "${finer_report}" insertion_level)
+if(NOT finer_level EQUAL 1)
+  linea_check_fail(curve_finer_level "insertion_level ${finer_level}, expected 1")
+endif()
 
 linea_check_finish()
