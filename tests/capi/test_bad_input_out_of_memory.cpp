@@ -15,34 +15,11 @@
 #include <vector>
 
 #include "capi/bad_input_checks.h"
-#include "support/failing_allocator.h"
+#include "support/allocation_failures.h"
 
 namespace {
 
 using namespace linea::test;
-
-// Runs `call` failing allocation 1, 2, ... until it succeeds. `hash` reads the
-// state that must not change. Calls that refine pass `osd_leaks` to keep
-// LeakSanitizer quiet about OpenSubdiv's leaks (see LeaksIgnored).
-template <typename Call, typename Hash>
-int fail_every_allocation(Call call, Hash hash, bool osd_leaks = false) {
-  const LeaksIgnored ignored(osd_leaks);
-  const uint64_t before = hash();
-  for (long n = 1; n < 1000000; ++n) {
-    allocations = 0;
-    fail_at = n;
-    const linea_status status = call();
-    fail_at = 0;
-    if (status == LINEA_OK) return static_cast<int>(n - 1);
-    EXPECT_EQ(status, LINEA_ERROR_OUT_OF_MEMORY)
-        << "allocation " << n << ": " << linea_status_name(status) << ": " << linea_last_error_message();
-    EXPECT_NE(std::string(linea_last_error_message()).find("out of memory"), std::string::npos);
-    EXPECT_EQ(hash(), before) << "allocation " << n << " failed and the handle changed";
-    if (::testing::Test::HasFailure()) return -1;
-  }
-  ADD_FAILURE() << "the call never succeeded";
-  return -1;
-}
 
 // The surface and its history (features, undo and redo steps): what a failed
 // call must leave as it was.

@@ -9,29 +9,10 @@
 #include <vector>
 
 #include "support/capi_charline_model.h"
-#include "support/failing_allocator.h"
+#include "support/allocation_failures.h"
 
 namespace linea::test {
 namespace {
-
-// Runs `call` with its 1st, 2nd, ... allocation failing until it succeeds;
-// each failure must be LINEA_ERROR_OUT_OF_MEMORY and leave `state()` as it was.
-template <typename Call, typename State>
-long fail_every_allocation(Call call, State state) {
-  const auto before = state();
-  for (long n = 1; n < 100000; ++n) {
-    allocations = 0;
-    fail_at = n;
-    const linea_status status = call();
-    fail_at = 0;
-    if (status == LINEA_OK) return n - 1;
-    EXPECT_EQ(status, LINEA_ERROR_OUT_OF_MEMORY) << "allocation " << n << ": " << linea_last_error_message();
-    EXPECT_TRUE(state() == before) << "allocation " << n << " failed and the surface changed";
-    if (::testing::Test::HasFailure()) return -1;
-  }
-  ADD_FAILURE() << "the call never succeeded";
-  return -1;
-}
 
 // The net bit for bit, and the history's size, states and undo depths.
 std::vector<double> state_of(linea_bspline s) {

@@ -12,7 +12,7 @@
 
 #include "capi/handle_hash.h"
 #include "support/capi_surfaces.h"
-#include "support/failing_allocator.h"
+#include "support/allocation_failures.h"
 
 namespace linea::test {
 namespace {
@@ -35,27 +35,9 @@ std::vector<uint64_t> state_of(linea_surface s) {
   return out;
 }
 
-// Runs `call` with its 1st, 2nd, ... allocation failing until it succeeds;
-// each failure must be LINEA_ERROR_OUT_OF_MEMORY with its message and leave
-// the surface and its history as they were. Returns the failures seen.
-// OpenSubdiv's refiner leaks on bad_alloc (LeaksIgnored): regeneration refines.
+// Regeneration refines: OpenSubdiv's leaks on bad_alloc are not Linea's.
 long fail_every_allocation(linea_surface s, const std::function<linea_status()>& call) {
-  const LeaksIgnored ignored;
-  const auto before = state_of(s);
-  for (long n = 1; n < 1000000; ++n) {
-    allocations = 0;
-    fail_at = n;
-    const linea_status status = call();
-    fail_at = 0;
-    if (status == LINEA_OK) return n - 1;
-    EXPECT_EQ(status, LINEA_ERROR_OUT_OF_MEMORY)
-        << "allocation " << n << ": " << linea_last_error_message();
-    EXPECT_NE(std::string(linea_last_error_message()).find("out of memory"), std::string::npos);
-    EXPECT_TRUE(state_of(s) == before) << "allocation " << n << " failed and the surface changed";
-    if (::testing::Test::HasFailure()) return -1;
-  }
-  ADD_FAILURE() << "the call never succeeded";
-  return -1;
+  return linea::test::fail_every_allocation(call, [&] { return state_of(s); }, /*osd_leaks=*/true);
 }
 
 // Two ribs on a bumpy 8 x 6 grid, a crease and a moved vertex: four entries.

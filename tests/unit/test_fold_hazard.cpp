@@ -214,29 +214,38 @@ void for_each_sample(const mesh::MeshData& data, int face, const std::vector<dou
   }
 }
 
+struct Tolerances {
+  double position, first, second;  // second < 0: second derivatives not compared
+};
+
+// One level down against Bfr's own patch of `face` at the samples `steps`.
+void expect_down_matches_bfr(const mesh::MeshData& data, int face, const std::vector<double>& steps,
+                             const Tolerances& tolerance) {
+  SCOPED_TRACE("face " + std::to_string(face));
+  const LimitEvaluator direct(data, {});
+  const ChildFaceEvaluation down(data, {});
+  for_each_sample(data, face, steps, [&](const Bfr::Parameterization& param, double u, double v) {
+    const LimitSecondSample want = direct.evaluate_second(face, u, v);
+    const LimitSecondSample got = down.evaluate(face, param, u, v);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(got.position[c], want.position[c], tolerance.position);
+      EXPECT_NEAR(got.du[c], want.du[c], tolerance.first);
+      EXPECT_NEAR(got.dv[c], want.dv[c], tolerance.first);
+      if (tolerance.second < 0.0) continue;
+      EXPECT_NEAR(got.duu[c], want.duu[c], tolerance.second);
+      EXPECT_NEAR(got.duv[c], want.duv[c], tolerance.second);
+      EXPECT_NEAR(got.dvv[c], want.dvv[c], tolerance.second);
+    }
+  });
+}
+
 // The evaluation one level down against Bfr's own patches where those are
 // exact (regular quads: bicubic B-spline patches): the same points, first
 // and second derivatives in the parent's (u, v), in all four quadrants.
 TEST(ChildFaceEvaluation, MatchesBfrOnRegularQuads) {
   const mesh::MeshData data = bumpy_grid(false);
-  const LimitEvaluator direct(data, {});
-  const ChildFaceEvaluation down(data, {});
-  for (int face = 0; face < static_cast<int>(data.face_count()); ++face) {
-    SCOPED_TRACE("face " + std::to_string(face));
-    for_each_sample(data, face, {0.0, 0.13, 0.5, 0.77, 1.0},
-                    [&](const Bfr::Parameterization& param, double u, double v) {
-                      const LimitSecondSample want = direct.evaluate_second(face, u, v);
-                      const LimitSecondSample got = down.evaluate(face, param, u, v);
-                      for (int c = 0; c < 3; ++c) {
-                        EXPECT_NEAR(got.position[c], want.position[c], 1e-12);
-                        EXPECT_NEAR(got.du[c], want.du[c], 1e-11);
-                        EXPECT_NEAR(got.dv[c], want.dv[c], 1e-11);
-                        EXPECT_NEAR(got.duu[c], want.duu[c], 1e-9);
-                        EXPECT_NEAR(got.duv[c], want.duv[c], 1e-9);
-                        EXPECT_NEAR(got.dvv[c], want.dvv[c], 1e-9);
-                      }
-                    });
-  }
+  for (int face = 0; face < static_cast<int>(data.face_count()); ++face)
+    expect_down_matches_bfr(data, face, {0.0, 0.13, 0.5, 0.77, 1.0}, {1e-12, 1e-11, 1e-9});
 }
 
 // On a pentagon Bfr's patch is itself an approximation around the centre
@@ -246,22 +255,8 @@ TEST(ChildFaceEvaluation, MatchesBfrOnRegularQuads) {
 // turned frame would miss by the size of the face.
 TEST(ChildFaceEvaluation, FollowsThePentagonsSubFaces) {
   const mesh::MeshData data = bumpy_grid(true);
-  const LimitEvaluator direct(data, {});
-  const ChildFaceEvaluation down(data, {});
-  for (int face : {2}) {
-    SCOPED_TRACE("face " + std::to_string(face));
-    ASSERT_EQ(data.face_sizes[face], 5);
-    for_each_sample(data, face, {0.0, 0.1, 0.25, 0.4},
-                    [&](const Bfr::Parameterization& param, double u, double v) {
-                      const LimitSecondSample want = direct.evaluate_second(face, u, v);
-                      const LimitSecondSample got = down.evaluate(face, param, u, v);
-                      for (int c = 0; c < 3; ++c) {
-                        EXPECT_NEAR(got.position[c], want.position[c], 1e-9);
-                        EXPECT_NEAR(got.du[c], want.du[c], 1e-9);
-                        EXPECT_NEAR(got.dv[c], want.dv[c], 1e-9);
-                      }
-                    });
-  }
+  ASSERT_EQ(data.face_sizes[2], 5);
+  expect_down_matches_bfr(data, 2, {0.0, 0.1, 0.25, 0.4}, {1e-9, 1e-9, -1.0});
 }
 
 }  // namespace
