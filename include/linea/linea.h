@@ -1135,8 +1135,10 @@ LINEA_API linea_status linea_bspline_render_png(linea_bspline surface,
 /** @name Feature model
  * A surface keeps the ordered history of what was done to it: sweep
  * features (linea_surface_insert_sweep() and the pattern calls record one
- * entry per member), direct control-point moves (linea_surface_move_vertex())
- * and crease edits made after the first of those. Entries are numbered
+ * entry per member), character lines (linea_surface_apply_character_line(),
+ * one entry each, solved again at every regeneration), direct control-point
+ * moves (linea_surface_move_vertex()) and crease edits made after the first
+ * of those. Entries are numbered
  * from 0 in history order. Any entry can be edited, suppressed, deleted or
  * moved; the surface then regenerates from the first affected entry on:
  * an entry that no longer fits is ::LINEA_ENTRY_FAILED with diagnostics,
@@ -1152,7 +1154,7 @@ typedef enum linea_history_kind {
   LINEA_HISTORY_SWEEP = 0,       /**< A sweep-like feature (rib, groove, ...). */
   LINEA_HISTORY_VERTEX_MOVE = 1, /**< A control point moved by hand. */
   LINEA_HISTORY_CREASE = 2,      /**< An edge or corner sharpness set. */
-  LINEA_HISTORY_CHARACTER_LINE = 3 /**< A character line on a B-spline surface. */
+  LINEA_HISTORY_CHARACTER_LINE = 3 /**< A character line (on a B-spline or a subdivision surface). */
 } linea_history_kind;
 
 /** The state of a history entry after the last regeneration. */
@@ -1231,6 +1233,33 @@ LINEA_API linea_status linea_surface_feature_diagnostics(linea_surface surface, 
 LINEA_API linea_status linea_surface_feature_set_params(linea_surface surface, size_t index,
                                                         const linea_sweep_params* params,
                                                         linea_diagnostics* diagnostics);
+
+/** The parameters of character-line entry @p index (kind
+ * ::LINEA_HISTORY_CHARACTER_LINE, made by linea_surface_apply_character_line()),
+ * as they were given, ready to change and pass to
+ * linea_surface_feature_set_charline_params(). Its arrays (target, initial,
+ * limiting, extra_targets, extra_limiting and theirs) point into storage
+ * owned by the surface, valid until the next call with this surface.
+ * @param surface the surface.
+ * @param index a character-line entry.
+ * @param params receives the parameters (need not be initialised). */
+LINEA_API linea_status linea_surface_feature_charline_params(linea_surface surface, size_t index,
+                                                             linea_charline_params* params);
+
+/** Replaces the parameters of character-line entry @p index and
+ * regenerates from it: the line is solved again on the surface as it stands
+ * just before the entry. When the edited line itself does not fit, the call
+ * returns ::LINEA_ERROR_INVALID_ARGUMENT with its failure as the message and
+ * changes nothing; later entries that no longer fit are marked failed.
+ * @param surface the surface.
+ * @param index a character-line entry.
+ * @param params the new parameters, initialised by linea_charline_params_init().
+ * @param report NULL, or receives the edited line's report (set its struct_size first).
+ * @param diagnostics NULL, or receives the edited line's failures (empty on success). */
+LINEA_API linea_status linea_surface_feature_set_charline_params(linea_surface surface, size_t index,
+                                                                 const linea_charline_params* params,
+                                                                 linea_charline_report* report,
+                                                                 linea_diagnostics* diagnostics);
 
 /** Suppresses (non-zero) or restores (0) entry @p index and regenerates.
  * @param surface the surface.

@@ -29,22 +29,6 @@ void require_charline(const bspline_model::Entry& entry, std::size_t index) {
                                               " is not a character line (see linea_feature_info.kind)");
 }
 
-// The host's names for the core's fields ("targets[0].target" is params.target).
-sweep::Diagnostic host_diagnostic(sweep::Diagnostic d) {
-  const std::string message = linea::capi::charline_host_message(d.parameter + ": " + d.message);
-  const std::size_t colon = message.find(": ");
-  if (colon != std::string::npos && !d.parameter.empty()) {
-    d.parameter = message.substr(0, colon);
-    d.message = message.substr(colon + 2);
-  }
-  return d;
-}
-
-std::string failure_message(const std::vector<sweep::Diagnostic>& items) {
-  const sweep::Diagnostic& first = items.front();
-  return (first.parameter.empty() ? "" : first.parameter + ": ") + first.message;
-}
-
 }  // namespace
 
 extern "C" {
@@ -117,7 +101,7 @@ LINEA_API linea_status linea_bspline_feature_diagnostics(linea_bspline surface, 
     const bspline_model::Applied& applied = handle.model.applied(index);
     require(diagnostics, "diagnostics");
     auto list = std::make_unique<linea_diagnostics_t>();
-    for (const sweep::Diagnostic& d : applied.diagnostics) list->items.push_back(host_diagnostic(d));
+    for (const sweep::Diagnostic& d : applied.diagnostics) list->items.push_back(linea::capi::charline_host_diagnostic(d));
     linea::capi::publish(std::move(list), HandleKind::diagnostics, diagnostics);
   });
 }
@@ -140,8 +124,8 @@ LINEA_API linea_status linea_bspline_feature_set_params(linea_bspline surface, s
         diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr, HandleKind::diagnostics);
     std::vector<sweep::Diagnostic> found = handle.model.set_params(handle.surface, index, request.params);
     if (!found.empty()) {
-      for (auto& d : found) d = host_diagnostic(std::move(d));
-      const std::string message = failure_message(found);
+      for (auto& d : found) d = linea::capi::charline_host_diagnostic(std::move(d));
+      const std::string message = linea::capi::charline_failure_message(found);
       if (list.get()) list.get()->items = std::move(found);
       list.publish(diagnostics);
       throw Error(Status::invalid_argument, message);

@@ -382,4 +382,33 @@ void copy_charline_report(linea_charline_report* report, const linea_charline_re
   copy_out(report, filled);
 }
 
+// Not built on limit surfaces yet: refused by name rather than ignored.
+void require_subdiv_charline_settings(const CharlineRequest& request) {
+  const bspline_model::CharlineParams& p = request.params;
+  if (p.sliding)
+    throw Error(Status::unsupported, "params.sliding: sliding points are not supported on a subdivision surface");
+  if (p.twist_start != 0.0 || p.twist_end != 0.0)
+    throw Error(Status::unsupported,
+                "params.twist_start: the tangent-plane law is not supported on a subdivision surface");
+  if (p.target_accuracy > 0.0)
+    throw Error(Status::unsupported,
+                "params.target_accuracy: an accuracy-driven count is not supported on a subdivision "
+                "surface (give target_points)");
+}
+
+sweep::Diagnostic charline_host_diagnostic(sweep::Diagnostic d) {
+  const std::string message = charline_host_message(d.parameter + ": " + d.message);
+  const std::size_t colon = message.find(": ");
+  if (colon != std::string::npos && !d.parameter.empty()) {
+    d.parameter = message.substr(0, colon);
+    d.message = message.substr(colon + 2);
+  }
+  return d;
+}
+
+std::string charline_failure_message(const std::vector<sweep::Diagnostic>& items) {
+  const sweep::Diagnostic& first = items.front();
+  return (first.parameter.empty() ? "" : first.parameter + ": ") + first.message;
+}
+
 }  // namespace linea::capi

@@ -12,6 +12,7 @@
 #include "core/charline/adaptive.h"
 #include "core/charline/character_line.h"
 #include "core/charline/report.h"
+#include "core/sweep/diagnostic.h"
 
 namespace linea::capi {
 
@@ -35,11 +36,22 @@ linea_charline_params charline_defaults();
 // struct of an older header keeps the defaults of the members it lacks.
 CharlineRequest charline_request_of(const linea_charline_params* params);
 
+// Throws Error(unsupported) naming the params field when `request` asks for
+// what is built on B-spline surfaces only: sliding points, the tangent-plane
+// law, accuracy-driven counts.
+void require_subdiv_charline_settings(const CharlineRequest& request);
+
 // The core names a target line's settings "targets[K].field"; the host knows
 // them as params fields (line 0 is params.target, line K extra target K - 1);
 // "limiting.line" / "extra_limiting[K].line" are params.limiting /
 // params.extra_limiting[K].points, their counts params.limiting_points.
 std::string charline_host_message(const std::string& message);
+
+// A history entry's diagnostic under the host's names (charline_host_message).
+sweep::Diagnostic charline_host_diagnostic(sweep::Diagnostic d);
+
+// "parameter: message" of the first diagnostic of a refused edit.
+std::string charline_failure_message(const std::vector<sweep::Diagnostic>& items);
 
 // The caller's per-line array of the report (NULL when it has none).
 struct ReportLines {

@@ -28,19 +28,20 @@ struct linea_params_storage {
   std::vector<linea_portion> portions;
 };
 
+// The arrays linea_bspline_feature_params() and linea_surface_feature_charline_params() hands out, owned by the surface.
+struct linea_charline_storage {
+  std::vector<std::vector<double>> target_points, initial_points, limiting_points;
+  std::vector<linea_charline_target> extra_targets;
+  std::vector<linea_charline_limiting> extra_limiting;
+};
+
 // `model` is the history that made `surface` (empty until the first
 // feature or control-point edit); calls that edit the surface go through it.
 struct linea_surface_t {
   linea::subdiv::Surface surface;
   linea::model::FeatureModel model{};
   linea_params_storage params_storage{};
-};
-
-// The arrays linea_bspline_feature_params() hands out, owned by the surface.
-struct linea_charline_storage {
-  std::vector<std::vector<double>> target_points, initial_points, limiting_points;
-  std::vector<linea_charline_target> extra_targets;
-  std::vector<linea_charline_limiting> extra_limiting;
+  linea_charline_storage charline_storage{};  // a character-line entry's params, handed out
 };
 
 // `model` is the history that made `surface` (empty until the first

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "capi/charline_request.h"
 #include "capi/handles.h"
 #include "capi/model_calls.h"
 #include "capi/sweep_params.h"
@@ -150,7 +151,10 @@ LINEA_API linea_status linea_surface_feature_diagnostics(linea_surface surface, 
     const auto& handle = surface_of(surface);
     entry_of(handle, index);
     require(diagnostics, "diagnostics");
-    publish_diagnostics(handle.model.applied(index).diagnostics, diagnostics);
+    std::vector<sweep::Diagnostic> items = handle.model.applied(index).diagnostics;
+    if (handle.model.entry(index).kind == model::EntryKind::character_line)
+      for (auto& d : items) d = linea::capi::charline_host_diagnostic(std::move(d));  // params.limiting, ...
+    publish_diagnostics(std::move(items), diagnostics);
   });
 }
 

@@ -111,8 +111,9 @@ void print_history(std::ostream& out, const std::vector<HistoryLine>& lines) {
         if (line.vertices.size() == 2) out << "-" << line.vertices[1];
         out << " sharpness " << info.sharpness;
         break;
-      case LINEA_HISTORY_CHARACTER_LINE:
-        break;  // B-spline models print with print_bspline_history
+      case LINEA_HISTORY_CHARACTER_LINE:  // on a surface (B-spline models print with print_bspline_history)
+        if (info.state == LINEA_ENTRY_ACTIVE) out << "  " << info.added_vertex_count << " control vertices moved";
+        break;
     }
     out << '\n';
     for (const SweepDiagnostic& d : line.diagnostics)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "capi/bad_input_checks.h"
+#include "support/capi_subdiv_charline.h"
 
 namespace {
 
@@ -121,6 +122,68 @@ TEST(BadInputSubdivCharline, ApplyCharacterLine) {
                  "surface");
   EXPECT_EQ(surface_hash(bilinear), bilinear_before);
   linea_surface_release(bilinear);
+  linea_surface_release(grid);
+}
+
+// The history calls for a character-line entry: a grid with a line (entry 0) and a control-point move (entry 1).
+TEST(BadInputSubdivCharline, FeatureCharlineParamsAndSetCharlineParams) {
+  linea_surface grid = create(flat_grid(12, 12));
+  Handles h;
+  SubdivRidge ridge(0.3), other(0.5);
+  ASSERT_EQ(linea_surface_apply_character_line(grid, &ridge.params, nullptr), LINEA_OK) << linea_last_error_message();
+  const double moved[3] = {0.0, 0.0, 0.25};
+  ASSERT_EQ(linea_surface_move_vertex(grid, 0, moved), LINEA_OK);
+  const uint64_t before = surface_hash(grid);
+  const auto expect_unchanged = [&] {
+    EXPECT_EQ(surface_hash(grid), before);
+    size_t count = 0, undo = 0, redo = 0;
+    EXPECT_EQ(linea_surface_feature_count(grid, &count), LINEA_OK);
+    EXPECT_EQ(count, 2u);
+    EXPECT_EQ(linea_surface_undo_count(grid, &undo, &redo), LINEA_OK);
+    EXPECT_EQ(undo, 2u);
+  };
+
+  linea_charline_params params;
+  expect_handles_refused(h, h.not_surfaces(), "surface",
+                         [&](linea_surface s) { return linea_surface_feature_charline_params(s, 0, &params); });
+  expect_refused(linea_surface_feature_charline_params(grid, 2, &params), LINEA_ERROR_OUT_OF_RANGE, "index");
+  expect_refused(linea_surface_feature_charline_params(grid, 1, &params), LINEA_ERROR_INVALID_ARGUMENT, "index");
+  expect_refused(linea_surface_feature_charline_params(grid, 0, nullptr), LINEA_ERROR_INVALID_ARGUMENT, "params");
+  expect_unchanged();
+
+  expect_handles_refused(h, h.not_surfaces(), "surface", [&](linea_surface s) {
+    return linea_surface_feature_set_charline_params(s, 0, &other.params, nullptr, nullptr);
+  });
+  expect_refused(linea_surface_feature_set_charline_params(grid, 2, &other.params, nullptr, nullptr),
+                 LINEA_ERROR_OUT_OF_RANGE, "index");
+  expect_refused(linea_surface_feature_set_charline_params(grid, 1, &other.params, nullptr, nullptr),
+                 LINEA_ERROR_INVALID_ARGUMENT, "index");
+  expect_refused(linea_surface_feature_set_charline_params(grid, 0, nullptr, nullptr, nullptr),
+                 LINEA_ERROR_INVALID_ARGUMENT, "params");
+  linea_charline_params bad = other.params;
+  bad.relaxation = nan;
+  expect_refused(linea_surface_feature_set_charline_params(grid, 0, &bad, nullptr, nullptr),
+                 LINEA_ERROR_INVALID_ARGUMENT, "params.relaxation");
+  bad = other.params;
+  bad.limiting_count = 3;
+  expect_refused(linea_surface_feature_set_charline_params(grid, 0, &bad, nullptr, nullptr),
+                 LINEA_ERROR_INVALID_ARGUMENT, "params.limiting_count");
+  bad = other.params;
+  bad.sliding = 1;
+  expect_refused(linea_surface_feature_set_charline_params(grid, 0, &bad, nullptr, nullptr),
+                 LINEA_ERROR_UNSUPPORTED, "params.sliding");
+  linea_charline_report report;
+  std::memset(&report, 0, sizeof(report));
+  report.struct_size = 2;
+  expect_refused(linea_surface_feature_set_charline_params(grid, 0, &other.params, &report, nullptr),
+                 LINEA_ERROR_INVALID_ARGUMENT, "report.struct_size");
+  linea_charline_line_report lines[1];
+  report.struct_size = sizeof(report);
+  report.lines = lines;
+  report.line_capacity = 1;
+  expect_refused(linea_surface_feature_set_charline_params(grid, 0, &other.params, &report, nullptr),
+                 LINEA_ERROR_BUFFER_TOO_SMALL, "report.line_capacity");
+  expect_unchanged();
   linea_surface_release(grid);
 }
 

@@ -102,11 +102,13 @@ TEST(SubdivCharlineApi, ReachesTheTargetAndKeepsTheTopology) {
   EXPECT_GT(*std::max_element(level2.begin(), level2.end()), 0.0);
 }
 
-TEST(SubdivCharlineApi, HistoryRecordsTheMovesAndUndoRestores) {
+TEST(SubdivCharlineApi, OneCallIsOneHistoryEntryAndOneUndoStep) {
   const TestMesh m = flat_grid(12, 12);
   SurfaceGuard g{create(m)};
+  ASSERT_EQ(linea_surface_refine(g.s, 2), LINEA_OK);
   const double start[] = {0.0, 0.0, 0.0};
   ASSERT_EQ(linea_surface_move_vertex(g.s, 0, start), LINEA_OK);  // starts the history
+  const std::vector<double> level2_before = positions(g.s, 2);
   const double target[] = {4.0, 5.0, 0.3, 8.0, 7.0, 0.6};
   const std::vector<double> limiting = circle(6, 6, 4, 48);
   linea_charline_params p;
@@ -119,14 +121,43 @@ TEST(SubdivCharlineApi, HistoryRecordsTheMovesAndUndoRestores) {
   linea_charline_report report;
   std::memset(&report, 0, sizeof(report));  // lines = NULL, line_capacity = 0
   report.struct_size = sizeof(report);
-  size_t undo_before = 0, redo = 0;
-  ASSERT_EQ(linea_surface_undo_count(g.s, &undo_before, &redo), LINEA_OK);
   ASSERT_EQ(linea_surface_apply_character_line(g.s, &p, &report), LINEA_OK) << linea_last_error_message();
-  size_t undo_after = 0;
-  ASSERT_EQ(linea_surface_undo_count(g.s, &undo_after, &redo), LINEA_OK);
-  EXPECT_EQ(undo_after, undo_before + static_cast<size_t>(report.free_nodes));
-  for (int k = 0; k < report.free_nodes; ++k) ASSERT_EQ(linea_surface_undo(g.s), LINEA_OK);
-  EXPECT_EQ(positions(g.s, 0), m.positions);
+  const std::vector<double> after = positions(g.s, 0), level2_after = positions(g.s, 2);
+
+  size_t count = 0, undo = 0, redo = 0;
+  ASSERT_EQ(linea_surface_feature_count(g.s, &count), LINEA_OK);
+  EXPECT_EQ(count, 2u);
+  ASSERT_EQ(linea_surface_undo_count(g.s, &undo, &redo), LINEA_OK);
+  EXPECT_EQ(undo, 2u);
+  linea_feature_info info;
+  std::memset(&info, 0, sizeof(info));
+  info.struct_size = sizeof(info);
+  ASSERT_EQ(linea_surface_feature_info(g.s, 1, &info), LINEA_OK);
+  EXPECT_EQ(info.kind, LINEA_HISTORY_CHARACTER_LINE);
+  EXPECT_EQ(info.state, LINEA_ENTRY_ACTIVE);
+  EXPECT_EQ(info.vertex_count, 0u);
+  EXPECT_EQ(info.added_vertex_count, static_cast<size_t>(report.free_nodes));  // the moved vertices
+  linea_surface_info surface_info;
+  surface_info.struct_size = sizeof(surface_info);
+  ASSERT_EQ(linea_surface_get_info(g.s, &surface_info), LINEA_OK);
+  EXPECT_EQ(surface_info.refined_level, 2);
+
+  // One undo gives the mesh back bit for bit, the refined level with it.
+  ASSERT_EQ(linea_surface_undo(g.s), LINEA_OK);
+  const std::vector<double> undone = positions(g.s, 0);
+  ASSERT_EQ(undone.size(), m.positions.size());
+  EXPECT_EQ(0, std::memcmp(undone.data(), m.positions.data(), undone.size() * sizeof(double)));
+  const std::vector<double> level2_undone = positions(g.s, 2);
+  ASSERT_EQ(level2_undone.size(), level2_before.size());
+  for (std::size_t i = 0; i < level2_before.size(); ++i) ASSERT_NEAR(level2_undone[i], level2_before[i], 1e-12) << i;
+  ASSERT_EQ(linea_surface_feature_count(g.s, &count), LINEA_OK);
+  EXPECT_EQ(count, 1u);
+
+  ASSERT_EQ(linea_surface_redo(g.s), LINEA_OK);
+  const std::vector<double> redone = positions(g.s, 0);
+  EXPECT_EQ(0, std::memcmp(redone.data(), after.data(), after.size() * sizeof(double)));
+  const std::vector<double> level2_redone = positions(g.s, 2);
+  for (std::size_t i = 0; i < level2_after.size(); ++i) ASSERT_NEAR(level2_redone[i], level2_after[i], 1e-12) << i;
 }
 
 }  // namespace

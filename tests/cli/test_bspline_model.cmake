@@ -96,22 +96,22 @@ if(EXISTS "${WORK_DIR}/bad.json")
   linea_check_fail(refused_edit_wrote "bad.json was written")
 endif()
 
-# The subdivision variant starts a model from a plain mesh: its moves are the history.
+# The subdivision variant starts a model from a plain mesh: the line is one entry of its history.
 linea_write_grid_obj("${WORK_DIR}/grid.obj" 10 10)
 linea_run(subdiv_model_out_from_mesh 0 charline --input grid.obj --target "4,5,0.3\\;6,5,0.3"
   --limiting "8,5,0\\;5,8,0\\;2,5,0\\;5,2,0\\;8,5,0" --points 4 --limiting-points 12 --adaptive 0
   --output g.obj --model-out g.json)
-linea_check(subdiv_history_from_mesh ARGS history g.json STDOUT "\n0  vertex move  active  id 1")
+linea_check(subdiv_history_from_mesh ARGS history g.json STDOUT "1 entry;" "\n0  character line  active  id 1  [0-9]+ control vertices moved")
 linea_check(subdiv_apply_from_mesh ARGS apply g.json -o g_applied.obj STDOUT "wrote g_applied\\.obj")
 expect_same_file(subdiv_apply_from_mesh_equals_charline g.obj g_applied.obj)
 
-# On a surface model with a history the character line is recorded as control-point moves.
+# On a surface model with a history the character line is appended as one entry.
 linea_run(rib 0 sweep --input grid.obj --output rib.obj --class rib --directrix 102,103,104,105
   --section "-0.3,0,0\\;0,0,0.3\\;0.3,0,0" --model-out rib.json)
 linea_run(subdiv_model_out 0 charline --input rib.json --target "4,5,0.3\\;6,5,0.3"
   --limiting "8,5,0\\;5,8,0\\;2,5,0\\;5,2,0\\;8,5,0" --points 4 --limiting-points 12 --adaptive 0
   --output moved.obj --model-out moved.json)
-linea_check(subdiv_history ARGS history moved.json STDOUT "\n0  rib  active  id 1" "\n1  vertex move  active  id 2")
+linea_check(subdiv_history ARGS history moved.json STDOUT "2 entries;" "\n0  rib  active  id 1" "\n1  character line  active  id 2")
 linea_check(subdiv_apply ARGS apply moved.json -o moved_applied.obj STDOUT "wrote moved_applied\\.obj")
 expect_same_file(subdiv_apply_equals_charline moved.obj moved_applied.obj)
 

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/model/charline_entry.h"
 #include "core/model/replay.h"
 #include "core/model/vertex_move.h"
 
@@ -21,6 +22,8 @@ const char* kind_name(EntryKind kind) {
       return "a control-point move";
     case EntryKind::crease:
       return "a crease edit";
+    case EntryKind::character_line:
+      return "a character line";
   }
   return "an entry";
 }
@@ -221,6 +224,37 @@ void FeatureModel::move_vertex(subdiv::Surface& current, int32_t vertex, const m
   append(std::move(entry), std::move(applied), std::move(undo_copy));
 }
 
+// Solved before anything changes (a line that does not fit throws, naming
+// the field); the base of a first recording is made aside and kept only
+// once the vertices moved, like a sweep's.
+charline::FeatureReport FeatureModel::apply_character_line(subdiv::Surface& current,
+                                                           const bspline_model::CharlineParams& params) {
+  CharlineSolution solution = solve_charline(current, params);
+  std::shared_ptr<const subdiv::Surface> base;
+  VertexIds base_ids;
+  if (!recording()) {
+    base = std::make_shared<const subdiv::Surface>(current.control_mesh().to_mesh_data(), current.options());
+    base_ids = VertexIds::identity(current.control_mesh().vertex_count());
+  }
+  Entry entry;
+  entry.id = next_id_;
+  entry.kind = EntryKind::character_line;
+  entry.charline = params;
+  Entry undo_copy = entry;
+  Applied applied;
+  applied.edit = charline_edit(current, solution);
+  applied.report = solution.report;
+  charline::FeatureReport report = solution.report;
+  reserve_append(1);
+  apply_charline_solution(current, solution);  // throws only before the surface changes
+  if (base) {
+    base_ = std::move(base);
+    ids_ = std::move(base_ids);
+  }
+  append(std::move(entry), std::move(applied), std::move(undo_copy));
+  return report;
+}
+
 void FeatureModel::set_crease(subdiv::Surface& current, const std::vector<int32_t>& vertices, double sharpness) {
   if (!recording()) {  // part of the base to come
     if (vertices.size() == 2) return current.set_edge_sharpness(vertices[0], vertices[1], sharpness);
@@ -361,6 +395,8 @@ bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, c
   for (std::size_t j = index + 1; j < entries_.size(); ++j) {
     if (applied_[j].state == EntryState::failed) return false;
     if (applied_[j].state != EntryState::active) continue;
+    // A character line reads every position under its lines: solved again.
+    if (entries_[j].kind == EntryKind::character_line) return false;
     const std::vector<VertexId>& read =
         entries_[j].kind == EntryKind::sweep ? (applied_[j].patch ? applied_[j].patch->read : entries_[j].vertices)
                                              : entries_[j].vertices;
@@ -394,6 +430,30 @@ bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, c
   undo_.push_back(std::move(step));
   redo_.clear();
   return true;
+}
+
+std::vector<sweep::Diagnostic> FeatureModel::set_charline_params(subdiv::Surface& current, std::size_t index,
+                                                                const bspline_model::CharlineParams& params) {
+  check_index(index, "index");
+  if (entries_[index].kind != EntryKind::character_line)
+    throw Error(Status::invalid_argument, "index: entry " + std::to_string(index) + " is " +
+                                              kind_name(entries_[index].kind) + ", not a character line");
+  std::vector<Entry> entries = entries_;
+  entries[index].charline = params;
+  Regenerated regenerated = regenerate(std::move(entries), index);
+  const Applied& edited = regenerated.applied[index];
+  if (edited.state == EntryState::failed) return edited.diagnostics;
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entries_[index];
+  step.after = regenerated.entries[index];
+  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
+  commit(current, std::move(regenerated));
+  undo_.push_back(std::move(step));
+  redo_.clear();
+  last_edit_local_ = false;
+  return {};
 }
 
 void FeatureModel::set_suppressed(subdiv::Surface& current, std::size_t index, bool suppressed) {

@@ -68,6 +68,13 @@ class FeatureModel {
                                   const std::vector<sweep::DirectrixParams>& selections);
   void commit_pattern(PreparedPattern prepared, std::vector<sweep::InsertionResult>& insertions) noexcept;
   void move_vertex(subdiv::Surface& current, int32_t vertex, const mesh::Point3& position);
+  // Appends a character line: solved on `current` as it stands, its moved
+  // vertices applied in one step (every index kept, the refined levels
+  // updated where they depend on them) and recorded as one entry with its
+  // parameters, solved again whenever the history is regenerated. A line
+  // that does not fit throws the solver's Error naming the field
+  // (model::solve_charline) and changes nothing.
+  charline::FeatureReport apply_character_line(subdiv::Surface& current, const bspline_model::CharlineParams& params);
   void set_edge_crease(subdiv::Surface& current, int32_t v0, int32_t v1, double sharpness);
   void set_vertex_crease(subdiv::Surface& current, int32_t vertex, double sharpness);
 
@@ -79,6 +86,12 @@ class FeatureModel {
   // feature): only the positions of the vertices it added change.
   std::vector<sweep::Diagnostic> set_params(subdiv::Surface& current, std::size_t index,
                                             const sweep::FeatureParams& params);
+  // Replaces the parameters of character-line entry `index` and regenerates
+  // from it (the line is solved again on the surface before it). When the
+  // edited line itself does not fit, nothing changes and its diagnostics
+  // come back; later entries that no longer fit are marked failed.
+  std::vector<sweep::Diagnostic> set_charline_params(subdiv::Surface& current, std::size_t index,
+                                                     const bspline_model::CharlineParams& params);
   void set_suppressed(subdiv::Surface& current, std::size_t index, bool suppressed);
   void remove(subdiv::Surface& current, std::size_t index);
   // Refused (Error(invalid_argument) naming `to`) when an entry that is

@@ -6,6 +6,8 @@
 
 #include <memory>
 
+#include "core/bspline_model/charline_params.h"
+#include "core/charline/report.h"
 #include "core/mesh/control_mesh.h"
 #include "core/model/local_patch.h"
 #include "core/model/vertex_ids.h"
@@ -15,7 +17,7 @@
 namespace linea::model {
 
 // The numeric values are those of the C enum linea_history_kind.
-enum class EntryKind : int { sweep = 0, vertex_move = 1, crease = 2 };
+enum class EntryKind : int { sweep = 0, vertex_move = 1, crease = 2, character_line = 3 };
 
 // The numeric values are those of the C enum linea_feature_state.
 enum class EntryState : int {
@@ -38,6 +40,9 @@ struct Entry {
   std::vector<VertexId> vertices;
   mesh::Point3 position{};  // vertex_move: where the vertex goes
   double sharpness = 0.0;   // crease: the sharpness set
+  // character_line: the line as the user gave it (targets, limiting lines,
+  // options), solved again on the surface as it stands whenever it is applied.
+  bspline_model::CharlineParams charline;
 };
 
 // What applying an entry gave on the surface as it stood before it.
@@ -47,6 +52,7 @@ struct Applied {
   mesh::TopologyEdit edit;                     // what it changed in the control mesh
   std::vector<int32_t> vertices;               // `vertices` as indices before it (-1: gone)
   std::shared_ptr<const LocalPatch> patch;     // a sweep along a vertex path: what it read
+  charline::FeatureReport report;              // a character line: how close the surface came
 };
 
 }  // namespace linea::model

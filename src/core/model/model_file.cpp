@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/bspline_model/charline_json.h"
 #include "core/error.h"
 #include "core/io/json_fields.h"
 #include "core/io/model_document.h"
@@ -49,6 +50,8 @@ const char* entry_kind_name(EntryKind k) {
       return "vertex_move";
     case EntryKind::crease:
       return "crease";
+    case EntryKind::character_line:
+      return "character_line";
   }
   return "sweep";
 }
@@ -133,6 +136,9 @@ Json entry_json(const Entry& e) {
     case EntryKind::crease:
       out["vertices"] = std::move(vertices);
       out["sharpness"] = e.sharpness;
+      break;
+    case EntryKind::character_line:
+      bspline_model::add_charline_fields(out, e.charline);  // the fields of a B-spline model's line
       break;
   }
   return out;
@@ -243,7 +249,7 @@ Entry read_entry(const JsonFields& r, const Json& e, const std::string& path) {
   Entry entry;
   entry.id = r.integer(e, "id", path);
   if (entry.id < 1) r.fail(path + ".id", "entry ids start at 1");
-  entry.kind = static_cast<EntryKind>(r.choice(e, "kind", path, {"sweep", "vertex_move", "crease"}));
+  entry.kind = static_cast<EntryKind>(r.choice(e, "kind", path, {"sweep", "vertex_move", "crease", "character_line"}));
   entry.suppressed = r.boolean(e, "suppressed", path);
   switch (entry.kind) {
     case EntryKind::sweep:
@@ -261,6 +267,9 @@ Entry read_entry(const JsonFields& r, const Json& e, const std::string& path) {
       entry.sharpness = r.number(e, "sharpness", path);
       break;
     }
+    case EntryKind::character_line:
+      entry.charline = bspline_model::read_charline_fields(r, e, path);
+      break;
   }
   return entry;
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/model/charline_entry.h"
 #include "core/model/vertex_move.h"
 
 namespace linea::model {
@@ -17,6 +18,8 @@ const char* selection_name(EntryKind kind) {
       return "vertex";
     case EntryKind::crease:
       return "crease";
+    case EntryKind::character_line:
+      return "character_line";  // names no vertex: its lines are in space
   }
   return "vertices";
 }
@@ -86,6 +89,15 @@ Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry
         else
           surface.set_edge_sharpness(applied.vertices.at(0), applied.vertices.at(1), entry.sharpness);
         break;
+      case EntryKind::character_line: {
+        // Solved again on the surface as it now stands: an earlier edit may
+        // have changed what lies under the lines.
+        CharlineSolution solution = solve_charline(surface, entry.charline);
+        applied.edit = charline_edit(surface, solution);
+        apply_charline_solution(surface, solution);
+        applied.report = std::move(solution.report);
+        break;
+      }
     }
   } catch (const Error& error) {
     applied.state = EntryState::failed;
