@@ -17,6 +17,7 @@ add_executable(linea_cli
   model_kind.cpp
   bspline_history.cpp
   bspline_edit.cpp
+  charline_edit_spec.cpp
   demo_models.cpp
   demo_steps.cpp
   enum_names.cpp

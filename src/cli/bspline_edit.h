@@ -8,9 +8,6 @@
 
 namespace linea_cli {
 
-// The keys: the `linea charline` option names without dashes ('_' may stand for '-').
-const std::vector<std::string>& bspline_edit_keys();
-
 // Runs the edit and writes the model; returns the exit status (1 when the
 // library refused the edited line, nothing written). Throws on other errors.
 int run_bspline_edit(const ModelEdit& edit);

@@ -33,8 +33,8 @@ void apply_subdiv_charline(const std::string& input, const linea_charline_params
                      "--tessellate: for a control mesh it is the number of refinement levels, 1.." +
                          std::to_string(max_levels) + " (" + std::to_string(out.levels) + " given)");
 
-  // The surface records the character line (as control-point moves): --model-out
-  // starts a model from a plain mesh, or extends the model given as --input.
+  // The surface records the character line as one entry of its history:
+  // --model-out starts a model from a plain mesh, or extends the model given as --input.
   SurfaceHandle s = open_surface(input);
   CharlineReport r(params);
   check(linea_surface_apply_character_line(s.get(), &params, r.get()));

@@ -20,7 +20,7 @@ struct SubdivCharlineOutput {
   int32_t levels = 0;
   std::string iges;  // refused: IGES entity 128 is a B-spline export
   // The surface model file of the result: only from a surface model input,
-  // whose history records the character line as control-point moves.
+  // whose history records the character line as one entry with its settings.
   std::string model_out;
 };
 

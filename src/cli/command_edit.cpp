@@ -2,6 +2,7 @@
 #include <linea/linea.h>
 
 #include <algorithm>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "bspline_edit.h"
+#include "charline_edit_spec.h"
 #include "command.h"
 #include "edit_settings.h"
 #include "model_kind.h"
@@ -97,36 +99,68 @@ void apply_setting(SweepSpec& spec, const std::string& setting, bool& portions_r
   }
 }
 
-int run_edit(const ModelEdit& o) {
-  if (model_kind(o.model) == ModelKind::bspline)
-    return run_bspline_edit(o);
+// Prints a refused edit's diagnostics; the exit status of `linea edit`.
+int refused(const ModelEdit& o, linea_diagnostics list) {
+  const std::vector<SweepDiagnostic> found = diagnostics_of(list);
+  const std::size_t count = found.size();
+  linea_diagnostics_release(list);
+  print_diagnostics(std::cerr, found);
+  std::cerr << "linea: error: feature " << o.feature << " was not changed (" << count
+            << (count == 1 ? " check" : " checks") << " failed); " << o.output << " was not written" << std::endl;
+  return exit_invalid;
+}
+
+bool is_character_line(linea_surface s, std::size_t index) {
+  linea_feature_info info;
+  std::memset(&info, 0, sizeof(info));
+  info.struct_size = sizeof(info);
+  check(linea_surface_feature_info(s, index, &info), "--feature");
+  return info.kind == LINEA_HISTORY_CHARACTER_LINE;
+}
+
+// A sweep's settings; returns the exit status (0: changed).
+int edit_sweep(linea_surface s, const ModelEdit& o) {
   for (const std::string& setting : o.sets) {
     const std::string key = canonical_key(setting.substr(0, setting.find('=')));
     const auto& keys = edit_keys();
     if (std::find(keys.begin(), keys.end(), key) == keys.end())
       throw std::invalid_argument("--set: unknown key '" + key + "' for a sweep feature");
   }
+  SweepSpec spec = spec_of(s, o.feature);
+  bool portions_reset = false;
+  for (const std::string& setting : o.sets) apply_setting(spec, setting, portions_reset);
+  const linea_sweep_params params = spec.params();
+  linea_diagnostics list = nullptr;
+  const linea_status status = linea_surface_feature_set_params(s, o.feature, &params, &list);
+  if (status == LINEA_ERROR_INVALID_ARGUMENT && list != nullptr) return refused(o, list);
+  linea_diagnostics_release(list);
+  check(status, "--set");
+  return 0;
+}
+
+// A character line's settings (the `linea charline` keys, as on a B-spline model).
+int edit_character_line(linea_surface s, const ModelEdit& o) {
+  linea_charline_params stored;
+  check(linea_surface_feature_charline_params(s, o.feature, &stored), "--feature");
+  CharlineSpec spec = charline_spec_of(stored);
+  apply_charline_settings(spec, o.sets);
+  const linea_charline_params params = spec.params();
+  linea_diagnostics list = nullptr;
+  const linea_status status = linea_surface_feature_set_charline_params(s, o.feature, &params, nullptr, &list);
+  if (status == LINEA_ERROR_INVALID_ARGUMENT && list != nullptr) return refused(o, list);
+  linea_diagnostics_release(list);
+  check(status, "--set");
+  return 0;
+}
+
+int run_edit(const ModelEdit& o) {
+  if (model_kind(o.model) == ModelKind::bspline)
+    return run_bspline_edit(o);
   const SurfaceHandle surface = open_surface(o.model);
   linea_surface s = surface.get();
   if (!o.sets.empty()) {
-    SweepSpec spec = spec_of(s, o.feature);
-    bool portions_reset = false;
-    for (const std::string& setting : o.sets) apply_setting(spec, setting, portions_reset);
-    const linea_sweep_params params = spec.params();
-    linea_diagnostics list = nullptr;
-    const linea_status status = linea_surface_feature_set_params(s, o.feature, &params, &list);
-    if (status == LINEA_ERROR_INVALID_ARGUMENT && list != nullptr) {
-      const std::vector<SweepDiagnostic> found = diagnostics_of(list);
-      const std::size_t count = found.size();
-      linea_diagnostics_release(list);
-      print_diagnostics(std::cerr, found);
-      std::cerr << "linea: error: feature " << o.feature << " was not changed (" << count
-                << (count == 1 ? " check" : " checks") << " failed); " << o.output << " was not written"
-                << std::endl;
-      return exit_invalid;
-    }
-    linea_diagnostics_release(list);
-    check(status, "--set");
+    const int status = is_character_line(s, o.feature) ? edit_character_line(s, o) : edit_sweep(s, o);
+    if (status != 0) return status;
     print_settings_changed(std::cout, o);
   }
   apply_history_flags(s, o, linea_surface_feature_suppress, linea_surface_feature_delete);
@@ -147,14 +181,14 @@ Command register_edit_command(CLI::App& parent) {
   app->add_option("--feature", o->feature, "The feature to edit (0 is the first)")->required();
   app->add_option("--set", o->sets,
                   "key=value with the keys of `linea sweep` without dashes (k, k0, k1, class, "
-                  "behaviour, section, directrix, level, crease, ...), or for a B-spline model's "
-                  "character line those of `linea charline` (target, limiting, law, points, "
+                  "behaviour, section, directrix, level, crease, ...), or for a character line "
+                  "those of `linea charline` (target, limiting, law, points, "
                   "tangency, relax, adaptive, knots, ...); repeat as needed")
       ->check([](const std::string& setting) -> std::string {
         if (setting.find('=') == std::string::npos) return "write key=value, not '" + setting + "'";
         const std::string key = canonical_key(setting.substr(0, setting.find('=')));
         const auto& keys = edit_keys();
-        const auto& charline_keys = bspline_edit_keys();
+        const auto& charline_keys = charline_edit_keys();
         if (std::find(keys.begin(), keys.end(), key) == keys.end() &&
             std::find(charline_keys.begin(), charline_keys.end(), key) == charline_keys.end())
           return "unknown key '" + key + "'";

@@ -115,4 +115,31 @@ linea_check(subdiv_history ARGS history moved.json STDOUT "2 entries;" "\n0  rib
 linea_check(subdiv_apply ARGS apply moved.json -o moved_applied.obj STDOUT "wrote moved_applied\\.obj")
 expect_same_file(subdiv_apply_equals_charline moved.obj moved_applied.obj)
 
+# Its settings are edited with the `linea charline` keys; the edited model is the one built with them.
+linea_run(subdiv_edit 0 edit moved.json --feature 1 --set "target=4,5,0.4\\;6,5,0.4" -o moved2.json)
+if(NOT RUN_OUT MATCHES "feature 1: 1 setting changed")
+  linea_check_fail(subdiv_edit_text "${RUN_OUT}")
+endif()
+linea_run(subdiv_model_out_edited 0 charline --input rib.json --target "4,5,0.4\\;6,5,0.4"
+  --limiting "8,5,0\\;5,8,0\\;2,5,0\\;5,2,0\\;8,5,0" --points 4 --limiting-points 12 --adaptive 0
+  --output moved_fresh.obj --model-out moved_fresh.json)
+expect_same_file(subdiv_edited_equals_fresh moved2.json moved_fresh.json)
+linea_check(subdiv_apply_edited ARGS apply moved2.json -o moved2.obj STDOUT "wrote moved2\\.obj")
+expect_same_file(subdiv_apply_edited_equals_charline moved2.obj moved_fresh.obj)
+# An edit of the rib before it solves the line again on the new rib.
+linea_check(subdiv_edit_rib ARGS edit moved.json --feature 0 --set k=1.5 -o rib15.json STDOUT "feature 0: 1 setting changed")
+linea_check(subdiv_history_rib ARGS history rib15.json STDOUT "\n1  character line  active  id 2")
+linea_check(subdiv_edit_sweep_key ARGS edit moved.json --feature 1 --set k=2 -o bad_subdiv.json EXIT 1
+  STDERR "unknown key 'k' for a character line")
+linea_check(subdiv_edit_sliding ARGS edit moved.json --feature 1 --set sliding=true -o bad_subdiv.json EXIT 1
+  STDERR "params.sliding")
+linea_run(subdiv_edit_far 1 edit moved.json --feature 1
+  --set "limiting=8,5,3\\;5,8,3\\;2,5,3\\;5,2,3\\;8,5,3" -o bad_subdiv.json)
+if(NOT RUN_ERR MATCHES "params.limiting: point 0" OR NOT RUN_ERR MATCHES "feature 1 was not changed")
+  linea_check_fail(subdiv_edit_far_text "${RUN_ERR}")
+endif()
+if(EXISTS "${WORK_DIR}/bad_subdiv.json")
+  linea_check_fail(subdiv_refused_edit_wrote "bad_subdiv.json was written")
+endif()
+
 linea_check_finish()
