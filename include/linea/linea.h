@@ -1026,8 +1026,11 @@ LINEA_API linea_status linea_bspline_apply_character_line(linea_bspline surface,
  * lines while the limit surface outside the limiting lines stays as it is.
  * Only control-vertex positions change: vertex and face indices, creases
  * and holes stay, so a host can update its positions in place. The change
- * is recorded in the surface's history (one control-point move per moved
- * vertex; the first edit starts it). The params are those of the B-spline call but
+ * is recorded in the surface's history as one ::LINEA_HISTORY_CHARACTER_LINE
+ * entry with the params (the first edit starts it): one undo step, editable
+ * with linea_surface_feature_set_charline_params(), solved again at every
+ * regeneration. The refined levels are kept and updated where the moved
+ * vertices reach. The params are those of the B-spline call but
  * sliding, twist_start/twist_end and target_accuracy, refused with
  * ::LINEA_ERROR_UNSUPPORTED like a scheme other than Catmull-Clark; knots
  * are never inserted (knots_added is 0). On failure nothing changes.
