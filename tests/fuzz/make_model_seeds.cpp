@@ -74,6 +74,35 @@ bool bspline_model(const std::string& path, bool lines) {
   return ok;
 }
 
+// A flat 8 x 8 grid with a rib and a short lifted character line across it.
+bool charline_model(const std::string& path) {
+  const linea::test::TestMesh m = linea::test::flat_grid(8, 8);
+  linea_surface s = nullptr;
+  if (linea_surface_create(nullptr, m.positions.data(), m.vertex_count(), m.face_sizes.data(), m.face_sizes.size(),
+                           m.face_vertices.data(), m.face_vertices.size(), &s) != LINEA_OK)
+    return false;
+  const int32_t row[] = {38, 39, 40, 41};
+  const double target[] = {3.2, 3.6, 0.2, 4.8, 4.4, 0.4};
+  std::vector<double> limiting;
+  for (int k = 0; k <= 24; ++k) {
+    const double a = 2.0 * 3.14159265358979323846 * (k % 24) / 24.0;
+    limiting.insert(limiting.end(), {4.0 + 2.5 * std::cos(a), 4.0 + 2.5 * std::sin(a), 0.0});
+  }
+  linea_charline_params p;
+  linea_charline_params_init(&p);
+  p.target = target;
+  p.target_count = 2;
+  p.limiting = limiting.data();
+  p.limiting_count = limiting.size() / 3;
+  p.target_points = 4;
+  p.limiting_points = 12;
+  p.max_steps = 0;
+  const bool ok = rib(s, row, 4, LINEA_FEATURE_RIB) && linea_surface_apply_character_line(s, &p, nullptr) == LINEA_OK &&
+                  linea_surface_save_model(s, path.c_str()) == LINEA_OK;
+  linea_surface_release(s);
+  return ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,6 +124,7 @@ int main(int argc, char** argv) {
   failures += linea_surface_save_model(s, (dir + "/history.json").c_str()) != LINEA_OK;
   linea_surface_release(s);
   linea_surface_release(plain);
+  failures += !charline_model(dir + "/charline.json");
   failures += !bspline_model(dir + "/bspline_plain.json", false);
   failures += !bspline_model(dir + "/bspline_history.json", true);
   if (failures) std::fprintf(stderr, "make_model_seeds: %d calls failed: %s\n", failures, linea_last_error_message());
