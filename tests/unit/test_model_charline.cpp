@@ -282,6 +282,21 @@ TEST(ModelCharline, TheModelFileKeepsTheLineAndReadsBackByteIdentically) {
   expect_parse_error("\"targets\":[{\"points\":[[4.0,", "\"targets\":[{\"points\":[[true,",
                      "m.json: features[1].targets[0].points[0][0]: expected a number");
   expect_parse_error("\"limiting\":[", "\"limiting_lines\":[", "m.json: features[1].limiting: missing");
+
+  // In range for the file, but not built on a subdivision surface: the entry
+  // loads failed, with the reason, and the surface is the rib alone.
+  std::string sliding = text;
+  sliding.replace(sliding.find("\"sliding\":false"), std::strlen("\"sliding\":false"), "\"sliding\":true");
+  LoadedModel failed = parse_model(sliding, "m.json");
+  ASSERT_EQ(failed.model.size(), 2u);
+  EXPECT_EQ(failed.model.applied(1).state, EntryState::failed);
+  ASSERT_FALSE(failed.model.applied(1).diagnostics.empty());
+  EXPECT_EQ(failed.model.applied(1).diagnostics[0].parameter, "sliding");
+  EXPECT_EQ(model_to_text(failed.model, *failed.surface), sliding);
+  subdiv::Surface rib_only = flat_surface();
+  FeatureModel fresh;
+  ASSERT_TRUE(fresh.insert_sweep(rib_only, rib(1.0)).diagnostics.empty());
+  expect_identical(snapshot(*failed.surface), snapshot(rib_only));
 }
 
 }  // namespace
