@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 #include <Eigen/Dense>
@@ -192,11 +193,104 @@ class Table {
 void BSplineSurface::derivatives_into(double u, double v, int order, Vec3* skl) const {
   const int span_u = knots_u_.find_span(u, "u");
   const int span_v = knots_v_.find_span(v, "v");
+  if (order <= 2) {
+    KnotVector::LowOrderBasis nu;
+    KnotVector::LowOrderBasis nv;
+    knots_u_.low_order_derivatives(span_u, u, order, nu);
+    knots_v_.low_order_derivatives(span_v, v, order, nv);
+    sum_low_order(span_u, nu, span_v, nv, order, skl);
+    return;
+  }
   KnotVector::BasisTable nu;
   KnotVector::BasisTable nv;
   knots_u_.basis_function_derivatives(span_u, u, order, nu);
   knots_v_.basis_function_derivatives(span_v, v, order, nv);
   sum_derivatives(span_u, nu, span_v, nv, order, skl);
+}
+
+namespace {
+
+// S and its derivatives up to Order (<= 2) of a polynomial surface:
+// row[k][s] = sum_r N^(k)_r(u) P(r, s), then skl[k][l] = sum_s N^(l)_s(v)
+// row[k][s]. `net` is the control point (span_u - p, span_v - q). Every sum
+// starts at 0 and adds in r (then s) order, as sum_derivatives does, so the
+// values are the same bit for bit; the pass over the control points serves
+// all orders k at once. Rows of nu, nv above the degree are zero, so their
+// sums are exactly 0.
+template <int Order>
+void polynomial_sums(const Vec3* net, int count_v, int p, int q,
+                     const KnotVector::LowOrderBasis& nu, const KnotVector::LowOrderBasis& nv,
+                     Vec3* skl) {
+  constexpr std::size_t size = Order + 1;
+  double row[Order + 1][max_degree + 1][3];
+  for (int s = 0; s <= q; ++s) {
+    double acc[Order + 1][3] = {};
+    const Vec3* column = net + s;
+    for (int r = 0; r <= p; ++r) {
+      const Vec3& c = column[static_cast<std::ptrdiff_t>(r) * count_v];
+      for (int k = 0; k <= Order; ++k) {
+        const double b = nu[k][static_cast<std::size_t>(r)];
+        acc[k][0] += b * c[0];
+        acc[k][1] += b * c[1];
+        acc[k][2] += b * c[2];
+      }
+    }
+    for (int k = 0; k <= Order; ++k) {
+      row[k][s][0] = acc[k][0];
+      row[k][s][1] = acc[k][1];
+      row[k][s][2] = acc[k][2];
+    }
+  }
+  for (int k = 0; k <= Order; ++k) {
+    for (int l = 0; k + l <= Order; ++l) {
+      double x = 0.0, y = 0.0, z = 0.0;
+      for (int s = 0; s <= q; ++s) {
+        const double b = nv[l][static_cast<std::size_t>(s)];
+        x += b * row[k][s][0];
+        y += b * row[k][s][1];
+        z += b * row[k][s][2];
+      }
+      skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(l)] = {x, y, z};
+    }
+  }
+}
+
+// The rows of the general table that basis_function_derivatives would fill.
+KnotVector::BasisTable to_table(const KnotVector::LowOrderBasis& n, int degree, int order) {
+  const int rows = std::min(order, degree) + 1;
+  KnotVector::BasisTable table(rows, degree + 1);
+  for (int k = 0; k < rows; ++k) {
+    for (int r = 0; r <= degree; ++r)
+      table(k, r) = n[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
+  }
+  return table;
+}
+
+}  // namespace
+
+void BSplineSurface::sum_low_order(int span_u, const KnotVector::LowOrderBasis& nu, int span_v,
+                                   const KnotVector::LowOrderBasis& nv, int order,
+                                   Vec3* skl) const {
+  const int p = degree_u();
+  const int q = degree_v();
+  if (is_rational()) {
+    sum_derivatives(span_u, to_table(nu, p, order), span_v, to_table(nv, q, order), order, skl);
+    return;
+  }
+  const auto size = static_cast<std::size_t>(order + 1);
+  std::fill(skl, skl + size * size, Vec3{0.0, 0.0, 0.0});
+  const Vec3* net = points_.data() + index(span_u - p, span_v - q);
+  switch (order) {
+    case 0:
+      polynomial_sums<0>(net, count_v(), p, q, nu, nv, skl);
+      return;
+    case 1:
+      polynomial_sums<1>(net, count_v(), p, q, nu, nv, skl);
+      return;
+    default:
+      polynomial_sums<2>(net, count_v(), p, q, nu, nv, skl);
+      return;
+  }
 }
 
 void BSplineSurface::sum_derivatives(int span_u, const KnotVector::BasisTable& nu, int span_v,
@@ -389,20 +483,20 @@ std::optional<double> BSplineSurface::try_gaussian(double u, double v) const {
 BSplineSurface::Basis BSplineSurface::basis_u(double u) const {
   Basis b;
   b.span = knots_u_.find_span(u, "u");
-  knots_u_.basis_function_derivatives(b.span, u, 2, b.n);
+  knots_u_.low_order_derivatives(b.span, u, 2, b.n);
   return b;
 }
 
 BSplineSurface::Basis BSplineSurface::basis_v(double v) const {
   Basis b;
   b.span = knots_v_.find_span(v, "v");
-  knots_v_.basis_function_derivatives(b.span, v, 2, b.n);
+  knots_v_.low_order_derivatives(b.span, v, 2, b.n);
   return b;
 }
 
 SurfacePoint BSplineSurface::evaluate(const Basis& bu, const Basis& bv) const {
   std::array<Vec3, 9> d;
-  sum_derivatives(bu.span, bu.n, bv.span, bv.n, 2, d.data());
+  sum_low_order(bu.span, bu.n, bv.span, bv.n, 2, d.data());
   SurfacePoint s;
   s.position = d[0];
   s.du = d[3];
@@ -423,10 +517,10 @@ BasisWeights BSplineSurface::basis_weights(double u, double v) const {
   const int span_v = knots_v_.find_span(v, "v");
   const int p = degree_u();
   const int q = degree_v();
-  KnotVector::BasisTable nu;
-  KnotVector::BasisTable nv;
-  knots_u_.basis_function_derivatives(span_u, u, 1, nu);
-  knots_v_.basis_function_derivatives(span_v, v, 1, nv);
+  KnotVector::LowOrderBasis nu;
+  KnotVector::LowOrderBasis nv;
+  knots_u_.low_order_derivatives(span_u, u, 1, nu);
+  knots_v_.low_order_derivatives(span_v, v, 1, nv);
 
   BasisWeights b;
   const std::size_t count = static_cast<std::size_t>((p + 1) * (q + 1));
@@ -437,9 +531,10 @@ BasisWeights BSplineSurface::basis_weights(double u, double v) const {
   for (int r = 0; r <= p; ++r) {
     for (int s = 0; s <= q; ++s) {
       b.indices.push_back(index(span_u - p + r, span_v - q + s));
-      b.alpha.push_back(nu(0, r) * nv(0, s));
-      b.beta.push_back(nu(1, r) * nv(0, s));
-      b.gamma.push_back(nu(0, r) * nv(1, s));
+      const auto ru = static_cast<std::size_t>(r), sv = static_cast<std::size_t>(s);
+      b.alpha.push_back(nu[0][ru] * nv[0][sv]);
+      b.beta.push_back(nu[1][ru] * nv[0][sv]);
+      b.gamma.push_back(nu[0][ru] * nv[1][sv]);
     }
   }
   if (!is_rational()) return b;

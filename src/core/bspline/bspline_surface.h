@@ -132,7 +132,7 @@ class BSplineSurface {
   // basis, those of a column their v basis. Checks like evaluate().
   struct Basis {
     int span = 0;
-    KnotVector::BasisTable n;
+    KnotVector::LowOrderBasis n;
   };
   Basis basis_u(double u) const;
   Basis basis_v(double v) const;
@@ -146,7 +146,14 @@ class BSplineSurface {
   // intermediate tables on the stack up to order 2 (what point(), evaluate()
   // and normals need), so a sample costs no heap allocation.
   void derivatives_into(double u, double v, int order, Vec3* skl) const;
-  // The sums of derivatives_into from the basis tables of (u, v).
+  // The sums of derivatives_into for order <= 2 from the low-order bases of
+  // (u, v): on a polynomial surface one pass over the (p + 1)(q + 1) control
+  // points for all orders at once.
+  void sum_low_order(int span_u, const KnotVector::LowOrderBasis& nu, int span_v,
+                     const KnotVector::LowOrderBasis& nv, int order, Vec3* skl) const;
+  // The sums of derivatives_into from the general basis tables of (u, v):
+  // any order, and the homogeneous sums and quotient rule of a rational
+  // surface.
   void sum_derivatives(int span_u, const KnotVector::BasisTable& nu, int span_v,
                        const KnotVector::BasisTable& nv, int order, Vec3* skl) const;
 

@@ -232,4 +232,76 @@ void KnotVector::basis_function_derivatives(int span, double t, int order, Basis
   }
 }
 
+void KnotVector::low_order_derivatives(int span, double t, int order, LowOrderBasis& ders) const {
+  const int p = degree_;
+  const int asked = std::clamp(order, 0, 2);
+  const int top = std::min(asked, p);
+  for (int k = top + 1; k <= asked; ++k) std::fill_n(ders[k].begin(), p + 1, 0.0);
+  constexpr int size = max_degree + 1;
+  double left[size];
+  double right[size];
+  if (top == 0) {
+    // A2.2 in place, as basis_function_derivatives does for order 0.
+    double* n = ders[0].data();
+    n[0] = 1.0;
+    for (int j = 1; j <= p; ++j) {
+      left[j] = t - knots_[span + 1 - j];
+      right[j] = knots_[span + j] - t;
+      double saved = 0.0;
+      for (int r = 0; r < j; ++r) {
+        const double temp = n[r] / (right[r + 1] + left[j - r]);
+        n[r] = saved + right[r + 1] * temp;
+        saved = left[j - r] * temp;
+      }
+      n[j] = saved;
+    }
+    return;
+  }
+  // The triangle of basis_function_derivatives: the functions of degrees
+  // p - 2, p - 1 and p (upper part) and the knot differences (lower part).
+  double ndu[size][size];
+  ndu[0][0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - knots_[span + 1 - j];
+    right[j] = knots_[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];
+      const double temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+  for (int r = 0; r <= p; ++r) ders[0][r] = ndu[r][p];
+  // A2.3's loop for k = 1 and 2 written out: its coefficients a_{k,j} are
+  // a_{1,0} = 1 / (u_{i+p} - u_i) and a_{1,1} = -1 / (u_{i+p+1} - u_{i+1})
+  // (i = span - p + r), present where the function of degree p - 1 they
+  // weigh can be non-zero, and a_{2,j} their differences over the knot
+  // differences of degree p - 1. The same operations in the same order as
+  // the general loop (including d = 0 + ... where it adds to zero).
+  const double first = p;
+  const double second = first * (p - 1);
+  for (int r = 0; r <= p; ++r) {
+    double a10 = 0.0;
+    double a11 = 0.0;
+    double d = 0.0;
+    if (r >= 1) {
+      a10 = 1.0 / ndu[p][r - 1];
+      d = a10 * ndu[r - 1][p - 1];
+    }
+    if (r <= p - 1) {
+      a11 = -1.0 / ndu[p][r];
+      d += a11 * ndu[r][p - 1];
+    }
+    ders[1][r] = d * first;
+    if (top < 2) continue;
+    d = 0.0;
+    if (r >= 2) d = (a10 / ndu[p - 1][r - 2]) * ndu[r - 2][p - 2];
+    if (r >= 1 && r <= p - 1) d += ((a11 - a10) / ndu[p - 1][r - 1]) * ndu[r - 1][p - 2];
+    if (r <= p - 2) d += (-a11 / ndu[p - 1][r]) * ndu[r][p - 2];
+    ders[2][r] = d * second;
+  }
+}
+
 }  // namespace linea::bspline

@@ -2,6 +2,7 @@
 // derivatives.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,16 @@ class KnotVector {
   using BasisTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
                                    max_degree + 1, max_degree + 1>;
   void basis_function_derivatives(int span, double t, int order, BasisTable& ders) const;
+
+  // Rows 0..2 of that table (the functions, their first and second
+  // derivatives), p + 1 columns used; rows min(order, degree) + 1 .. order
+  // are zero, rows above order are not touched.
+  using LowOrderBasis = std::array<std::array<double, max_degree + 1>, 3>;
+  // What surface evaluation needs (P, its first and second derivatives)
+  // without A2.3's general loops: the triangle of A2.2 and, for orders 1 and
+  // 2, A2.3's formulas written out, the same arithmetic in the same order, so
+  // the same values bit for bit. `order` is 0, 1 or 2.
+  void low_order_derivatives(int span, double t, int order, LowOrderBasis& ders) const;
 
  private:
   int degree_;
