@@ -28,18 +28,24 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   const double span = std::max(u_hi - u_lo, v_hi - v_lo);
   double u = std::isfinite(u0) ? std::clamp(u0, u_lo, u_hi) : u_lo;
   double v = std::isfinite(v0) ? std::clamp(v0, v_lo, v_hi) : v_lo;
-  // `at` is S(u, v) for the current (u, v): evaluate()'s position and
-  // point() are the same sums, so neither the start nor the result needs an
-  // evaluation of its own.
-  Vec3 at{};
+  // `sp` is the evaluation at the current (u, v): the first trial of every
+  // step is evaluated with its derivatives (evaluate()'s position and
+  // point() are the same sums, bit for bit), so when the full step is taken,
+  // as it is near a minimum, the next step needs no evaluation of its own;
+  // the halvings, rarely needed, take point() alone.
+  bspline::SurfacePoint sp = surface.evaluate(u, v);
+  Vec3 at = sp.position;
   double f = 0.0;
+  {
+    const Vec3 r0 = sub(at, query);
+    f = dot(r0, r0);
+  }
   bool converged = false;
+  bool stale = false;  // sp is not yet evaluated at a point reached by halving
   for (int iteration = 0; iteration < 100; ++iteration) {
-    const bspline::SurfacePoint sp = surface.evaluate(u, v);
-    if (iteration == 0) {
-      at = sp.position;
-      const Vec3 r0 = sub(at, query);
-      f = dot(r0, r0);
+    if (stale) {
+      sp = surface.evaluate(u, v);
+      stale = false;
     }
     const Vec3 r = sub(sp.position, query);
     const double gu = dot(sp.du, r), gv = dot(sp.dv, r);
@@ -70,16 +76,26 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
     for (int halving = 0; halving < 30; ++halving, scale *= 0.5) {
       const double un = std::clamp(u + scale * step_u, u_lo, u_hi);
       const double vn = std::clamp(v + scale * step_v, v_lo, v_hi);
-      const Vec3 pn = surface.point(un, vn);
-      const Vec3 rn = sub(pn, query);
+      bspline::SurfacePoint trial;
+      if (halving == 0) {
+        trial = surface.evaluate(un, vn);
+      } else {
+        trial.position = surface.point(un, vn);
+      }
+      const Vec3 rn = sub(trial.position, query);
       const double fn = dot(rn, rn);
       if (fn <= f) {
         const double change = std::abs(un - u) + std::abs(vn - v);
         u = un;
         v = vn;
         f = fn;
-        at = pn;
+        at = trial.position;
         moved = change > 1e-16 * span;
+        if (halving == 0) {
+          sp = trial;
+        } else {
+          stale = true;
+        }
         break;
       }
     }
