@@ -72,8 +72,9 @@ struct LineDeviation {
 // the last point round to the first) and projects each sample onto
 // `deformed`, starting Newton from the (u, v) interpolated between the two
 // points, which keeps it in the right valley and cheap. Newton stops once
-// its step is below 1e-12 of the domain (the distance is settled long
-// before round-off). With `previous` (a measurement of the same line on a
+// its step is below 1e-12 of the domain or can no longer lower the squared
+// distance by more than its rounding (the distance is settled long before
+// round-off). With `previous` (a measurement of the same line on a
 // nearby surface, e.g. the previous adaptive step) each sample starts from
 // the foot point interpolated between the previous samples around it
 // instead; where that Newton does not converge or ends on the domain

@@ -71,6 +71,23 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
       converged = true;
       break;
     }
+    if (settled > 0.0) {
+      // The step's predicted decrease of f = |S - query|^2 (-g . step, g
+      // the gradient of f / 2) against the rounding of f itself: S is a
+      // convex combination of control points, exact to a few ulps of the
+      // coordinates, so f is exact to about 2 |S - query| ulp(coordinates).
+      // Below that the distance can change by no more than the rounding of
+      // the coordinates, and trials only compare round-off (then halve
+      // down to nothing): the distance is settled.
+      const double decrease = -(gu * step_u + gv * step_v);
+      const double coordinates =
+          std::max({std::abs(at[0]), std::abs(at[1]), std::abs(at[2]), std::abs(query[0]),
+                    std::abs(query[1]), std::abs(query[2])});
+      if (decrease <= 32.0 * std::numeric_limits<double>::epsilon() * coordinates * std::sqrt(f)) {
+        converged = true;
+        break;
+      }
+    }
     double scale = 1.0;
     bool moved = false;
     for (int halving = 0; halving < 30; ++halving, scale *= 0.5) {

@@ -58,8 +58,12 @@ class ProjectionSeeds {
 // With settled > 0 Newton stops as soon as a step is below settled times the
 // larger domain extent instead of running down to round-off: the distance is
 // then exact to far better than that (it is flat at the minimum), at a
-// fraction of the evaluations. settled = 0 keeps every round-off step, which
-// the plan needs (its points on knot lines must land bit-for-bit).
+// fraction of the evaluations; it also stops once the step's predicted
+// decrease of the squared distance is below the rounding of the squared
+// distance itself (the distance is then settled to the rounding of the
+// coordinates, and trials would only halve against round-off). settled = 0
+// keeps every round-off step, which the plan needs (its points on knot
+// lines must land bit-for-bit).
 SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, const Vec3& query,
                                      double u0, double v0, double settled = 0.0);
 
