@@ -5,9 +5,11 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "core/charline/projection.h"
 #include "core/curves/polyline.h"
+#include "core/curves/vec3_ops.h"
 #include "core/error.h"
 
 namespace linea::charline {
@@ -26,14 +28,38 @@ const char* stop_reason_name(StopReason reason) {
 
 namespace {
 
+// curves::point_at_length(polyline, s) from the polyline's cumulative
+// lengths, computed once per measured line instead of once per sample: the
+// same arithmetic, so the same point.
+Vec3 point_at_length(const curves::Polyline& polyline, const std::vector<double>& lengths,
+                     double s) {
+  const double total = lengths.back();
+  const std::size_t segments = polyline.segment_count();
+  if (segments == 0 || total == 0.0) return polyline.points.front();
+  if (polyline.closed) {
+    s = std::fmod(s, total);
+    if (s < 0.0) s += total;
+  } else {
+    s = std::clamp(s, 0.0, total);
+  }
+  const auto it = std::upper_bound(lengths.begin() + 1, lengths.end(), s);
+  const std::size_t segment =
+      std::min<std::size_t>(static_cast<std::size_t>(it - lengths.begin()) - 1, segments - 1);
+  const double span = lengths[segment + 1] - lengths[segment];
+  const double t = span > 0.0 ? (s - lengths[segment]) / span : 0.0;
+  return curves::lerp(polyline.points[segment],
+                      polyline.points[(segment + 1) % polyline.points.size()], t);
+}
+
 // point_at_fraction(polyline, fraction) without the tangent (two more walks
 // along the polyline) and the checks (the plan made them): the same point
-// and fraction.
-LinePoint sample_at(const curves::Polyline& polyline, double total, double fraction) {
+// and fraction. `lengths` are the polyline's cumulative lengths.
+LinePoint sample_at(const curves::Polyline& polyline, const std::vector<double>& lengths,
+                    double fraction) {
   LinePoint sample;
   sample.fraction =
       polyline.closed ? fraction - std::floor(fraction) : std::clamp(fraction, 0.0, 1.0);
-  sample.point = curves::point_at_length(polyline, sample.fraction * total);
+  sample.point = point_at_length(polyline, lengths, sample.fraction * lengths.back());
   return sample;
 }
 
@@ -85,7 +111,11 @@ LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const P
   LineDeviation result;
   const std::size_t n = line.points.size();
   if (n == 0) return result;
-  const double total = curves::length(line.geometry);
+  if (line.geometry.points.empty()) {
+    throw Error(Status::invalid_argument, "line: point_at_length: the polyline has no points");
+  }
+  // length(geometry) is the last of them (the same sums).
+  const std::vector<double> lengths = curves::cumulative_lengths(line.geometry);
   const std::size_t intervals = line.geometry.closed ? n : n - 1;
   result.feet.reserve(intervals * static_cast<std::size_t>(samples_per_interval + 1));
   for (std::size_t a = 0; a < intervals; ++a) {
@@ -97,7 +127,7 @@ LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const P
     for (int s = 0; s <= samples_per_interval; ++s) {
       const double t = static_cast<double>(s) / samples_per_interval;
       const double fraction = fa + t * (fb - fa);
-      const LinePoint sample = sample_at(line.geometry, total, fraction);
+      const LinePoint sample = sample_at(line.geometry, lengths, fraction);
       const double cold_u = p.u + t * (q.u - p.u), cold_v = p.v + t * (q.v - p.v);
       double u0 = cold_u, v0 = cold_v;
       const bool warm = previous != nullptr &&
