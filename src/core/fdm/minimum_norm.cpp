@@ -175,7 +175,8 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
 
 std::optional<Eigen::VectorXd> well_conditioned_multipliers(
     const Eigen::MatrixXd& gram, const Eigen::VectorXd& g,
-    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram) {
+    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram,
+    double residual_target) {
   const Eigen::Index n_g = g.size();
   if (n_g == 0) return Eigen::VectorXd(0);
   // The row norms of J are the square roots of the Gram diagonal; a zero
@@ -236,6 +237,7 @@ std::optional<Eigen::VectorXd> well_conditioned_multipliers(
     if (!std::isfinite(size)) return std::nullopt;
     if (!(size < 0.5 * previous)) break;  // round-off floor reached
     previous = size;
+    if (size <= residual_target) break;  // as close as the caller needs
     mu += solve(r);
   }
   if (!mu.allFinite()) return std::nullopt;

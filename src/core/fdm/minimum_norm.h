@@ -48,7 +48,9 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
 // factored by a Cholesky, far less work than a QR of Jᵀ; `apply_gram`
 // (μ ↦ J (Jᵀ μ), through J itself) then refines μ until the residual
 // stops shrinking (corrected semi-normal equations), so the result is as
-// accurate as the QR's. Squaring J squares its condition number, so the
+// accurate as the QR's, or until it is at most `residual_target` (max |G −
+// J Jᵀ μ|, the linearised constraint residual the step leaves: below the
+// solver's tolerance more accuracy changes nothing; 0 refines to the end). Squaring J squares its condition number, so the
 // shortcut is only taken when the pivots and the factor's reciprocal
 // condition estimate are above `gram_rcond_floor` (1e-10: J's own condition
 // below about 1e5, orders of magnitude inside the QR's rank tolerance, so
@@ -59,6 +61,7 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
 inline constexpr double gram_rcond_floor = 1e-10;
 std::optional<Eigen::VectorXd> well_conditioned_multipliers(
     const Eigen::MatrixXd& gram, const Eigen::VectorXd& g,
-    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram);
+    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram,
+    double residual_target = 0.0);
 
 }  // namespace linea::fdm

@@ -34,6 +34,8 @@ class Responses {
 
   // The response of kept column k (nl entries) and the Gram entry yᵢᵀ yⱼ.
   auto response(int k) const { return y_.col(k); }
+  // All kept responses side by side (nl x size()), column k being response(k).
+  auto all() const { return y_.leftCols(count_); }
   double gram(int i, int j) const { return gram_(i, j); }
   int size() const { return count_; }
 

@@ -99,7 +99,8 @@ Eigen::MatrixXd expand_step(const CompressedJacobian& jac, const Eigen::VectorXd
 // (d_r · d_s) (Yᵀ Y)(w_r, w_s) and, with the multipliers μ,
 // ΔF = −Y Λ where Λ(w, c) = Σ over the rows r with w_r = w of d_r[c] μ_r.
 // Empty when well_conditioned_multipliers declines.
-Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Responses& responses) {
+Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Responses& responses,
+                          double residual_target) {
   const std::vector<int> columns = responses.columns_for(eq, lin.weights);
   const Eigen::Index n_g = lin.residuals.size();
   std::vector<int> kept(static_cast<std::size_t>(n_g));
@@ -116,33 +117,31 @@ Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Respo
       gram(s, r) = gram(r, s);
     }
   }
-  const Eigen::Index m = lin.weights.cols();
-  // Jᵀ μ = Y Λ(μ), nl x 3.
-  auto forces_of = [&](const Eigen::VectorXd& mu) {
-    Eigen::MatrixX3d lambda = Eigen::MatrixX3d::Zero(m, 3);
+  // Jᵀ μ = Y Λ(μ), nl x 3, with Y all kept responses and Λ's row k the sum
+  // of d_r μ_r over the rows r whose column is kept column k: one dense
+  // product instead of one outer product per column (a column no row uses
+  // has a zero row).
+  const auto y = responses.all();
+  auto lambda_of = [&](const Eigen::VectorXd& mu) {
+    Eigen::MatrixX3d lambda = Eigen::MatrixX3d::Zero(y.cols(), 3);
     for (Eigen::Index r = 0; r < n_g; ++r)
-      lambda.row(lin.weight_of_row[static_cast<std::size_t>(r)]) += mu(r) * lin.directions.row(r);
-    Eigen::MatrixXd f = Eigen::MatrixXd::Zero(eq.free_count(), 3);
-    for (Eigen::Index w = 0; w < m; ++w) {
-      if (lambda.row(w).isZero(0.0)) continue;
-      f.noalias() += responses.response(columns[static_cast<std::size_t>(w)]) * lambda.row(w);
-    }
-    return f;
+      lambda.row(kept[static_cast<std::size_t>(r)]) += mu(r) * lin.directions.row(r);
+    return lambda;
   };
-  // J (Jᵀ μ): row r is d_r · (y_{w_r}ᵀ Jᵀ μ).
+  auto forces_of = [&](const Eigen::VectorXd& mu) -> Eigen::MatrixXd {
+    return y * lambda_of(mu);
+  };
+  // J (Jᵀ μ): row r is d_r · (y_{w_r}ᵀ Jᵀ μ), all the y_kᵀ (Jᵀ μ) in one product.
   auto apply_gram = [&](const Eigen::VectorXd& mu) {
     const Eigen::MatrixXd f = forces_of(mu);
-    Eigen::MatrixX3d projected(m, 3);
-    for (Eigen::Index w = 0; w < m; ++w)
-      projected.row(w) = responses.response(columns[static_cast<std::size_t>(w)]).transpose() * f;
+    const Eigen::MatrixX3d projected = y.transpose() * f;
     Eigen::VectorXd out(n_g);
     for (Eigen::Index r = 0; r < n_g; ++r)
-      out(r) = lin.directions.row(r).dot(
-          projected.row(lin.weight_of_row[static_cast<std::size_t>(r)]));
+      out(r) = lin.directions.row(r).dot(projected.row(kept[static_cast<std::size_t>(r)]));
     return out;
   };
   const std::optional<Eigen::VectorXd> mu =
-      well_conditioned_multipliers(gram, lin.residuals, apply_gram);
+      well_conditioned_multipliers(gram, lin.residuals, apply_gram, residual_target);
   if (!mu) return {};
   return -forces_of(*mu);
 }
@@ -184,7 +183,9 @@ SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface&
   while (norm > result.tolerance && result.iterations < options.max_iterations) {
     const Eigen::Index unknowns = 3 * static_cast<Eigen::Index>(equilibrium.free_count());
     check_not_over_constrained(lin.residuals.size(), unknowns, constraints);
-    Eigen::MatrixXd df = gram_step(equilibrium, lin, responses);
+    // The step's own linearised residual need not be smaller than a
+    // hundredth of the tolerance the solve stops at.
+    Eigen::MatrixXd df = gram_step(equilibrium, lin, responses, 1e-2 * result.tolerance);
     if (df.size() == 0) {
       // Not clearly well conditioned: the rank-revealing route, which also
       // names dependent or unreachable constraints.
