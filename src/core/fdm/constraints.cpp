@@ -116,7 +116,7 @@ int ConstraintSet::add_tangency(double u, double v, const Plane& plane, std::str
   return add({ConstraintKind::tangency, u, v, {}, plane, 0.0, std::move(name)});
 }
 
-Linearisation ConstraintSet::linearise(const bspline::BSplineSurface& surface) const {
+Linearisation ConstraintSet::linearise_factored(const bspline::BSplineSurface& surface) const {
   const std::vector<Vec3>& x = surface.control_points();
   Linearisation out;
   out.residuals = Eigen::VectorXd::Zero(row_count());
@@ -180,7 +180,12 @@ Linearisation ConstraintSet::linearise(const bspline::BSplineSurface& surface) c
   const int nodes = static_cast<int>(x.size());
   out.weights.resize(nodes, columns);
   out.weights.setFromTriplets(weight_entries.begin(), weight_entries.end());
+  return out;
+}
 
+Linearisation ConstraintSet::linearise(const bspline::BSplineSurface& surface) const {
+  Linearisation out = linearise_factored(surface);
+  const int nodes = static_cast<int>(surface.control_points().size());
   // ∂G/∂x from the factored form: entry (r, 3k + c) = W(k, w_r) direction_r[c].
   std::vector<Eigen::Triplet<double>> entries;
   for (int r = 0; r < row_count(); ++r) {

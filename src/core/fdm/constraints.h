@@ -94,6 +94,9 @@ class ConstraintSet {
   std::string describe_row(int row) const;
 
   Linearisation linearise(const bspline::BSplineSurface& surface) const;
+  // The same without `jacobian` (left empty): the residuals and the factored
+  // form, all the solver uses.
+  Linearisation linearise_factored(const bspline::BSplineSurface& surface) const;
 
  private:
   int add(Constraint constraint);

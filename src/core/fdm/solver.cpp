@@ -178,7 +178,7 @@ SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface&
   result.tolerance = options.tolerance * (scale > 0.0 ? scale : 1.0);
 
   bspline::BSplineSurface current = surface;
-  Linearisation lin = constraints.linearise(current);
+  Linearisation lin = constraints.linearise_factored(current);
   double norm = max_abs(lin.residuals);
   while (norm > result.tolerance && result.iterations < options.max_iterations) {
     const Eigen::Index unknowns = 3 * static_cast<Eigen::Index>(equilibrium.free_count());
@@ -199,7 +199,7 @@ SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface&
     const Eigen::MatrixXd trial_xl = xl + equilibrium.apply_inverse(df);
     bspline::BSplineSurface trial =
         surface.with_control_points(equilibrium.scatter_free(original, trial_xl));
-    Linearisation trial_lin = constraints.linearise(trial);
+    Linearisation trial_lin = constraints.linearise_factored(trial);
     const double trial_norm = max_abs(trial_lin.residuals);
     ++result.iterations;
     if (!(trial_norm < norm)) break;  // round-off floor (or divergence): keep the better net
