@@ -143,6 +143,37 @@ std::vector<bool> fixed_outside_samples(const bspline::BSplineSurface& surface,
 
 namespace {
 
+// The bounding box of the area's vertices, widened by far more than the
+// rounding of inside()'s edge crossings: a point outside it is outside the
+// area (no edge's crossing lies beyond its row's side of the box, and a row
+// crosses a closed polygon an even number of times), so the even-odd test
+// need not run there.
+struct AreaBox {
+  ParamPoint lo{};
+  ParamPoint hi{};
+  bool contains(const ParamPoint& p) const {
+    return p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1];
+  }
+};
+
+AreaBox bounding_box(const ParamArea& area) {
+  AreaBox box{{area[0][0][0], area[0][0][1]}, {area[0][0][0], area[0][0][1]}};
+  for (const std::vector<ParamPoint>& polygon : area) {
+    for (const ParamPoint& p : polygon) {
+      for (int d = 0; d < 2; ++d) {
+        box.lo[d] = std::min(box.lo[d], p[d]);
+        box.hi[d] = std::max(box.hi[d], p[d]);
+      }
+    }
+  }
+  for (int d = 0; d < 2; ++d) {
+    const double margin = 1e-12 * (1.0 + std::max(std::abs(box.lo[d]), std::abs(box.hi[d])));
+    box.lo[d] -= margin;
+    box.hi[d] += margin;
+  }
+  return box;
+}
+
 std::vector<ParamPoint> sample_checked(const bspline::BSplineSurface& surface, const ParamArea& area,
                                        int samples_per_span) {
   if (samples_per_span < 1 || samples_per_span > 1000) {
@@ -153,6 +184,7 @@ std::vector<ParamPoint> sample_checked(const bspline::BSplineSurface& surface, c
   const std::vector<double> bv = breakpoints(surface.knots_v());
   const int n = samples_per_span;
   std::vector<ParamPoint> samples;
+  const AreaBox box = bounding_box(area);
   // Interior: a regular grid in each knot-span cell, kept where inside.
   for (std::size_t a = 0; a + 1 < bu.size(); ++a) {
     for (std::size_t b = 0; b + 1 < bv.size(); ++b) {
@@ -160,7 +192,7 @@ std::vector<ParamPoint> sample_checked(const bspline::BSplineSurface& surface, c
         for (int s = 0; s < n; ++s) {
           const ParamPoint p{bu[a] + (bu[a + 1] - bu[a]) * (r + 0.5) / n,
                              bv[b] + (bv[b + 1] - bv[b]) * (s + 0.5) / n};
-          if (inside_area(area, p)) samples.push_back(p);
+          if (box.contains(p) && inside_area(area, p)) samples.push_back(p);
         }
       }
     }
