@@ -11,6 +11,7 @@
 
 #include "core/bspline/bspline_surface.h"
 #include "core/bspline/knot_vector.h"
+#include "core/error.h"
 
 namespace {
 
@@ -154,6 +155,42 @@ TEST(LowOrderBasis, SurfaceEvaluationMatchesTheGeneralSums) {
         EXPECT_LE(gap(d3[2][0], e.duu), 1e-13 * (size(e.duu) + 1.0));
       }
     }
+  }
+}
+
+TEST(LowOrderBasis, RowSumsFinishTheSameEvaluation) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  std::uniform_real_distribution<double> any(0.0, 1.0);
+  for (const int p : {1, 3, 5}) {
+    const KnotVector ku(p, uneven_knots(p, p + 3, rng));
+    const KnotVector kv(3, uneven_knots(3, 6, rng));
+    std::vector<Vec3> net(static_cast<std::size_t>(ku.control_count() * kv.control_count()));
+    for (Vec3& x : net) x = {coordinate(rng), coordinate(rng), coordinate(rng)};
+    const BSplineSurface s(ku, kv, net);
+    for (int trial = 0; trial < 20; ++trial) {
+      const BSplineSurface::Basis bu = s.basis_u(any(rng));
+      const BSplineSurface::Basis bv = s.basis_v(any(rng));
+      const BSplineSurface::RowSums sums = s.row_sums(bu, bv.span);
+      const SurfacePoint a = s.evaluate(sums, bv);
+      const SurfacePoint b = s.evaluate(bu, bv);
+      EXPECT_EQ(a.position, b.position);
+      EXPECT_EQ(a.du, b.du);
+      EXPECT_EQ(a.dv, b.dv);
+      EXPECT_EQ(a.duu, b.duu);
+      EXPECT_EQ(a.duv, b.duv);
+      EXPECT_EQ(a.dvv, b.dvv);
+      EXPECT_EQ(s.try_gaussian(sums, bv), s.try_gaussian(bu, bv));
+    }
+    // Another span's basis, a span that does not exist, a rational surface.
+    const BSplineSurface::Basis b0 = s.basis_v(0.0);
+    const BSplineSurface::Basis b1 = s.basis_v(1.0);
+    ASSERT_NE(b0.span, b1.span);
+    const BSplineSurface::RowSums sums = s.row_sums(s.basis_u(0.5), b0.span);
+    EXPECT_THROW(s.evaluate(sums, b1), linea::Error);
+    EXPECT_THROW(s.row_sums(s.basis_u(0.5), 0), linea::Error);
+    const BSplineSurface rational(ku, kv, net, std::vector<double>(net.size(), 2.0));
+    EXPECT_THROW(rational.row_sums(rational.basis_u(0.5), b0.span), linea::Error);
   }
 }
 

@@ -211,18 +211,17 @@ void BSplineSurface::derivatives_into(double u, double v, int order, Vec3* skl) 
 namespace {
 
 // S and its derivatives up to Order (<= 2) of a polynomial surface:
-// row[k][s] = sum_r N^(k)_r(u) P(r, s), then skl[k][l] = sum_s N^(l)_s(v)
-// row[k][s]. `net` is the control point (span_u - p, span_v - q). Every sum
-// starts at 0 and adds in r (then s) order, as sum_derivatives does, so the
-// values are the same bit for bit; the pass over the control points serves
-// all orders k at once. Rows of nu, nv above the degree are zero, so their
-// sums are exactly 0.
+// row[k][s] = sum_r N^(k)_r(u) P(r, s) (u_sums), then skl[k][l] = sum_s
+// N^(l)_s(v) row[k][s] (v_sums). `net` is the control point (span_u - p,
+// span_v - q). Every sum starts at 0 and adds in r (then s) order, as
+// sum_derivatives does, so the values are the same bit for bit; the pass
+// over the control points serves all orders k at once. Rows of nu, nv above
+// the degree are zero, so their sums are exactly 0.
+using RowTable = double[3][max_degree + 1][3];
+
 template <int Order>
-void polynomial_sums(const Vec3* net, int count_v, int p, int q,
-                     const KnotVector::LowOrderBasis& nu, const KnotVector::LowOrderBasis& nv,
-                     Vec3* skl) {
-  constexpr std::size_t size = Order + 1;
-  double row[Order + 1][max_degree + 1][3];
+void u_sums(const Vec3* net, int count_v, int p, int q, const KnotVector::LowOrderBasis& nu,
+            RowTable& row) {
   for (int s = 0; s <= q; ++s) {
     double acc[Order + 1][3] = {};
     const Vec3* column = net + s;
@@ -241,6 +240,11 @@ void polynomial_sums(const Vec3* net, int count_v, int p, int q,
       row[k][s][2] = acc[k][2];
     }
   }
+}
+
+template <int Order>
+void v_sums(const RowTable& row, int q, const KnotVector::LowOrderBasis& nv, Vec3* skl) {
+  constexpr std::size_t size = Order + 1;
   for (int k = 0; k <= Order; ++k) {
     for (int l = 0; k + l <= Order; ++l) {
       double x = 0.0, y = 0.0, z = 0.0;
@@ -253,6 +257,26 @@ void polynomial_sums(const Vec3* net, int count_v, int p, int q,
       skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(l)] = {x, y, z};
     }
   }
+}
+
+template <int Order>
+void polynomial_sums(const Vec3* net, int count_v, int p, int q,
+                     const KnotVector::LowOrderBasis& nu, const KnotVector::LowOrderBasis& nv,
+                     Vec3* skl) {
+  RowTable row;
+  u_sums<Order>(net, count_v, p, q, nu, row);
+  v_sums<Order>(row, q, nv, skl);
+}
+
+SurfacePoint from_table(const std::array<Vec3, 9>& d) {
+  SurfacePoint s;
+  s.position = d[0];
+  s.du = d[3];
+  s.dv = d[1];
+  s.duu = d[6];
+  s.duv = d[4];
+  s.dvv = d[2];
+  return s;
 }
 
 // The rows of the general table that basis_function_derivatives would fill.
@@ -509,6 +533,38 @@ SurfacePoint BSplineSurface::evaluate(const Basis& bu, const Basis& bv) const {
 
 std::optional<double> BSplineSurface::try_gaussian(const Basis& bu, const Basis& bv) const {
   return gaussian_of(evaluate(bu, bv));
+}
+
+BSplineSurface::RowSums BSplineSurface::row_sums(const Basis& bu, int span_v) const {
+  if (is_rational()) {
+    throw Error(Status::invalid_argument,
+                "row_sums: a rational surface has no polynomial row sums; use evaluate(bu, bv)");
+  }
+  const int q = degree_v();
+  if (span_v < q || span_v >= count_v()) {
+    throw Error(Status::out_of_range, "span_v: " + std::to_string(span_v) + " is not a knot span");
+  }
+  RowSums sums;
+  sums.span_v = span_v;
+  u_sums<2>(points_.data() + index(bu.span - degree_u(), span_v - q), count_v(), degree_u(), q,
+            bu.n, sums.row);
+  return sums;
+}
+
+SurfacePoint BSplineSurface::evaluate(const RowSums& sums, const Basis& bv) const {
+  if (bv.span != sums.span_v) {
+    throw Error(Status::invalid_argument, "bv: its knot span " + std::to_string(bv.span) +
+                                              " is not the row sums' " +
+                                              std::to_string(sums.span_v));
+  }
+  std::array<Vec3, 9> d;
+  std::fill(d.begin(), d.end(), Vec3{0.0, 0.0, 0.0});
+  v_sums<2>(sums.row, degree_v(), bv.n, d.data());
+  return from_table(d);
+}
+
+std::optional<double> BSplineSurface::try_gaussian(const RowSums& sums, const Basis& bv) const {
+  return gaussian_of(evaluate(sums, bv));
 }
 
 

@@ -141,6 +141,22 @@ class BSplineSurface {
   SurfacePoint evaluate(const Basis& bu, const Basis& bv) const;
   std::optional<double> try_gaussian(const Basis& bu, const Basis& bv) const;
 
+  // On a polynomial surface the first half of evaluate(bu, bv): the sums
+  // over u of the control columns of one v knot span, which every sample
+  // of that u in that span shares (a grid row within a cell). evaluate(sums,
+  // bv) with bv in span_v finishes them: the same sums as evaluate(bu, bv),
+  // so the same result bit for bit. row_sums throws Error(invalid_argument)
+  // on a rational surface, Error(out_of_range) "span_v: ..." for a span that
+  // does not exist; evaluate throws Error(invalid_argument) "bv: ..." when
+  // bv is in another span.
+  struct RowSums {
+    int span_v = -1;
+    double row[3][max_degree + 1][3];
+  };
+  RowSums row_sums(const Basis& bu, int span_v) const;
+  SurfacePoint evaluate(const RowSums& sums, const Basis& bv) const;
+  std::optional<double> try_gaussian(const RowSums& sums, const Basis& bv) const;
+
  private:
   // derivatives() into skl[k * (order + 1) + l] (order + 1)^2 entries, the
   // intermediate tables on the stack up to order 2 (what point(), evaluate()

@@ -42,12 +42,26 @@ FeatureReport make_report(const bspline::BSplineSurface& deformed, const Feature
   // The interior samples lie on a grid: each u (each v) recurs along a
   // whole row (column), so its basis functions are computed once.
   std::unordered_map<double, bspline::BSplineSurface::Basis> basis_u, basis_v;
+  // Within a knot-span cell consecutive samples share u and the v span, so
+  // on a polynomial surface they share the sums over u as well.
+  const bool polynomial = !deformed.is_rational();
+  bspline::BSplineSurface::RowSums sums;
+  double sums_u = std::numeric_limits<double>::quiet_NaN();
   for (const fdm::ParamPoint& uv : fdm::sample_area(deformed, plan.area, samples_per_span)) {
     auto bu = basis_u.find(uv[0]);
     if (bu == basis_u.end()) bu = basis_u.emplace(uv[0], deformed.basis_u(uv[0])).first;
     auto bv = basis_v.find(uv[1]);
     if (bv == basis_v.end()) bv = basis_v.emplace(uv[1], deformed.basis_v(uv[1])).first;
-    const std::optional<double> k = deformed.try_gaussian(bu->second, bv->second);
+    std::optional<double> k;
+    if (polynomial) {
+      if (!(sums_u == uv[0]) || sums.span_v != bv->second.span) {
+        sums = deformed.row_sums(bu->second, bv->second.span);
+        sums_u = uv[0];
+      }
+      k = deformed.try_gaussian(sums, bv->second);
+    } else {
+      k = deformed.try_gaussian(bu->second, bv->second);
+    }
     if (!k) continue;  // a degenerate tangent plane
     k_min = std::min(k_min, *k);
     k_max = std::max(k_max, *k);
