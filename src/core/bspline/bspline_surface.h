@@ -132,7 +132,7 @@ class BSplineSurface {
   // basis, those of a column their v basis. Checks like evaluate().
   struct Basis {
     int span = 0;
-    KnotVector::BasisTable n;
+    KnotVector::LowOrderBasis n;
   };
   Basis basis_u(double u) const;
   Basis basis_v(double v) const;
@@ -141,12 +141,35 @@ class BSplineSurface {
   SurfacePoint evaluate(const Basis& bu, const Basis& bv) const;
   std::optional<double> try_gaussian(const Basis& bu, const Basis& bv) const;
 
+  // On a polynomial surface the first half of evaluate(bu, bv): the sums
+  // over u of the control columns of one v knot span, which every sample
+  // of that u in that span shares (a grid row within a cell). evaluate(sums,
+  // bv) with bv in span_v finishes them: the same sums as evaluate(bu, bv),
+  // so the same result bit for bit. row_sums throws Error(invalid_argument)
+  // on a rational surface, Error(out_of_range) "span_v: ..." for a span that
+  // does not exist; evaluate throws Error(invalid_argument) "bv: ..." when
+  // bv is in another span.
+  struct RowSums {
+    int span_v = -1;
+    double row[3][max_degree + 1][3];
+  };
+  RowSums row_sums(const Basis& bu, int span_v) const;
+  SurfacePoint evaluate(const RowSums& sums, const Basis& bv) const;
+  std::optional<double> try_gaussian(const RowSums& sums, const Basis& bv) const;
+
  private:
   // derivatives() into skl[k * (order + 1) + l] (order + 1)^2 entries, the
   // intermediate tables on the stack up to order 2 (what point(), evaluate()
   // and normals need), so a sample costs no heap allocation.
   void derivatives_into(double u, double v, int order, Vec3* skl) const;
-  // The sums of derivatives_into from the basis tables of (u, v).
+  // The sums of derivatives_into for order <= 2 from the low-order bases of
+  // (u, v): on a polynomial surface one pass over the (p + 1)(q + 1) control
+  // points for all orders at once.
+  void sum_low_order(int span_u, const KnotVector::LowOrderBasis& nu, int span_v,
+                     const KnotVector::LowOrderBasis& nv, int order, Vec3* skl) const;
+  // The sums of derivatives_into from the general basis tables of (u, v):
+  // any order, and the homogeneous sums and quotient rule of a rational
+  // surface.
   void sum_derivatives(int span_u, const KnotVector::BasisTable& nu, int span_v,
                        const KnotVector::BasisTable& nv, int order, Vec3* skl) const;
 
