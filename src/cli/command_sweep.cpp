@@ -195,9 +195,11 @@ int insert_and_write(const SweepOptions& o, nlohmann::ordered_json& report) {
   }
   record_edit(report, outcome);
   const linea_edit_summary& s = outcome.summary;
-  std::cout << o.feature_class << ": " << s.removed_vertex_count << " directrix vertices removed, "
+  // Removed vertices are the directrix's when the feature goes into the
+  // control mesh; at another level the level's whole mesh replaces it.
+  std::cout << o.feature_class << ": " << s.removed_vertex_count << " vertices removed, "
             << s.added_vertex_count << " added, " << s.influence_face_count
-            << " influence faces replaced (" << s.insert_ms << " ms)\n"
+            << " influence faces replaced at level " << s.insertion_level << " (" << s.insert_ms << " ms)\n"
             << "control mesh: " << s.vertices_after << " vertices, " << s.faces_after << " faces\n";
 
   const Stopwatch watch;

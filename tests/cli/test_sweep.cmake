@@ -15,7 +15,7 @@ set(tent "-0.3,0,0;-0.15,0,0.4;0.15,0,0.4;0.3,0,0")
 
 linea_check(insert ARGS sweep --input grid.obj --output rib.obj --class rib
   --directrix "${directrix}" --section "${tent}" --refine 0 --report rib.json
-  STDOUT "rib: ${n} directrix vertices removed" "wrote rib\\.obj" "wrote rib\\.json")
+  STDOUT "rib: ${n} vertices removed, [0-9]+ added, [0-9]+ influence faces replaced at level 0" "wrote rib\\.obj" "wrote rib\\.json")
 
 if(NOT EXISTS "${WORK_DIR}/rib.json" OR NOT EXISTS "${WORK_DIR}/rib.obj")
   linea_check_fail(files "rib.json or rib.obj was not written")
@@ -96,7 +96,7 @@ linea_check(cavity ARGS sweep -i grid.obj -o cavity.obj --class cavity --directr
 # A curve near row 3 is snapped onto that row's vertices 2..8.
 linea_check(curve ARGS sweep -i grid.obj -o curve.obj --class rib
   --directrix-curve "2.1,3.05,0.1;8,2.95,0.1" --snap-tolerance 0.4 --section "${tent}"
-  --report curve.json STDOUT "rib: 7 directrix vertices removed")
+  --report curve.json STDOUT "rib: 7 vertices removed")
 file(READ "${WORK_DIR}/curve.json" curve_report)
 string(JSON curve_removed GET "${curve_report}" removed_vertices)
 string(REGEX REPLACE "[][ \n]" "" curve_removed "${curve_removed}")
@@ -114,7 +114,7 @@ endif()
 # it goes in one level finer, along level 1's row 5, which the report says.
 linea_check(curve_finer ARGS sweep -i grid.obj -o finer.obj --class rib
   --directrix-curve "2,2.5,0;8,2.5,0" --snap-tolerance 0.2 --section "${tent}" --report finer.json
-  STDOUT "wrote finer\\.obj")
+  STDOUT "replaced at level 1 " "wrote finer\\.obj")
 file(READ "${WORK_DIR}/finer.json" finer_report)
 string(JSON finer_level GET "${finer_report}" insertion_level)
 if(NOT finer_level EQUAL 1)
