@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "capi/charline_edit.h"
 #include "capi/charline_request.h"
 #include "capi/handles.h"
 #include "capi/model_calls.h"
@@ -113,27 +114,10 @@ LINEA_API linea_status linea_bspline_feature_set_params(linea_bspline surface, s
   return guarded([&] {
     auto& handle = bspline_of(surface);
     require_charline(handle.model.entry(index), index);
-    const linea::capi::ReportLines lines = linea::capi::check_charline_report(report);
-    const linea::capi::CharlineRequest request = linea::capi::charline_request_of(params);
-    const std::size_t line_count = request.feature.targets.size() + 1 + request.feature.extra_limiting.size();
-    linea::capi::require_line_capacity(lines, line_count);
-    // Made (and registered) before the edit, so that nothing allocates once the surface has changed.
-    std::vector<linea_charline_line_report> per_line;
-    per_line.reserve(line_count);
-    linea::capi::PendingHandle<linea_diagnostics_t> list(
-        diagnostics ? std::make_unique<linea_diagnostics_t>() : nullptr, HandleKind::diagnostics);
-    std::vector<sweep::Diagnostic> found = handle.model.set_params(handle.surface, index, request.params);
-    if (!found.empty()) {
-      for (auto& d : found) d = linea::capi::charline_host_diagnostic(std::move(d));
-      const std::string message = linea::capi::charline_failure_message(found);
-      if (list.get()) list.get()->items = std::move(found);
-      list.publish(diagnostics);
-      throw Error(Status::invalid_argument, message);
-    }
-    const linea_charline_report filled =
-        linea::capi::charline_report_of(handle.model.applied(index).report, lines, per_line);
-    linea::capi::copy_charline_report(report, filled, per_line);
-    list.publish(diagnostics);
+    linea::capi::set_charline_params(
+        params, report, diagnostics, /*subdivision=*/false,
+        [&](const auto& given) { return handle.model.set_params(handle.surface, index, given); },
+        [&]() -> const auto& { return handle.model.applied(index).report; });
   });
 }
 
