@@ -367,7 +367,12 @@ std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current
   entries[index].params = params;
   entries[index].params.directrix.vertices.clear();
   const PendingDirectrix pending{index, params.directrix.vertices};
-  Regenerated regenerated = regenerate(std::move(entries), index, &pending);
+  return replace_entry(current, std::move(entries), index, &pending);
+}
+
+std::vector<sweep::Diagnostic> FeatureModel::replace_entry(subdiv::Surface& current, std::vector<Entry> entries,
+                                                           std::size_t index, const PendingDirectrix* pending) {
+  Regenerated regenerated = regenerate(std::move(entries), index, pending);
   const Applied& edited = regenerated.applied[index];
   if (edited.state == EntryState::failed) return edited.diagnostics;
   Step step;
@@ -440,20 +445,7 @@ std::vector<sweep::Diagnostic> FeatureModel::set_charline_params(subdiv::Surface
                                               kind_name(entries_[index].kind) + ", not a character line");
   std::vector<Entry> entries = entries_;
   entries[index].charline = params;
-  Regenerated regenerated = regenerate(std::move(entries), index);
-  const Applied& edited = regenerated.applied[index];
-  if (edited.state == EntryState::failed) return edited.diagnostics;
-  Step step;
-  step.kind = Step::Kind::replace;
-  step.index = index;
-  step.before = entries_[index];
-  step.after = regenerated.entries[index];
-  undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
-  commit(current, std::move(regenerated));
-  undo_.push_back(std::move(step));
-  redo_.clear();
-  last_edit_local_ = false;
-  return {};
+  return replace_entry(current, std::move(entries), index);
 }
 
 void FeatureModel::set_suppressed(subdiv::Surface& current, std::size_t index, bool suppressed) {

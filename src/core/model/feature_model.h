@@ -151,6 +151,11 @@ class FeatureModel {
   // `entries` equal entries_ before `first`; those are not re-applied.
   Regenerated regenerate(std::vector<Entry> entries, std::size_t first, const PendingDirectrix* pending = nullptr);
   void commit(subdiv::Surface& current, Regenerated regenerated);
+  // Regenerates `entries` (the history with entry `index` replaced) from
+  // `index` on and commits it as one undo step, unless the replaced entry
+  // fails: then nothing changes and its diagnostics are returned.
+  std::vector<sweep::Diagnostic> replace_entry(subdiv::Surface& current, std::vector<Entry> entries,
+                                               std::size_t index, const PendingDirectrix* pending = nullptr);
   void check_index(std::size_t index, const char* parameter) const;
   bool try_local_edit(subdiv::Surface& current, std::size_t index, const sweep::FeatureParams& params);
   std::vector<Entry> stepped(const Step& step, bool forward) const;
