@@ -68,6 +68,46 @@ void validate(int degree, const std::vector<double>& knots, const std::string& n
   }
 }
 
+// A2.2 in place: the p + 1 basis functions of degree p that are non-zero at
+// t in `span`, into n[0..p].
+void basis_functions_in_place(const double* knots, int span, int p, double t, double* n) {
+  double left[max_degree + 1];
+  double right[max_degree + 1];
+  n[0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - knots[span + 1 - j];
+    right[j] = knots[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      const double temp = n[r] / (right[r + 1] + left[j - r]);
+      n[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    n[j] = saved;
+  }
+}
+
+// A2.3's triangle: ndu[r][j] (r <= j) the basis functions of degree j and
+// ndu[j][r] (r < j) the knot differences; plain arrays, as the evaluation of
+// every sample runs through here.
+void basis_triangle(const double* knots, int span, int p, double t, double (*ndu)[max_degree + 1]) {
+  double left[max_degree + 1];
+  double right[max_degree + 1];
+  ndu[0][0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - knots[span + 1 - j];
+    right[j] = knots[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];
+      const double temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+}
+
 }  // namespace
 
 KnotVector::KnotVector(int degree, std::vector<double> knots, const std::string& name)
@@ -158,44 +198,14 @@ void KnotVector::basis_function_derivatives(int span, double t, int order, Basis
   if (top == 0) {
     // The functions alone (A2.2, in place): the same arithmetic as the
     // triangle below, without the table the derivatives need.
-    std::array<double, max_degree + 1> left{};
-    std::array<double, max_degree + 1> right{};
     std::array<double, max_degree + 1> n{};
-    n[0] = 1.0;
-    for (int j = 1; j <= p; ++j) {
-      left[j] = t - knots_[span + 1 - j];
-      right[j] = knots_[span + j] - t;
-      double saved = 0.0;
-      for (int r = 0; r < j; ++r) {
-        const double temp = n[r] / (right[r + 1] + left[j - r]);
-        n[r] = saved + right[r + 1] * temp;
-        saved = left[j - r] * temp;
-      }
-      n[j] = saved;
-    }
+    basis_functions_in_place(knots_.data(), span, p, t, n.data());
     for (int j = 0; j <= p; ++j) ders(0, j) = n[j];
     return;
   }
-  // ndu holds the basis functions (upper triangle) and the knot differences
-  // (lower triangle) of the triangular scheme; plain arrays, as the
-  // evaluation of every sample runs through here.
   constexpr int size = max_degree + 1;
   double ndu[size][size];
-  double left[size];
-  double right[size];
-  ndu[0][0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - knots_[span + 1 - j];
-    right[j] = knots_[span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
+  basis_triangle(knots_.data(), span, p, t, ndu);
   for (int j = 0; j <= p; ++j) ders(0, j) = ndu[j][p];
 
   double a[2][size];
@@ -238,41 +248,15 @@ void KnotVector::low_order_derivatives(int span, double t, int order, LowOrderBa
   const int top = std::min(asked, p);
   for (int k = top + 1; k <= asked; ++k) std::fill_n(ders[k].begin(), p + 1, 0.0);
   constexpr int size = max_degree + 1;
-  double left[size];
-  double right[size];
   if (top == 0) {
     // A2.2 in place, as basis_function_derivatives does for order 0.
-    double* n = ders[0].data();
-    n[0] = 1.0;
-    for (int j = 1; j <= p; ++j) {
-      left[j] = t - knots_[span + 1 - j];
-      right[j] = knots_[span + j] - t;
-      double saved = 0.0;
-      for (int r = 0; r < j; ++r) {
-        const double temp = n[r] / (right[r + 1] + left[j - r]);
-        n[r] = saved + right[r + 1] * temp;
-        saved = left[j - r] * temp;
-      }
-      n[j] = saved;
-    }
+    basis_functions_in_place(knots_.data(), span, p, t, ders[0].data());
     return;
   }
   // The triangle of basis_function_derivatives: the functions of degrees
   // p - 2, p - 1 and p (upper part) and the knot differences (lower part).
   double ndu[size][size];
-  ndu[0][0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - knots_[span + 1 - j];
-    right[j] = knots_[span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
+  basis_triangle(knots_.data(), span, p, t, ndu);
   for (int r = 0; r <= p; ++r) ders[0][r] = ndu[r][p];
   // A2.3's loop for k = 1 and 2 written out: its coefficients a_{k,j} are
   // a_{1,0} = 1 / (u_{i+p} - u_i) and a_{1,1} = -1 / (u_{i+p+1} - u_{i+1})
