@@ -108,6 +108,19 @@ std::string at_parameters(double u, double v) {
   return "(u, v) = (" + format_number(u) + ", " + format_number(v) + ")";
 }
 
+// The point and derivatives of a table in derivatives_into's order
+// (index 3 k + l holds S_{u^k v^l}).
+SurfacePoint from_table(const std::array<Vec3, 9>& d) {
+  SurfacePoint s;
+  s.position = d[0];
+  s.du = d[3];
+  s.dv = d[1];
+  s.duu = d[6];
+  s.duv = d[4];
+  s.dvv = d[2];
+  return s;
+}
+
 }  // namespace
 
 BSplineSurface::BSplineSurface(KnotVector knots_u, KnotVector knots_v,
@@ -147,14 +160,7 @@ Vec3 BSplineSurface::point(double u, double v) const {
 SurfacePoint BSplineSurface::evaluate(double u, double v) const {
   std::array<Vec3, 9> d;
   derivatives_into(u, v, 2, d.data());
-  SurfacePoint s;
-  s.position = d[0];
-  s.du = d[3];
-  s.dv = d[1];
-  s.duu = d[6];
-  s.duv = d[4];
-  s.dvv = d[2];
-  return s;
+  return from_table(d);
 }
 
 std::vector<std::vector<Vec3>> BSplineSurface::derivatives(double u, double v, int order) const {
@@ -266,17 +272,6 @@ void polynomial_sums(const Vec3* net, int count_v, int p, int q,
   RowTable row;
   u_sums<Order>(net, count_v, p, q, nu, row);
   v_sums<Order>(row, q, nv, skl);
-}
-
-SurfacePoint from_table(const std::array<Vec3, 9>& d) {
-  SurfacePoint s;
-  s.position = d[0];
-  s.du = d[3];
-  s.dv = d[1];
-  s.duu = d[6];
-  s.duv = d[4];
-  s.dvv = d[2];
-  return s;
 }
 
 // The rows of the general table that basis_function_derivatives would fill.
