@@ -516,14 +516,7 @@ BSplineSurface::Basis BSplineSurface::basis_v(double v) const {
 SurfacePoint BSplineSurface::evaluate(const Basis& bu, const Basis& bv) const {
   std::array<Vec3, 9> d;
   sum_low_order(bu.span, bu.n, bv.span, bv.n, 2, d.data());
-  SurfacePoint s;
-  s.position = d[0];
-  s.du = d[3];
-  s.dv = d[1];
-  s.duu = d[6];
-  s.duv = d[4];
-  s.dvv = d[2];
-  return s;
+  return from_table(d);
 }
 
 std::optional<double> BSplineSurface::try_gaussian(const Basis& bu, const Basis& bv) const {

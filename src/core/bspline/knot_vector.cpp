@@ -166,20 +166,7 @@ int KnotVector::find_span(double t, const char* parameter) const {
 std::vector<double> KnotVector::basis_functions(int span, double t) const {
   const int p = degree_;
   std::vector<double> n(static_cast<std::size_t>(p + 1), 0.0);
-  std::vector<double> left(static_cast<std::size_t>(p + 1), 0.0);
-  std::vector<double> right(static_cast<std::size_t>(p + 1), 0.0);
-  n[0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - knots_[span + 1 - j];
-    right[j] = knots_[span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      const double temp = n[r] / (right[r + 1] + left[j - r]);
-      n[r] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    n[j] = saved;
-  }
+  basis_functions_in_place(knots_.data(), span, p, t, n.data());
   return n;
 }
 
