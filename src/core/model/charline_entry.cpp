@@ -1,8 +1,6 @@
 // A recorded character line on a control mesh: solved on the surface as it stands, applied as vertex moves.
 #include "core/model/charline_entry.h"
 
-#include <algorithm>
-
 #include "core/error.h"
 #include "core/model/vertex_move.h"
 #include "core/subdiv_charline/subdiv_character_line.h"
@@ -41,20 +39,6 @@ CharlineSolution solve_charline(const subdiv::Surface& surface, const bspline_mo
   }
   solution.report = std::move(result.report);
   return solution;
-}
-
-mesh::TopologyEdit charline_edit(const subdiv::Surface& surface, const CharlineSolution& solution) {
-  const mesh::ControlMesh& mesh = surface.control_mesh();
-  mesh::TopologyEdit edit;
-  edit.vertices_before = edit.vertices_after = mesh.vertex_count();
-  edit.faces_before = edit.faces_after = mesh.face_count();
-  edit.removed_vertices = edit.added_vertices = solution.moved;
-  for (int32_t v : solution.moved)
-    edit.removed_faces.insert(edit.removed_faces.end(), mesh.vertex_faces(v).begin(), mesh.vertex_faces(v).end());
-  std::sort(edit.removed_faces.begin(), edit.removed_faces.end());
-  edit.removed_faces.erase(std::unique(edit.removed_faces.begin(), edit.removed_faces.end()), edit.removed_faces.end());
-  edit.added_faces = edit.removed_faces;
-  return edit;
 }
 
 void apply_charline_solution(subdiv::Surface& surface, const CharlineSolution& solution) {

@@ -27,9 +27,7 @@ struct CharlineSolution {
 // "surface: ..." for another scheme), and the solver's ("limiting.line: ...").
 CharlineSolution solve_charline(const subdiv::Surface& surface, const bspline_model::CharlineParams& params);
 
-// The edit an owner records for the solution: the moved vertices and their
-// faces, each replaced at its old index (as a control-point move records it).
-mesh::TopologyEdit charline_edit(const subdiv::Surface& surface, const CharlineSolution& solution);
+// Its edit for the history is model::moved_vertices_edit of `moved`.
 
 // Moves the solution's vertices (model::move_control_vertices: every index
 // stays, the refined levels are kept and updated only where they depend on

@@ -242,7 +242,7 @@ charline::FeatureReport FeatureModel::apply_character_line(subdiv::Surface& curr
   entry.charline = params;
   Entry undo_copy = entry;
   Applied applied;
-  applied.edit = charline_edit(current, solution);
+  applied.edit = moved_vertices_edit(current.control_mesh(), solution.moved);
   applied.report = solution.report;
   charline::FeatureReport report = solution.report;
   reserve_append(1);

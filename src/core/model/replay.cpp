@@ -93,7 +93,7 @@ Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry
         // Solved again on the surface as it now stands: an earlier edit may
         // have changed what lies under the lines.
         CharlineSolution solution = solve_charline(surface, entry.charline);
-        applied.edit = charline_edit(surface, solution);
+        applied.edit = moved_vertices_edit(surface.control_mesh(), solution.moved);
         apply_charline_solution(surface, solution);
         applied.report = std::move(solution.report);
         break;

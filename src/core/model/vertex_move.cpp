@@ -71,20 +71,26 @@ void move_control_vertices(subdiv::Surface& surface, const std::vector<int32_t>&
   surface.restore_refined_levels(std::move(levels), moved);
 }
 
+mesh::TopologyEdit moved_vertices_edit(const mesh::ControlMesh& mesh, const std::vector<int32_t>& vertices) {
+  mesh::TopologyEdit edit;
+  edit.vertices_before = edit.vertices_after = mesh.vertex_count();
+  edit.faces_before = edit.faces_after = mesh.face_count();
+  edit.removed_vertices = edit.added_vertices = vertices;
+  for (int32_t v : vertices)
+    edit.removed_faces.insert(edit.removed_faces.end(), mesh.vertex_faces(v).begin(), mesh.vertex_faces(v).end());
+  std::sort(edit.removed_faces.begin(), edit.removed_faces.end());
+  edit.removed_faces.erase(std::unique(edit.removed_faces.begin(), edit.removed_faces.end()), edit.removed_faces.end());
+  edit.added_faces = edit.removed_faces;
+  return edit;
+}
+
 mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position) {
   const mesh::ControlMesh& mesh = surface.control_mesh();
   if (vertex < 0 || static_cast<std::size_t>(vertex) >= mesh.vertex_count())
     throw Error(Status::out_of_range, "vertex: " + std::to_string(vertex) + " is not a control vertex (the mesh has " +
                                           std::to_string(mesh.vertex_count()) + ")");
-  // The edit an owner records: the vertex and its faces, each at its old
-  // index. Made first: once the vertex has moved nothing may fail.
-  mesh::TopologyEdit report;
-  report.vertices_before = report.vertices_after = mesh.vertex_count();
-  report.faces_before = report.faces_after = mesh.face_count();
-  report.removed_vertices = report.added_vertices = {vertex};
-  report.removed_faces = mesh.vertex_faces(vertex);
-  std::sort(report.removed_faces.begin(), report.removed_faces.end());
-  report.added_faces = report.removed_faces;
+  // Made first: once the vertex has moved nothing may fail.
+  mesh::TopologyEdit report = moved_vertices_edit(mesh, {vertex});
   move_control_vertices(surface, {vertex}, {position});
   return report;
 }

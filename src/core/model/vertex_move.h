@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/mesh/control_mesh.h"
 #include "core/subdiv/surface.h"
@@ -15,6 +16,10 @@ namespace linea::model {
 // recomputed (O(its neighbourhood) at each level). Throws
 // Error(out_of_range / invalid_argument) naming `vertex` or `position`.
 mesh::TopologyEdit move_control_vertex(subdiv::Surface& surface, int32_t vertex, const mesh::Point3& position);
+
+// The edit an owner records for moving `vertices` (distinct, in range): each
+// of them and each of their faces replaced at its old index. O(their faces).
+mesh::TopologyEdit moved_vertices_edit(const mesh::ControlMesh& mesh, const std::vector<int32_t>& vertices);
 
 // Moves several distinct vertices at once, the same way (O(their faces)).
 void move_control_vertices(subdiv::Surface& surface, const std::vector<int32_t>& vertices,
