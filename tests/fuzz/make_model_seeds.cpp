@@ -34,6 +34,30 @@ bool rib(linea_surface s, const int32_t* path, size_t count, linea_feature_class
   return linea_surface_insert_sweep(s, &p, nullptr, nullptr) == LINEA_OK;
 }
 
+// A closed polygon of `count` vertices on the circle about (cx, cy) on z = 0,
+// its first vertex repeated at the end, as flat xyz.
+std::vector<double> closed_circle(double cx, double cy, double radius, int count) {
+  std::vector<double> points;
+  for (int k = 0; k <= count; ++k) {
+    const double a = 2.0 * 3.14159265358979323846 * (k % count) / count;
+    points.insert(points.end(), {cx + radius * std::cos(a), cy + radius * std::sin(a), 0.0});
+  }
+  return points;
+}
+
+// A character line from the two-point `target` within `limiting`, with few points (a seed stays small).
+linea_charline_params small_line(const double* target, const std::vector<double>& limiting) {
+  linea_charline_params p;
+  linea_charline_params_init(&p);
+  p.target = target;
+  p.target_count = 2;
+  p.limiting = limiting.data();
+  p.limiting_count = limiting.size() / 3;
+  p.target_points = 4;
+  p.limiting_points = 12;
+  return p;
+}
+
 // A flat 10 x 10 cubic plate over [0, 1]^2 (control points at the Greville
 // abscissae of its clamped uniform knots) with a short lifted character line
 // and a moved control point (`lines` false: the plate alone, nothing recorded).
@@ -50,19 +74,8 @@ bool bspline_model(const std::string& path, bool lines) {
   bool ok = true;
   if (lines) {
     const double target[] = {0.4, 0.5, 0.05, 0.6, 0.5, 0.05};
-    std::vector<double> limiting;
-    for (int k = 0; k <= 16; ++k) {
-      const double a = 2.0 * 3.14159265358979323846 * (k % 16) / 16.0;
-      limiting.insert(limiting.end(), {0.5 + 0.3 * std::cos(a), 0.5 + 0.3 * std::sin(a), 0.0});
-    }
-    linea_charline_params p;
-    linea_charline_params_init(&p);
-    p.target = target;
-    p.target_count = 2;
-    p.limiting = limiting.data();
-    p.limiting_count = limiting.size() / 3;
-    p.target_points = 4;
-    p.limiting_points = 12;
+    const std::vector<double> limiting = closed_circle(0.5, 0.5, 0.3, 16);
+    linea_charline_params p = small_line(target, limiting);
     p.adaptive_epsilon = 0.0;
     p.knots_auto = 0;
     const double lifted[] = {0.0, 0.0, 0.1};
@@ -83,19 +96,8 @@ bool charline_model(const std::string& path) {
     return false;
   const int32_t row[] = {38, 39, 40, 41};
   const double target[] = {3.2, 3.6, 0.2, 4.8, 4.4, 0.4};
-  std::vector<double> limiting;
-  for (int k = 0; k <= 24; ++k) {
-    const double a = 2.0 * 3.14159265358979323846 * (k % 24) / 24.0;
-    limiting.insert(limiting.end(), {4.0 + 2.5 * std::cos(a), 4.0 + 2.5 * std::sin(a), 0.0});
-  }
-  linea_charline_params p;
-  linea_charline_params_init(&p);
-  p.target = target;
-  p.target_count = 2;
-  p.limiting = limiting.data();
-  p.limiting_count = limiting.size() / 3;
-  p.target_points = 4;
-  p.limiting_points = 12;
+  const std::vector<double> limiting = closed_circle(4.0, 4.0, 2.5, 24);
+  linea_charline_params p = small_line(target, limiting);
   p.max_steps = 0;
   const bool ok = rib(s, row, 4, LINEA_FEATURE_RIB) && linea_surface_apply_character_line(s, &p, nullptr) == LINEA_OK &&
                   linea_surface_save_model(s, path.c_str()) == LINEA_OK;
