@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/sweep/checks.h"
 #include "core/sweep/curve_snapping.h"
+#include "core/sweep/cut_insertion.h"
 #include "core/sweep/directrix_path.h"
 #include "core/sweep/feature_builder.h"
 #include "core/sweep/region_sweep.h"
@@ -46,7 +47,31 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
 
 // Level 0: the directrix curve snapped onto the control mesh's edges, the
 // checks, and the feature built as a local edit of the control mesh.
-PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const FeatureParams& given) {
+// A curve that did not snap, cut into the control mesh (cut_insertion.h);
+// false, with the reason in prepared.cut_refusal, when the cut is refused.
+bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, PreparedInsertion& prepared) {
+  if (params.scaling.behaviour == Behaviour::mixed) {
+    prepared.cut_refusal = "a mixed behaviour's portions start at positions of a path the stylist chose";
+    return false;
+  }
+  CutFeature cut = build_cut_feature(surface, params);
+  if (!cut.refused.empty()) {
+    const Diagnostic& why = cut.refused.front();
+    prepared.cut_refusal = why.parameter == "directrix_curve" ? why.message : why.parameter + ": " + why.message;
+    return false;
+  }
+  InsertionResult& result = prepared.result;
+  result.diagnostics.clear();
+  result.edit = surface.control_mesh().plan_region(cut.feature.edit);
+  result.influence_faces = cut.feature.influence_faces;
+  result.directrix = std::move(cut.directrix);
+  result.embedding = DirectrixEmbedding::cut;
+  prepared.region = std::move(cut.feature.edit);
+  return true;
+}
+
+PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const FeatureParams& given,
+                                          bool may_cut) {
   const auto start = std::chrono::steady_clock::now();
   PreparedInsertion prepared;
   InsertionResult& result = prepared.result;
@@ -58,10 +83,15 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
           params.directrix.snap_tolerance);
       params.directrix.vertices = snapped.vertices;
       params.directrix.closed = snapped.closed;
+      result.embedding = DirectrixEmbedding::snapped;
     } catch (const Error& error) {
       const std::string text = error.what();
       result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "directrix_curve",
                                     text.substr(text.find(": ") + 2)});
+      const bool malformed = !curve_snapping_problem({params.directrix.snap_curve, params.directrix.closed},
+                                                     params.directrix.snap_tolerance)
+                                  .empty();
+      if (may_cut && !malformed && prepare_cut(surface, params, prepared)) prepared.prepare_ms = elapsed_ms(start);
       return prepared;
     }
   }
@@ -93,7 +123,7 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
 // worked at (level n - k of the new control mesh, when it had been refined to n).
 // The new surface is made aside (the whole control mesh is replaced anyway, so
 // this costs no more): the commit only moves it in.
-PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const FeatureParams& params) {
+PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const FeatureParams& params, bool may_cut) {
   const int32_t k = params.insertion_level;
   const auto start = std::chrono::steady_clock::now();
   PreparedInsertion prepared;
@@ -109,7 +139,7 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
   at_level.insertion_level = 0;
   // Straight into level k's control mesh: the fallbacks to other levels are
   // the caller's (a curve refined again here would land at no level of `surface`).
-  PreparedInsertion inner_prepared = prepare_in_control_mesh(level, at_level);
+  PreparedInsertion inner_prepared = prepare_in_control_mesh(level, at_level, may_cut);
   if (!inner_prepared.result.diagnostics.empty()) return inner_prepared;
   commit_insertion(level, inner_prepared);
   InsertionResult& inner = inner_prepared.result;
@@ -117,6 +147,7 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
   result.influence_faces = inner.influence_faces;
   result.insertion_level = k;
   result.directrix = std::move(inner.directrix);
+  result.embedding = inner.embedding;
   result.section_loop = std::move(inner.section_loop);
   prepared.prepare_ms = elapsed_ms(start);
   return prepared;
@@ -134,7 +165,7 @@ bool only_too_wide(const std::vector<Diagnostic>& diagnostics) {
 // path does not have: it stays at level k. When no level holds the section,
 // level k's diagnostic is the answer.
 PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const FeatureParams& given) {
-  PreparedInsertion asked = prepare_at_level(surface, given);
+  PreparedInsertion asked = prepare_at_level(surface, given, true);
   if (!only_too_wide(asked.result.diagnostics) || given.scaling.behaviour == Behaviour::mixed) return asked;
   FeatureParams params = given;
   std::unique_ptr<subdiv::Surface> refined;  // the levels a vertex path is carried down through
@@ -152,7 +183,7 @@ PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const
       params.directrix.vertices = std::move(*coarser);
     }
     params.insertion_level = level;
-    PreparedInsertion attempt = prepare_at_level(surface, params);
+    PreparedInsertion attempt = prepare_at_level(surface, params, false);
     if (attempt.result.diagnostics.empty()) return attempt;
     if (!only_too_wide(attempt.result.diagnostics)) break;
   }
@@ -214,18 +245,24 @@ PreparedInsertion prepare_at_finer_level(const subdiv::Surface& surface, const F
   const int32_t asked = std::max(given.insertion_level, 0);
   Diagnostic& reason = refused.result.diagnostics.front();
   const std::string at_asked = " at level " + std::to_string(asked);
+  const std::string not_cut =
+      refused.cut_refusal.empty() ? "" : "; the mesh was not cut along it either (" + refused.cut_refusal + ")";
   if (given.scaling.behaviour == Behaviour::mixed) {
     reason.message += at_asked +
                       "; finer levels are not tried for a mixed behaviour, whose portions start at positions "
-                      "of the insertion level's path";
+                      "of the insertion level's path" +
+                      not_cut;
     return refused;
   }
   const CurveLevels levels = curve_levels(surface, asked);
   FeatureParams params = given;
   for (int32_t level = asked + 1; level <= levels.finest; ++level) {
     params.insertion_level = level;
-    PreparedInsertion attempt = prepare_at_level(surface, params);
-    if (attempt.result.diagnostics.empty()) return attempt;
+    PreparedInsertion attempt = prepare_at_level(surface, params, false);
+    if (attempt.result.diagnostics.empty()) {
+      attempt.result.embedding = DirectrixEmbedding::refined;
+      return attempt;
+    }
     if (!curve_did_not_snap(params, attempt.result.diagnostics)) {
       // The curve snapped here, but the feature does not fit this level.
       for (Diagnostic& d : attempt.result.diagnostics)
@@ -239,10 +276,21 @@ PreparedInsertion prepare_at_finer_level(const subdiv::Surface& surface, const F
   else
     reason.message += at_asked + ", nor at any finer level down to level " + std::to_string(levels.finest) + " (" +
                       levels.limit + ")";
+  reason.message += not_cut;
   return refused;
 }
 
 }  // namespace
+
+const char* embedding_name(DirectrixEmbedding embedding) {
+  switch (embedding) {
+    case DirectrixEmbedding::snapped: return "snapped";
+    case DirectrixEmbedding::cut: return "cut";
+    case DirectrixEmbedding::refined: return "refined";
+    case DirectrixEmbedding::vertex_path: break;
+  }
+  return "vertex_path";
+}
 
 subdiv::Surface level_surface(const subdiv::Surface& surface, int32_t level) {
   subdiv::Surface refined(surface);
@@ -267,8 +315,8 @@ mesh::TopologyEdit plan_replacement(const subdiv::Surface& surface, const mesh::
 
 PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& given) {
   const auto start = std::chrono::steady_clock::now();
-  PreparedInsertion prepared =
-      given.insertion_level > 0 ? prepare_at_fitting_level(surface, given) : prepare_in_control_mesh(surface, given);
+  PreparedInsertion prepared = given.insertion_level > 0 ? prepare_at_fitting_level(surface, given)
+                                                          : prepare_in_control_mesh(surface, given, true);
   if (!curve_did_not_snap(given, prepared.result.diagnostics)) return prepared;
   prepared = prepare_at_finer_level(surface, given, std::move(prepared));
   prepared.prepare_ms = elapsed_ms(start);  // the levels where the curve did not snap included

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/mesh/control_mesh.h"
@@ -13,12 +14,25 @@
 
 namespace linea::sweep {
 
+// How the directrix came to run along edges of the level the feature went into.
+enum class DirectrixEmbedding {
+  vertex_path,  // given as a vertex path (boss, pocket: the region's own loop)
+  snapped,      // a curve snapped onto an edge path within the tolerance
+  cut,          // a curve the mesh was cut along (curve_cut.h), in the same edit
+  refined,      // a curve snapped at a uniformly refined level (insertion_level says which)
+};
+// "vertex_path", "snapped", "cut", "refined".
+const char* embedding_name(DirectrixEmbedding embedding);
+
 struct InsertionResult {
   std::vector<Diagnostic> diagnostics;  // empty when the feature was inserted
   mesh::TopologyEdit edit;              // what changed in the control mesh
   std::size_t influence_faces = 0;      // faces of the directrix 1-ring replaced
   double insert_ms = 0.0;               // the construction and the edit, nothing else
-  std::vector<int32_t> directrix;       // the vertex path the feature was inserted along
+  // The vertex path the feature was inserted along. After a cut: in the
+  // cut mesh, whose t-th new vertex is vertices_before + t (all of them
+  // replaced by the feature's columns, so the edit reports none of them).
+  std::vector<int32_t> directrix;
   // Boss, pocket: the edge loop the closed section snapped onto, in indices
   // before the edit (the directrix above stays empty for them).
   std::vector<int32_t> section_loop;
@@ -26,6 +40,7 @@ struct InsertionResult {
   // the section was too wide for the asked level's 1-ring, or a finer one
   // when the directrix curve followed no edge path of the asked level.
   int32_t insertion_level = 0;
+  DirectrixEmbedding embedding = DirectrixEmbedding::vertex_path;
 };
 
 // A directrix curve that does not snap at the insertion level k is tried at
@@ -53,14 +68,18 @@ inline constexpr std::size_t max_curve_refinement_faces = std::size_t{1} << 20;
 // region inside it swept along the directrix curve (region_sweep.h).
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
 // an edge path first; result.directrix holds the path used. A curve that no
-// edge path of level k follows within the tolerance is inserted at the first
+// edge path of level k follows within the tolerance is cut into level k
+// (curve_cut.h: the faces it crosses are split along it, and the feature
+// inserted along the cut, as one local edit of level k), unless its
+// behaviour is mixed. When the cut is refused, the curve is inserted at the
 // finer level whose edges do (the whole surface refined uniformly, within the
 // limits above), refined back to the density the surface was refined to;
 // result.insertion_level says which. The curve's level wins over the
 // section's: a section too wide for that level's ring is refused (the
 // coarser levels hold no path along the curve), and a mixed behaviour is not
 // refined. A curve that snaps at no level tried is refused naming
-// directrix_curve, with the finest level tried.
+// directrix_curve, with the finest level tried and why the cut was refused.
+// result.embedding says which of these embedded the directrix.
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
 
 // Level `level` of `surface` as a surface of its own: that level's mesh
@@ -85,6 +104,7 @@ struct PreparedInsertion {
   mesh::RegionEdit region;  // level 0: the local edit the commit applies
   std::unique_ptr<subdiv::Surface> replacement;  // level k: the whole new surface, made aside
   double prepare_ms = 0.0;
+  std::string cut_refusal;  // why the curve was not cut into the asked level, when it was not
 };
 PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& params);
 // `prepared` must hold no diagnostics. Sets prepared.result.insert_ms.
