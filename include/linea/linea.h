@@ -440,7 +440,14 @@ typedef struct linea_edit_summary {
   size_t influence_face_count;    /**< Faces of the directrix 1-ring replaced. */
   double insert_ms;               /**< Time of the insertion alone, in milliseconds. */
   int32_t insertion_level;        /**< The level the feature went into: the one asked for, a coarser one whose 1-ring holds a section too wide for it, or a finer one where a directrix curve found an edge path. */
+  int32_t directrix_embedding;    /**< How the directrix came to run along edges at that level: one of LINEA_DIRECTRIX_* (0 for an edit that is no sweep insertion). Filled when struct_size covers it. */
 } linea_edit_summary;
+
+/** linea_edit_summary::directrix_embedding values. */
+#define LINEA_DIRECTRIX_VERTEX_PATH 1 /**< Given as a vertex path (boss, pocket: the region's loop). */
+#define LINEA_DIRECTRIX_SNAPPED 2     /**< A curve snapped onto an edge path within the tolerance. */
+#define LINEA_DIRECTRIX_CUT 3         /**< A curve the insertion level's mesh was cut along, in the same edit. */
+#define LINEA_DIRECTRIX_REFINED 4     /**< A curve snapped at a uniformly refined level (insertion_level). */
 
 /** Checks a feature's parameters against a surface without changing it.
  * @param surface the surface.

@@ -49,6 +49,7 @@ LINEA_API linea_status linea_edit_get_summary(linea_edit edit, linea_edit_summar
     s.influence_face_count = e.influence_faces;
     s.insert_ms = e.insert_ms;
     s.insertion_level = e.insertion_level;
+    s.directrix_embedding = e.directrix_embedding;
     linea::capi::copy_out(summary, s);
   });
 }

@@ -65,6 +65,7 @@ struct linea_edit_t {
   std::size_t influence_faces = 0;
   double insert_ms = 0.0;
   int32_t insertion_level = 0;
+  int32_t directrix_embedding = 0;  // a LINEA_DIRECTRIX_* value, 0 when the edit is no sweep insertion
 };
 
 namespace linea::capi {

@@ -34,6 +34,16 @@ void publish_diagnostics(std::vector<sweep::Diagnostic> items, linea_diagnostics
 // The edit handle of one insertion, made from the prepared insertion before
 // the surface changes: the edit as it will be, with the positions and loops
 // of what it adds. The commit only sets the time.
+int32_t directrix_embedding(sweep::DirectrixEmbedding embedding) {
+  switch (embedding) {
+    case sweep::DirectrixEmbedding::snapped: return LINEA_DIRECTRIX_SNAPPED;
+    case sweep::DirectrixEmbedding::cut: return LINEA_DIRECTRIX_CUT;
+    case sweep::DirectrixEmbedding::refined: return LINEA_DIRECTRIX_REFINED;
+    case sweep::DirectrixEmbedding::vertex_path: break;
+  }
+  return LINEA_DIRECTRIX_VERTEX_PATH;
+}
+
 std::unique_ptr<linea_edit_t> make_edit(const sweep::InsertionResult& result, sweep::AddedGeometry added) {
   auto edit = std::make_unique<linea_edit_t>();
   edit->edit = result.edit;
@@ -42,6 +52,7 @@ std::unique_ptr<linea_edit_t> make_edit(const sweep::InsertionResult& result, sw
   edit->influence_faces = result.influence_faces;
   edit->insert_ms = result.insert_ms;
   edit->insertion_level = result.insertion_level;
+  edit->directrix_embedding = directrix_embedding(result.embedding);
   return edit;
 }
 

@@ -152,9 +152,31 @@ nlohmann::ordered_json initial_report(const SweepOptions& o) {
           {"influence_faces", 0},
           {"insert_ms", nullptr},
           {"insertion_level", nullptr},
+          {"directrix_embedding", nullptr},
           {"refine_level", o.refine},
           {"output_vertices", nullptr},
           {"output_faces", nullptr}};
+}
+
+// The report's word for linea_edit_summary::directrix_embedding.
+const char* embedding_name(int32_t embedding) {
+  switch (embedding) {
+    case LINEA_DIRECTRIX_SNAPPED: return "snapped";
+    case LINEA_DIRECTRIX_CUT: return "cut";
+    case LINEA_DIRECTRIX_REFINED: return "refined";
+    default: return "vertex_path";
+  }
+}
+
+// How the stylist's directrix was laid onto edges of the insertion level, for the summary.
+std::string embedding_sentence(const linea_edit_summary& s) {
+  const std::string level = std::to_string(s.insertion_level);
+  switch (s.directrix_embedding) {
+    case LINEA_DIRECTRIX_SNAPPED: return "directrix: the curve snapped onto edges of level " + level;
+    case LINEA_DIRECTRIX_CUT: return "directrix: level " + level + " cut along the curve";
+    case LINEA_DIRECTRIX_REFINED: return "directrix: the curve snapped onto edges of level " + level + " (the surface refined to it)";
+    default: return "directrix: the vertex path given";
+  }
 }
 
 void record_edit(nlohmann::ordered_json& report, const SweepOutcome& outcome) {
@@ -171,6 +193,7 @@ void record_edit(nlohmann::ordered_json& report, const SweepOutcome& outcome) {
   report["influence_faces"] = s.influence_face_count;
   report["insert_ms"] = s.insert_ms;
   report["insertion_level"] = s.insertion_level;
+  report["directrix_embedding"] = embedding_name(s.directrix_embedding);
 }
 
 // Everything but the report file; returns the exit status, throws on runtime failures.
@@ -200,6 +223,7 @@ int insert_and_write(const SweepOptions& o, nlohmann::ordered_json& report) {
   std::cout << o.feature_class << ": " << s.removed_vertex_count << " vertices removed, "
             << s.added_vertex_count << " added, " << s.influence_face_count
             << " influence faces replaced at level " << s.insertion_level << " (" << s.insert_ms << " ms)\n"
+            << embedding_sentence(s) << "\n"
             << "control mesh: " << s.vertices_after << " vertices, " << s.faces_after << " faces\n";
 
   const Stopwatch watch;

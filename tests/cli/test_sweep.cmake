@@ -19,7 +19,26 @@ linea_check(insert ARGS sweep --input grid.obj --output rib.obj --class rib
 
 if(NOT EXISTS "${WORK_DIR}/rib.json" OR NOT EXISTS "${WORK_DIR}/rib.obj")
   linea_check_fail(files "rib.json or rib.obj was not written")
-  linea_check_finish()
+  # A slanted curve from (1, 1) to (7, 3) follows no edge path of the control
+# mesh, nor of level 1: the control mesh is cut along it, which the report
+# says, and only the path's own vertices (1, 1), (4, 2) and (7, 3) are removed.
+linea_check(curve_cut ARGS sweep -i grid.obj -o cut.obj --class rib
+  --directrix-curve "1,1,0;7,3,0" --snap-tolerance 0.2 --section "-0.1,0,0;-0.05,0,0.1;0.05,0,0.1;0.1,0,0"
+  --report cut.json STDOUT "replaced at level 0 " "directrix: level 0 cut along the curve" "wrote cut\\.obj")
+file(READ "${WORK_DIR}/cut.json" cut_report)
+string(JSON cut_embedding GET "${cut_report}" directrix_embedding)
+string(JSON cut_level GET "${cut_report}" insertion_level)
+string(JSON cut_removed GET "${cut_report}" removed_vertices)
+string(REGEX REPLACE "[][ \n]" "" cut_removed "${cut_removed}")
+if(NOT cut_embedding STREQUAL "cut" OR NOT cut_level EQUAL 0 OR NOT cut_removed STREQUAL "12,26,40")
+  linea_check_fail(curve_cut_report "embedding ${cut_embedding} at level ${cut_level}, removed ${cut_removed}; expected cut at level 0, removed 12,26,40")
+endif()
+string(JSON finer_embedding GET "${finer_report}" directrix_embedding)
+if(NOT finer_embedding STREQUAL "refined")
+  linea_check_fail(curve_finer_embedding "directrix_embedding ${finer_embedding}, expected refined")
+endif()
+
+linea_check_finish()
 endif()
 file(READ "${WORK_DIR}/rib.json" report)
 string(JSON status ERROR_VARIABLE json_error GET "${report}" status)
@@ -119,6 +138,25 @@ file(READ "${WORK_DIR}/finer.json" finer_report)
 string(JSON finer_level GET "${finer_report}" insertion_level)
 if(NOT finer_level EQUAL 1)
   linea_check_fail(curve_finer_level "insertion_level ${finer_level}, expected 1")
+endif()
+
+# A slanted curve from (1, 1) to (7, 3) follows no edge path of the control
+# mesh, nor of level 1: the control mesh is cut along it, which the report
+# says, and only the path's own vertices (1, 1), (4, 2) and (7, 3) are removed.
+linea_check(curve_cut ARGS sweep -i grid.obj -o cut.obj --class rib
+  --directrix-curve "1,1,0;7,3,0" --snap-tolerance 0.2 --section "-0.1,0,0;-0.05,0,0.1;0.05,0,0.1;0.1,0,0"
+  --report cut.json STDOUT "replaced at level 0 " "directrix: level 0 cut along the curve" "wrote cut\\.obj")
+file(READ "${WORK_DIR}/cut.json" cut_report)
+string(JSON cut_embedding GET "${cut_report}" directrix_embedding)
+string(JSON cut_level GET "${cut_report}" insertion_level)
+string(JSON cut_removed GET "${cut_report}" removed_vertices)
+string(REGEX REPLACE "[][ \n]" "" cut_removed "${cut_removed}")
+if(NOT cut_embedding STREQUAL "cut" OR NOT cut_level EQUAL 0 OR NOT cut_removed STREQUAL "12,26,40")
+  linea_check_fail(curve_cut_report "embedding ${cut_embedding} at level ${cut_level}, removed ${cut_removed}; expected cut at level 0, removed 12,26,40")
+endif()
+string(JSON finer_embedding GET "${finer_report}" directrix_embedding)
+if(NOT finer_embedding STREQUAL "refined")
+  linea_check_fail(curve_finer_embedding "directrix_embedding ${finer_embedding}, expected refined")
 endif()
 
 linea_check_finish()
