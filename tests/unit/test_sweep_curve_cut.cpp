@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/model/feature_model.h"
 #include "core/subdiv/surface.h"
 #include "core/subdiv/vec3.h"
 #include "core/sweep/curve_cut.h"
@@ -257,6 +258,34 @@ TEST(SweepCurveCut, TheCutIsDeterministic) {
   EXPECT_EQ(x.face_sizes, y.face_sizes);
   EXPECT_EQ(x.face_vertices, y.face_vertices);
   EXPECT_EQ(a.directrix, b.directrix);
+}
+
+TEST(SweepCurveCut, TheFeatureModelCutsAgainWhenItRegenerates) {
+  // A rib along row 4, then the cut rib, then suppressing and restoring the
+  // first: the model replays the cut from the stored curve.
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(slant_nx, slant_ny)), {});
+  model::FeatureModel model;
+  FeatureParams row = rib_on_curve({}, 0.0);
+  row.directrix.vertices = {4 * 12 + 1, 4 * 12 + 2, 4 * 12 + 3};
+  ASSERT_TRUE(model.insert_sweep(surface, row).diagnostics.empty());
+  const mesh::MeshData with_row = surface.control_mesh().to_mesh_data();
+  const InsertionResult cut = model.insert_sweep(surface, rib_on_curve(slant, 0.2));
+  ASSERT_TRUE(cut.diagnostics.empty()) << to_string(cut.diagnostics.front());
+  EXPECT_EQ(cut.embedding, DirectrixEmbedding::cut);
+  const mesh::MeshData both = surface.control_mesh().to_mesh_data();
+  model.set_suppressed(surface, 0, true);
+  EXPECT_EQ(model.applied(1).state, model::EntryState::active);
+  EXPECT_EQ(surface.control_mesh().vertex_count(), 72u - 4 + 40);  // the grid with the cut rib alone
+  model.set_suppressed(surface, 0, false);
+  const mesh::MeshData again = surface.control_mesh().to_mesh_data();
+  EXPECT_EQ(again.positions, both.positions);
+  EXPECT_EQ(again.face_sizes, both.face_sizes);
+  EXPECT_EQ(again.face_vertices, both.face_vertices);
+  model.undo(surface);
+  model.undo(surface);
+  model.undo(surface);  // the cut rib: the surface with the row alone
+  EXPECT_EQ(surface.control_mesh().to_mesh_data().positions, with_row.positions);
+  EXPECT_EQ(surface.control_mesh().to_mesh_data().face_vertices, with_row.face_vertices);
 }
 
 TEST(SweepCurveCut, AnAskedLevelIsCutThere) {
