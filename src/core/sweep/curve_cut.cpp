@@ -58,26 +58,12 @@ Vec3 unit_face_normal(const mesh::ControlMesh& mesh, int32_t f) {
   return length > 0.0 ? curves::scale(n, 1.0 / length) : n;
 }
 
-int32_t nearest_vertex(const mesh::ControlMesh& mesh, const Vec3& p) {
-  int32_t best = -1;
-  double best_distance = INFINITY;
-  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
-    if (mesh.is_isolated(v)) continue;
-    const double d = curves::distance(mesh.position(v), p);
-    if (d < best_distance) {
-      best_distance = d;
-      best = v;
-    }
-  }
-  return best;
-}
-
 class CurveWalk {
  public:
   CurveWalk(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance)
       : mesh_(mesh), curve_(curve), tolerance_(tolerance), base_(static_cast<int32_t>(mesh.vertex_count())) {}
 
-  CurveCut run();
+  CurveCut run(const CurveEnds& ends);
 
  private:
   // The first crossing after `from` of the curve with an edge of face f,
@@ -221,14 +207,14 @@ mesh::RegionEdit CurveWalk::pieces() const {
   return edit;
 }
 
-CurveCut CurveWalk::run() {
+CurveCut CurveWalk::run(const CurveEnds& ends) {
   const Vec3& first = curve_.points.front();
   const Vec3& last = curve_.closed ? first : curve_.points.back();
-  start_ = nearest_vertex(mesh_, first);
+  start_ = ends.start;
   if (start_ < 0 || curves::distance(mesh_.position(start_), first) > tolerance_)
     refuse("no mesh vertex lies within the tolerance of the curve's start, where a cut would begin");
-  const int32_t end = nearest_vertex(mesh_, last);
-  if (curves::distance(mesh_.position(end), last) > tolerance_)
+  const int32_t end = ends.end;
+  if (end < 0 || curves::distance(mesh_.position(end), last) > tolerance_)
     refuse("no mesh vertex lies within the tolerance of the curve's end, where a cut would end");
   if (!curve_.closed && end == start_) refuse("the curve starts and ends at the same mesh vertex; mark it closed");
 
@@ -308,7 +294,13 @@ CurveCut CurveWalk::run() {
 }  // namespace
 
 CurveCut cut_along_curve(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance) {
-  return CurveWalk(mesh, curve, tolerance).run();
+  return cut_along_curve(mesh, curve, tolerance, nearest_curve_ends(mesh, curve));
+}
+
+CurveCut cut_along_curve(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance,
+                         const CurveEnds& ends) {
+  if (curve.points.size() < 2) refuse("a curve needs at least 2 points");
+  return CurveWalk(mesh, curve, tolerance).run(ends);
 }
 
 }  // namespace linea::sweep

@@ -7,6 +7,7 @@
 #include "core/curves/polyline.h"
 #include "core/mesh/control_mesh.h"
 #include "core/mesh/region_edit.h"
+#include "core/sweep/curve_snapping.h"
 
 namespace linea::sweep {
 
@@ -46,5 +47,9 @@ struct CurveCut {
 // crosses is creased or a face it crosses is a hole.
 // The cost follows the curve, apart from finding the vertex nearest each end.
 CurveCut cut_along_curve(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance);
+// The same from the curve's end vertices, found already (nearest_curve_ends):
+// then the cost follows the curve alone.
+CurveCut cut_along_curve(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance,
+                         const CurveEnds& ends);
 
 }  // namespace linea::sweep

@@ -107,17 +107,55 @@ std::string curve_snapping_problem(const curves::Polyline& curve, double toleran
   return {};
 }
 
+CurveEnds nearest_curve_ends(const mesh::ControlMesh& mesh, const curves::Polyline& curve) {
+  CurveEnds ends;
+  if (curve.points.empty()) return ends;
+  const Vec3& first = curve.points.front();
+  const Vec3& last = curve.points.back();
+  // Squared distances, and the isolation test only for a vertex that comes
+  // closer: the pass reads the positions alone.
+  auto squared = [](const Vec3& a, const Vec3& b) {
+    const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+    return x * x + y * y + z * z;
+  };
+  double to_start = INFINITY, to_end = INFINITY;
+  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
+    const Vec3& p = mesh.position(v);
+    const double s = squared(p, first);
+    const double e = curve.closed ? INFINITY : squared(p, last);
+    if (!(s < to_start) && !(e < to_end)) continue;
+    if (mesh.is_isolated(v)) continue;
+    if (s < to_start) {
+      to_start = s;
+      ends.start = v;
+    }
+    if (e < to_end) {
+      to_end = e;
+      ends.end = v;
+    }
+  }
+  if (curve.closed) ends.end = ends.start;
+  return ends;
+}
+
 SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve,
                                 double tolerance) {
   const std::string problem = curve_snapping_problem(curve, tolerance);
   if (!problem.empty()) refuse(problem);
+  return snap_curve_to_edges(mesh, curve, tolerance, nearest_curve_ends(mesh, curve));
+}
+
+SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance,
+                                const CurveEnds& ends) {
+  const std::string problem = curve_snapping_problem(curve, tolerance);
+  if (!problem.empty()) refuse(problem);
   SnappedPath snapped;
   snapped.closed = curve.closed;
-  const int32_t start = nearest_vertex(mesh, curve.points.front());
+  const int32_t start = ends.start;
   if (start < 0 || curves::distance(mesh.position(start), curve.points.front()) > tolerance)
     refuse("no mesh vertex lies within the tolerance of the curve's start");
   if (!curve.closed) {
-    const int32_t end = nearest_vertex(mesh, curve.points.back());
+    const int32_t end = ends.end;
     if (curves::distance(mesh.position(end), curve.points.back()) > tolerance)
       refuse("no mesh vertex lies within the tolerance of the curve's end");
     if (end == start) refuse("the curve starts and ends at the same mesh vertex; mark it closed");

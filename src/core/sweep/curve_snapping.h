@@ -24,6 +24,14 @@ struct SnappedPath {
 // such a problem that does not snap may snap onto a finer mesh.
 std::string curve_snapping_problem(const curves::Polyline& curve, double tolerance);
 
+// The mesh vertices nearest the curve's first and last points (for a
+// closed curve both are the first's), found in one pass over the vertices:
+// the one step of snapping and cutting whose cost is the mesh's, not the curve's.
+struct CurveEnds {
+  int32_t start = -1, end = -1;
+};
+CurveEnds nearest_curve_ends(const mesh::ControlMesh& mesh, const curves::Polyline& curve);
+
 // The shortest path of mesh edges whose vertices all lie within `tolerance`
 // of the curve, from the vertex nearest the curve's start to the vertex
 // nearest its end (a closed curve is walked in two halves). The search
@@ -33,5 +41,8 @@ std::string curve_snapping_problem(const curves::Polyline& curve, double toleran
 // than the tolerance from every edge path) or curve_snapping_problem names one.
 SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve,
                                 double tolerance);
+// The same from the curve's end vertices, found already.
+SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance,
+                                const CurveEnds& ends);
 
 }  // namespace linea::sweep

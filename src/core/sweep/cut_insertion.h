@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/subdiv/surface.h"
+#include "core/sweep/curve_snapping.h"
 #include "core/sweep/diagnostic.h"
 #include "core/sweep/feature_builder.h"
 #include "core/sweep/feature_params.h"
@@ -28,7 +29,8 @@ struct CutFeature {
 // edit. The checks and the construction run on a copy of the crossed faces
 // and three rings of faces around them, cut: everything the feature's 1-ring
 // and the surface normals at the directrix see, so the cost follows the
-// curve, not the mesh. Changes nothing.
-CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params);
+// curve, not the mesh. `ends` are the curve's end vertices (nearest_curve_ends).
+// Changes nothing.
+CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params, const CurveEnds& ends);
 
 }  // namespace linea::sweep

@@ -49,12 +49,13 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
 // checks, and the feature built as a local edit of the control mesh.
 // A curve that did not snap, cut into the control mesh (cut_insertion.h);
 // false, with the reason in prepared.cut_refusal, when the cut is refused.
-bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, PreparedInsertion& prepared) {
+bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, const CurveEnds& ends,
+                 PreparedInsertion& prepared) {
   if (params.scaling.behaviour == Behaviour::mixed) {
     prepared.cut_refusal = "a mixed behaviour's portions start at positions of a path the stylist chose";
     return false;
   }
-  CutFeature cut = build_cut_feature(surface, params);
+  CutFeature cut = build_cut_feature(surface, params, ends);
   if (!cut.refused.empty()) {
     const Diagnostic& why = cut.refused.front();
     prepared.cut_refusal = why.parameter == "directrix_curve" ? why.message : why.parameter + ": " + why.message;
@@ -77,10 +78,15 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
   InsertionResult& result = prepared.result;
   FeatureParams params = given;
   if (snaps_a_curve(params)) {
+    const curves::Polyline curve{params.directrix.snap_curve, params.directrix.closed};
+    const bool malformed = !curve_snapping_problem(curve, params.directrix.snap_tolerance).empty();
+    // One pass over the mesh for both the snapping and the cut.
+    const CurveEnds ends = malformed ? CurveEnds{} : nearest_curve_ends(surface.control_mesh(), curve);
     try {
-      const SnappedPath snapped = snap_curve_to_edges(
-          surface.control_mesh(), {params.directrix.snap_curve, params.directrix.closed},
-          params.directrix.snap_tolerance);
+      const SnappedPath snapped = malformed
+                                      ? snap_curve_to_edges(surface.control_mesh(), curve, params.directrix.snap_tolerance)
+                                      : snap_curve_to_edges(surface.control_mesh(), curve,
+                                                            params.directrix.snap_tolerance, ends);
       params.directrix.vertices = snapped.vertices;
       params.directrix.closed = snapped.closed;
       result.embedding = DirectrixEmbedding::snapped;
@@ -88,10 +94,7 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
       const std::string text = error.what();
       result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "directrix_curve",
                                     text.substr(text.find(": ") + 2)});
-      const bool malformed = !curve_snapping_problem({params.directrix.snap_curve, params.directrix.closed},
-                                                     params.directrix.snap_tolerance)
-                                  .empty();
-      if (may_cut && !malformed && prepare_cut(surface, params, prepared)) prepared.prepare_ms = elapsed_ms(start);
+      if (may_cut && !malformed && prepare_cut(surface, params, ends, prepared)) prepared.prepare_ms = elapsed_ms(start);
       return prepared;
     }
   }
