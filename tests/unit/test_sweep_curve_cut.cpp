@@ -305,6 +305,41 @@ TEST(SweepCurveCut, AnAskedLevelIsCutThere) {
   expect_sound(surface.control_mesh(), 1, 1);
 }
 
+TEST(SweepCurveCut, ASectionTooWideForTheCutRingGoesToACoarserLevelsCut) {
+  // The slant from (1, 1) to (4, 2) of a 6 x 4 grid follows no edge path of
+  // level 1 (half-unit quads) nor of level 0. A section 0.5 wide does not fit
+  // the ring of the cut at level 1; the cut at level 0, twice as wide, holds it.
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(6, 4)), {});
+  surface.refine(1);
+  FeatureParams rib = rib_on_curve({{1, 1, 0}, {4, 2, 0}}, 0.1);
+  rib.scaling.alpha = 2.5;
+  rib.insertion_level = 1;
+  subdiv::Surface at_level_one(surface);
+  const InsertionResult done = insert_feature(surface, rib);
+  ASSERT_TRUE(done.diagnostics.empty()) << to_string(done.diagnostics.front());
+  EXPECT_EQ(done.embedding, DirectrixEmbedding::cut);
+  EXPECT_EQ(done.insertion_level, 0);
+  EXPECT_EQ(surface.refined_level(), 1);  // back to the density the surface had
+  ASSERT_EQ(done.directrix.size(), 4u);   // (1, 1), two cut vertices, (4, 2)
+  EXPECT_EQ(done.directrix.front(), 8);
+  EXPECT_EQ(done.directrix.back(), 18);
+  expect_sound(surface.control_mesh(), 1, 1);
+  // The same curve asked at level 0 gives the same surface.
+  subdiv::Surface direct(to_mesh_data(test::flat_grid(6, 4)), {});
+  direct.refine(1);
+  rib.insertion_level = 0;
+  ASSERT_TRUE(insert_feature(direct, rib).diagnostics.empty());
+  EXPECT_EQ(direct.control_mesh().to_mesh_data().positions, surface.control_mesh().to_mesh_data().positions);
+  EXPECT_EQ(direct.control_mesh().to_mesh_data().face_vertices, surface.control_mesh().to_mesh_data().face_vertices);
+  // Narrow enough for level 1's cut, it stays there.
+  rib.scaling.alpha = 1.0;
+  rib.insertion_level = 1;
+  const InsertionResult narrow = insert_feature(at_level_one, rib);
+  ASSERT_TRUE(narrow.diagnostics.empty()) << to_string(narrow.diagnostics.front());
+  EXPECT_EQ(narrow.insertion_level, 1);
+  EXPECT_EQ(narrow.embedding, DirectrixEmbedding::cut);
+}
+
 TEST(SweepCurveCut, AHelixOnATubeIsCut) {
   subdiv::Surface surface(tube(), {});
   const std::vector<Vec3> before = positions(surface.control_mesh());

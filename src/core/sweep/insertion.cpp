@@ -47,6 +47,10 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
 
 // Level 0: the directrix curve snapped onto the control mesh's edges, the
 // checks, and the feature built as a local edit of the control mesh.
+bool only_too_wide(const std::vector<Diagnostic>& diagnostics) {
+  return diagnostics.size() == 1 && diagnostics.front().code == DiagnosticCode::section_wider_than_ring;
+}
+
 // A curve that did not snap, cut into the control mesh (cut_insertion.h);
 // false, with the reason in prepared.cut_refusal, when the cut is refused.
 bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, const CurveEnds& ends,
@@ -59,6 +63,7 @@ bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, co
   if (!cut.refused.empty()) {
     const Diagnostic& why = cut.refused.front();
     prepared.cut_refusal = why.parameter == "directrix_curve" ? why.message : why.parameter + ": " + why.message;
+    prepared.cut_too_narrow = only_too_wide(cut.refused);
     return false;
   }
   InsertionResult& result = prepared.result;
@@ -156,20 +161,20 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
   return prepared;
 }
 
-bool only_too_wide(const std::vector<Diagnostic>& diagnostics) {
-  return diagnostics.size() == 1 && diagnostics.front().code == DiagnosticCode::section_wider_than_ring;
-}
-
 // SPEC 2.7: a section wider than level k's 1-ring goes into the finest
 // coarser level whose ring holds it, rather than failing. A directrix curve
 // is snapped at each level anew; a vertex path is carried down while it runs
 // along the children of the coarser level's edges. A mixed behaviour's
 // portions start at positions of the asked level's path, which a coarser
-// path does not have: it stays at level k. When no level holds the section,
-// level k's diagnostic is the answer.
+// path does not have: it stays at level k. A curve that did not snap at
+// level k and was not cut there only because the cut's ring was too narrow
+// goes the same way, snapped or cut at the coarser levels. When no level
+// holds the section, level k's diagnostic is the answer.
 PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const FeatureParams& given) {
   PreparedInsertion asked = prepare_at_level(surface, given, true);
-  if (!only_too_wide(asked.result.diagnostics) || given.scaling.behaviour == Behaviour::mixed) return asked;
+  const bool too_wide = only_too_wide(asked.result.diagnostics) || asked.cut_too_narrow;
+  if (!too_wide || given.scaling.behaviour == Behaviour::mixed) return asked;
+  const bool curve = snaps_a_curve(given);
   FeatureParams params = given;
   std::unique_ptr<subdiv::Surface> refined;  // the levels a vertex path is carried down through
   if (!params.directrix.vertices.empty()) {
@@ -186,9 +191,9 @@ PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const
       params.directrix.vertices = std::move(*coarser);
     }
     params.insertion_level = level;
-    PreparedInsertion attempt = prepare_at_level(surface, params, false);
+    PreparedInsertion attempt = prepare_at_level(surface, params, curve);
     if (attempt.result.diagnostics.empty()) return attempt;
-    if (!only_too_wide(attempt.result.diagnostics)) break;
+    if (!only_too_wide(attempt.result.diagnostics) && !attempt.cut_too_narrow) break;
   }
   return asked;
 }

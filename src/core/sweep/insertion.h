@@ -79,7 +79,10 @@ inline constexpr std::size_t max_curve_refinement_faces = std::size_t{1} << 20;
 // coarser levels hold no path along the curve), and a mixed behaviour is not
 // refined. A curve that snaps at no level tried is refused naming
 // directrix_curve, with the finest level tried and why the cut was refused.
-// result.embedding says which of these embedded the directrix.
+// A section too wide for the ring of the cut at level k >= 1 goes, like a
+// section too wide for a snapped path's ring, into the finest coarser level
+// whose ring holds it (the curve snapped or cut there) before finer levels
+// are tried. result.embedding says which of these embedded the directrix.
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
 
 // Level `level` of `surface` as a surface of its own: that level's mesh
@@ -105,6 +108,7 @@ struct PreparedInsertion {
   std::unique_ptr<subdiv::Surface> replacement;  // level k: the whole new surface, made aside
   double prepare_ms = 0.0;
   std::string cut_refusal;  // why the curve was not cut into the asked level, when it was not
+  bool cut_too_narrow = false;  // ... only because the cut faces' 1-ring is narrower than the section
 };
 PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& params);
 // `prepared` must hold no diagnostics. Sets prepared.result.insert_ms.
