@@ -138,6 +138,7 @@ class linea_edit_summary(Structure):
         ("influence_face_count", c_size_t),
         ("insert_ms", c_double),
         ("insertion_level", c_int32),
+        ("directrix_embedding", c_int32),
     ]
 
 

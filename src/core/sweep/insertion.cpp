@@ -45,8 +45,7 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Level 0: the directrix curve snapped onto the control mesh's edges, the
-// checks, and the feature built as a local edit of the control mesh.
+// The one diagnostic says the section does not fit the directrix's 1-ring.
 bool only_too_wide(const std::vector<Diagnostic>& diagnostics) {
   return diagnostics.size() == 1 && diagnostics.front().code == DiagnosticCode::section_wider_than_ring;
 }
@@ -76,6 +75,9 @@ bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, co
   return true;
 }
 
+// Level 0: the directrix curve snapped onto the control mesh's edges (or,
+// when it snaps onto none and `may_cut`, the mesh cut along it), the checks,
+// and the feature built as a local edit of the control mesh.
 PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const FeatureParams& given,
                                           bool may_cut) {
   const auto start = std::chrono::steady_clock::now();
