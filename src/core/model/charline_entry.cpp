@@ -7,7 +7,8 @@
 
 namespace linea::model {
 
-CharlineSolution solve_charline(const subdiv::Surface& surface, const bspline_model::CharlineParams& params) {
+CharlineSolution solve_charline(const subdiv::Surface& surface, const bspline_model::CharlineParams& params,
+                                subdiv_charline::SolveFootprint* footprint) {
   bspline_model::check_params(params);
   // The B-spline variant's sliding points, tangent-plane law and
   // accuracy-driven counts are not built on limit surfaces: refused by
@@ -28,7 +29,7 @@ CharlineSolution solve_charline(const subdiv::Surface& surface, const bspline_mo
   const mesh::MeshData data = mesh.to_mesh_data();
   const bspline_model::CharlineSolve solve = bspline_model::solve_of(params);
   subdiv_charline::SubdivCharacterLineResult result =
-      subdiv_charline::apply_subdiv_character_line(data, surface.options(), solve.feature, solve.options);
+      subdiv_charline::apply_subdiv_character_line(data, surface.options(), solve.feature, solve.options, footprint);
   CharlineSolution solution;
   for (std::size_t v = 0; v < data.vertex_count(); ++v) {
     const mesh::Point3 p{result.positions[3 * v], result.positions[3 * v + 1], result.positions[3 * v + 2]};

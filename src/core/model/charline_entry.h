@@ -8,6 +8,7 @@
 #include "core/charline/report.h"
 #include "core/mesh/control_mesh.h"
 #include "core/subdiv/surface.h"
+#include "core/subdiv_charline/solve_footprint.h"
 
 namespace linea::model {
 
@@ -25,7 +26,10 @@ struct CharlineSolution {
 // recorded params ("relaxation: ..."), what a subdivision surface does not
 // support ("sliding: ...", "twist_start: ...", "target_accuracy: ...",
 // "surface: ..." for another scheme), and the solver's ("limiting.line: ...").
-CharlineSolution solve_charline(const subdiv::Surface& surface, const bspline_model::CharlineParams& params);
+// With `footprint`, what the solve read is recorded in it (charline_record.h
+// turns it into a record that a later application can reuse).
+CharlineSolution solve_charline(const subdiv::Surface& surface, const bspline_model::CharlineParams& params,
+                                subdiv_charline::SolveFootprint* footprint = nullptr);
 
 // Its edit for the history is model::moved_vertices_edit of `moved`.
 

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/model/charline_entry.h"
+#include "core/model/charline_record.h"
 #include "core/model/replay.h"
 #include "core/model/vertex_move.h"
 
@@ -229,13 +230,16 @@ void FeatureModel::move_vertex(subdiv::Surface& current, int32_t vertex, const m
 // once the vertices moved, like a sweep's.
 charline::FeatureReport FeatureModel::apply_character_line(subdiv::Surface& current,
                                                            const bspline_model::CharlineParams& params) {
-  CharlineSolution solution = solve_charline(current, params);
   std::shared_ptr<const subdiv::Surface> base;
   VertexIds base_ids;
   if (!recording()) {
     base = std::make_shared<const subdiv::Surface>(current.control_mesh().to_mesh_data(), current.options());
     base_ids = VertexIds::identity(current.control_mesh().vertex_count());
+  } else {
+    refresh_ids();
   }
+  std::shared_ptr<const CharlineRecord> record = solve_and_record(current, base ? base_ids : ids_, params);
+  const CharlineSolution& solution = record->solution;
   Entry entry;
   entry.id = next_id_;
   entry.kind = EntryKind::character_line;
@@ -244,6 +248,7 @@ charline::FeatureReport FeatureModel::apply_character_line(subdiv::Surface& curr
   Applied applied;
   applied.edit = moved_vertices_edit(current.control_mesh(), solution.moved);
   applied.report = solution.report;
+  applied.charline_record = record;
   charline::FeatureReport report = solution.report;
   reserve_append(1);
   apply_charline_solution(current, solution);  // throws only before the surface changes
@@ -307,6 +312,11 @@ FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, s
   out.entries = std::move(entries);
   out.applied.reserve(out.entries.size());
   out.applied.assign(applied_.begin(), applied_.begin() + static_cast<std::ptrdiff_t>(start));
+  // The character lines' records of their last application, by entry id.
+  std::unordered_map<int32_t, const CharlineRecord*> records;
+  for (std::size_t i = start; i < entries_.size(); ++i)
+    if (applied_[i].charline_record) records[entries_[i].id] = applied_[i].charline_record.get();
+  std::size_t solved = 0, reused = 0;
   for (std::size_t i = start; i < out.entries.size(); ++i) {
     if (i == first && first > start) {
       auto checkpoint = std::make_shared<Checkpoint>();
@@ -329,8 +339,13 @@ FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, s
         entry.vertices.push_back(out.ids.id(v));
       }
     }
-    out.applied.push_back(apply_entry(*out.surface, out.ids, entry));
+    const auto record = records.find(entry.id);
+    out.applied.push_back(apply_entry(*out.surface, out.ids, entry, record == records.end() ? nullptr : record->second));
+    if (entry.kind == EntryKind::character_line && out.applied.back().state == EntryState::active)
+      ++(out.applied.back().reused ? reused : solved);
   }
+  last_charline_solves_ = solved;
+  last_charline_reuses_ = reused;
   last_start_ = start;
   last_reapplied_ = out.entries.size() > start ? out.entries.size() - start : 0;
   return out;
@@ -397,11 +412,15 @@ bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, c
   const Applied& applied = applied_[index];
   if (entry.suppressed || applied.state != EntryState::active || !applied.patch) return false;
   if (params.directrix.vertices != applied.vertices || !params.directrix.snap_curve.empty()) return false;
+  std::vector<std::size_t> lines;  // later active character lines: checked once the new positions are known
   for (std::size_t j = index + 1; j < entries_.size(); ++j) {
     if (applied_[j].state == EntryState::failed) return false;
     if (applied_[j].state != EntryState::active) continue;
-    // A character line reads every position under its lines: solved again.
-    if (entries_[j].kind == EntryKind::character_line) return false;
+    if (entries_[j].kind == EntryKind::character_line) {
+      if (!applied_[j].charline_record) return false;
+      lines.push_back(j);
+      continue;
+    }
     const std::vector<VertexId>& read =
         entries_[j].kind == EntryKind::sweep ? (applied_[j].patch ? applied_[j].patch->read : entries_[j].vertices)
                                              : entries_[j].vertices;
@@ -420,6 +439,21 @@ bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, c
   }
   for (int32_t v : vertices)
     if (current.control_mesh().vertex_sharpness(v) > 0.0) return false;  // a corner edit: regenerate
+  // Each later line must still read what it read: its recorded mesh with
+  // this feature's vertices moved is the mesh before it after the edit.
+  std::vector<std::shared_ptr<const CharlineRecord>> records;
+  for (std::size_t j : lines) {
+    const CharlineRecord& record = *applied_[j].charline_record;
+    mesh::MeshData before = *record.before;
+    for (std::size_t t = 0; t < after->positions.size(); ++t) {
+      const int32_t v = record.ids.index({entry.id, static_cast<int32_t>(t)});
+      if (v < 0 || static_cast<std::size_t>(v) >= before.vertex_count()) return false;
+      for (std::size_t c = 0; c < 3; ++c)
+        before.positions[3 * static_cast<std::size_t>(v) + c] = after->positions[t][c];
+    }
+    if (!charline_reusable(record, before, current.options())) return false;
+    records.push_back(reapplied_record(record, std::move(before), record.ids));
+  }
   Step step;
   step.kind = Step::Kind::replace;
   step.index = index;
@@ -432,6 +466,12 @@ bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, c
   move_control_vertices(current, vertices, after->positions);
   if (checkpoint_ && checkpoint_->index > index) checkpoint_.reset();  // it holds the old positions
   entries_[index] = std::move(edited);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    applied_[lines[k]].charline_record = std::move(records[k]);
+    applied_[lines[k]].reused = true;
+  }
+  last_charline_solves_ = 0;
+  last_charline_reuses_ = lines.size();
   undo_.push_back(std::move(step));
   redo_.clear();
   return true;

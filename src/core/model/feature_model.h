@@ -71,7 +71,9 @@ class FeatureModel {
   // Appends a character line: solved on `current` as it stands, its moved
   // vertices applied in one step (every index kept, the refined levels
   // updated where they depend on them) and recorded as one entry with its
-  // parameters, solved again whenever the history is regenerated. A line
+  // parameters. A regeneration applies it again: solved when the edit
+  // reaches what its last solve read, else the recorded result re-applied
+  // (charline_record.h). A line
   // that does not fit throws the solver's Error naming the field
   // (model::solve_charline) and changes nothing.
   charline::FeatureReport apply_character_line(subdiv::Surface& current, const bspline_model::CharlineParams& params);
@@ -82,8 +84,9 @@ class FeatureModel {
   // control mesh just before entry `index`; when the edited feature itself
   // does not fit, nothing changes and its diagnostics come back. An edit
   // that keeps the feature's topology (its scale, its section's shape) and
-  // whose feature no later entry reads is rebuilt locally, in O(size of the
-  // feature): only the positions of the vertices it added change.
+  // whose feature no later entry reads (a later character line: whose
+  // record still holds with the new positions) is rebuilt locally, in
+  // O(size of the feature): only the positions of the vertices it added change.
   std::vector<sweep::Diagnostic> set_params(subdiv::Surface& current, std::size_t index,
                                             const sweep::FeatureParams& params);
   // Replaces the parameters of character-line entry `index` and regenerates
@@ -109,6 +112,11 @@ class FeatureModel {
   // how many entries it re-applied (those before the start were not).
   std::size_t last_regeneration_start() const { return last_start_; }
   std::size_t last_reapplied() const { return last_reapplied_; }
+  // Of the active character lines the last regeneration or local rebuild
+  // applied: how many were solved, and how many re-applied the result of
+  // their last solve (everything it read was as it had been).
+  std::size_t last_charline_solves() const { return last_charline_solves_; }
+  std::size_t last_charline_reuses() const { return last_charline_reuses_; }
   // The entry the kept checkpoint stands before (0 when there is none: the base).
   std::size_t checkpoint_index() const { return checkpoint_ ? checkpoint_->index : 0; }
 
@@ -170,6 +178,7 @@ class FeatureModel {
   bool last_edit_local_ = false;
   std::shared_ptr<const Checkpoint> checkpoint_;  // one, before the last regeneration's first affected entry
   std::size_t last_start_ = 0, last_reapplied_ = 0;
+  std::size_t last_charline_solves_ = 0, last_charline_reuses_ = 0;
   bool ids_stale_ = false;  // an update of ids_ ran out of memory: rebuilt before next use
 };
 

@@ -16,6 +16,8 @@
 
 namespace linea::model {
 
+struct CharlineRecord;  // charline_record.h
+
 // The numeric values are those of the C enum linea_history_kind.
 enum class EntryKind : int { sweep = 0, vertex_move = 1, crease = 2, character_line = 3 };
 
@@ -53,6 +55,11 @@ struct Applied {
   std::vector<int32_t> vertices;               // `vertices` as indices before it (-1: gone)
   std::shared_ptr<const LocalPatch> patch;     // a sweep along a vertex path: what it read
   charline::FeatureReport report;              // a character line: how close the surface came
+  // A character line: what its solve read and gave, so that a regeneration
+  // that leaves all of that as it was re-applies the result instead of
+  // solving again; `reused` says whether this application did.
+  std::shared_ptr<const CharlineRecord> charline_record;
+  bool reused = false;
 };
 
 }  // namespace linea::model

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/model/charline_entry.h"
+#include "core/model/charline_record.h"
 #include "core/model/vertex_move.h"
 
 namespace linea::model {
@@ -55,7 +56,8 @@ sweep::FeatureParams resolved_params(const Entry& entry, const std::vector<int32
   return params;
 }
 
-Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry) {
+Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry,
+                    const CharlineRecord* previous) {
   Applied applied;
   applied.vertices = resolve(entry, ids, applied.diagnostics);
   if (entry.suppressed) {
@@ -90,12 +92,21 @@ Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry
           surface.set_edge_sharpness(applied.vertices.at(0), applied.vertices.at(1), entry.sharpness);
         break;
       case EntryKind::character_line: {
-        // Solved again on the surface as it now stands: an earlier edit may
-        // have changed what lies under the lines.
-        CharlineSolution solution = solve_charline(surface, entry.charline);
-        applied.edit = moved_vertices_edit(surface.control_mesh(), solution.moved);
-        apply_charline_solution(surface, solution);
-        applied.report = std::move(solution.report);
+        // Solved again on the surface as it now stands, unless an earlier
+        // edit left everything the last solve read as it was.
+        std::shared_ptr<const CharlineRecord> record;
+        if (previous && previous->params == entry.charline) {
+          mesh::MeshData now = surface.control_mesh().to_mesh_data();
+          if (charline_reusable(*previous, now, surface.options())) {
+            record = reapplied_record(*previous, std::move(now), ids);
+            applied.reused = true;
+          }
+        }
+        if (!record) record = solve_and_record(surface, ids, entry.charline);
+        applied.edit = moved_vertices_edit(surface.control_mesh(), record->solution.moved);
+        apply_charline_solution(surface, record->solution);
+        applied.report = record->solution.report;
+        applied.charline_record = std::move(record);
         break;
       }
     }

@@ -10,7 +10,11 @@ namespace linea::model {
 // Applies `entry` to `surface` and updates `ids`. An entry that does not fit
 // (a vertex it names is gone, a check fails) changes nothing and comes back
 // failed with its diagnostics; a suppressed one comes back suppressed.
-Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry);
+// A character line with the `previous` record of its last application
+// re-applies that result when the record's parameters are the entry's and
+// charline_reusable says the surface still agrees with everything it read.
+Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry,
+                    const CharlineRecord* previous = nullptr);
 
 // The sweep parameters of `entry` with its directrix as current indices.
 sweep::FeatureParams resolved_params(const Entry& entry, const std::vector<int32_t>& directrix);

@@ -94,6 +94,15 @@ LimitProjection LimitProjector::project(const Vec3& query) const {
   const std::size_t keep = std::min<std::size_t>(nearest.size(), 32);
   std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(keep),
                     nearest.end());
+  if (footprint_ != nullptr && keep > 0) {
+    // Every sample at or within the farthest kept one could have been kept.
+    const double cutoff =
+        keep < nearest.size() ? nearest[keep - 1].first : std::numeric_limits<double>::infinity();
+    footprint_->reach.push_back({query, cutoff});
+    footprint_->near_face.resize(static_cast<std::size_t>(stencils_.face_count()), 0);
+    for (const auto& [d, k] : nearest)
+      if (d <= cutoff) footprint_->near_face[static_cast<std::size_t>(sample_where_[k].face)] = 1;
+  }
   std::vector<int> faces;
   LimitProjection best;
   best.distance = std::numeric_limits<double>::infinity();

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/subdiv_charline/limit_stencils.h"
+#include "core/subdiv_charline/solve_footprint.h"
 
 namespace linea::subdiv_charline {
 
@@ -22,7 +23,7 @@ struct LimitProjection {
 class LimitProjector {
  public:
   LimitProjector(const LimitStencils& stencils, const std::vector<double>& positions,
-                 int samples = 5);
+                 int samples = kCloudSamples);
 
   const LimitStencils& stencils() const { return stencils_; }
   const std::vector<double>& positions() const { return positions_; }
@@ -36,11 +37,16 @@ class LimitProjector {
   const std::vector<FacePoint>& sample_points() const { return sample_where_; }
   const std::vector<Vec3>& sample_positions() const { return sample_xyz_; }
 
+  // From now on every project() adds its reach and the faces of the
+  // samples within it to `footprint` (nullptr: stop).
+  void observe(SolveFootprint* footprint) { footprint_ = footprint; }
+
  private:
   const LimitStencils& stencils_;
   std::vector<double> positions_;
   std::vector<FacePoint> sample_where_;
   std::vector<Vec3> sample_xyz_;
+  SolveFootprint* footprint_ = nullptr;
 };
 
 }  // namespace linea::subdiv_charline

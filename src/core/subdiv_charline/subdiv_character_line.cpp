@@ -27,8 +27,9 @@ double worst(const std::vector<charline::LineDeviation>& deviations) {
 
 std::vector<charline::LineDeviation> measure_all(const LimitModel& model, const SubdivPlan& plan,
                                                  const std::vector<double>& positions,
-                                                 int samples_per_interval) {
-  const LimitProjector deformed(model.stencils, positions);
+                                                 int samples_per_interval, SolveFootprint* footprint) {
+  LimitProjector deformed(model.stencils, positions);
+  deformed.observe(footprint);
   std::vector<charline::LineDeviation> out;
   for (const SubdivLine& line : plan.lines)
     out.push_back(measure_subdiv_deviation(model, deformed, line, samples_per_interval));
@@ -136,7 +137,8 @@ charline::LineDeviation measure_subdiv_deviation(const LimitModel& model,
 SubdivCharacterLineResult apply_subdiv_character_line(const mesh::MeshData& data,
                                                       const subdiv::SurfaceOptions& surface_options,
                                                       const charline::CharacterLineFeature& feature,
-                                                      const charline::AdaptiveOptions& options) {
+                                                      const charline::AdaptiveOptions& options,
+                                                      SolveFootprint* footprint) {
   const auto start = std::chrono::steady_clock::now();
   if (!(std::isfinite(options.epsilon_max) && options.epsilon_max > 0.0))
     throw Error(Status::invalid_argument, "options: epsilon_max must be finite and > 0");
@@ -147,8 +149,9 @@ SubdivCharacterLineResult apply_subdiv_character_line(const mesh::MeshData& data
   if (!(options.min_spacing >= 0.0 && std::isfinite(options.min_spacing)))
     throw Error(Status::invalid_argument, "options: min_spacing must be finite and >= 0");
 
-  const LimitModel model(data, surface_options);
-  SubdivPlan plan = plan_subdiv_feature(model, feature);
+  LimitModel model(data, surface_options);
+  model.original.observe(footprint);
+  SubdivPlan plan = plan_subdiv_feature(model, feature, footprint);
   const MeshEquilibrium equilibrium(static_cast<int>(data.vertex_count()), mesh_bars(data),
                                     feature.force_density, plan.fixed);
   if (equilibrium.free_count() == 0)
@@ -176,7 +179,7 @@ SubdivCharacterLineResult apply_subdiv_character_line(const mesh::MeshData& data
       solve_subdiv(equilibrium, data.positions, constraints, options.solve, plan.diagonal);
   SubdivPlan best_plan = plan;
   std::vector<charline::LineDeviation> best_dev =
-      measure_all(model, plan, best_solve.positions, options.samples_per_interval);
+      measure_all(model, plan, best_solve.positions, options.samples_per_interval, footprint);
   int total_iterations = best_solve.iterations, steps = 0, best_steps = 0, added = 0,
       best_added = 0, stalled = 0;
   StopReason reason = StopReason::success;
@@ -218,7 +221,7 @@ SubdivCharacterLineResult apply_subdiv_character_line(const mesh::MeshData& data
         message = "the solve with the added points did not converge";
         break;
       }
-      dev = measure_all(model, plan, trial.positions, options.samples_per_interval);
+      dev = measure_all(model, plan, trial.positions, options.samples_per_interval, footprint);
       if (worst(dev) < worst(best_dev)) {
         best_solve = trial;
         best_plan = plan;
@@ -262,6 +265,7 @@ SubdivCharacterLineResult apply_subdiv_character_line(const mesh::MeshData& data
   r.constraints_added = best_added;
   r.stop = reason;
   r.stop_message = message;
+  if (footprint != nullptr) footprint->free_nodes = equilibrium.free_nodes();
   r.free_nodes = equilibrium.free_count();
   r.fixed_nodes = static_cast<int>(equilibrium.fixed_nodes().size());
   gaussian_range(model, result.plan, result.positions, r);

@@ -35,12 +35,15 @@ struct SubdivCharacterLineResult {
 // state is kept, and the loop stops with success, max_steps or
 // no_progress (patience exhausted, no point to add, or a refused solve).
 // No knots exist to insert: report.knots_added stays 0. `data` is not
-// changed. Errors: those of plan_subdiv_feature, "limiting.line: ..." when
+// changed. With `footprint`, what the solve read is recorded in it
+// (solve_footprint.h): every closest-point search, on the original surface
+// and on each trial of the adaptive loop, the area and the free nodes. Errors: those of plan_subdiv_feature, "limiting.line: ..." when
 // the area frees no control vertex or too few for the first solve's
 // constraints, "options: ...", and the solver's refusals of the first solve.
 SubdivCharacterLineResult apply_subdiv_character_line(const mesh::MeshData& data,
                                                       const subdiv::SurfaceOptions& options,
                                                       const charline::CharacterLineFeature& feature,
-                                                      const charline::AdaptiveOptions& adaptive = {});
+                                                      const charline::AdaptiveOptions& adaptive = {},
+                                                      SolveFootprint* footprint = nullptr);
 
 }  // namespace linea::subdiv_charline

@@ -43,18 +43,6 @@ std::string xyz(const Vec3& p) {
   return out.str();
 }
 
-double bounding_diagonal(const std::vector<double>& positions) {
-  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-          std::numeric_limits<double>::infinity()};
-  Vec3 hi{-lo[0], -lo[1], -lo[2]};
-  for (std::size_t k = 0; k + 2 < positions.size(); k += 3) {
-    for (std::size_t c = 0; c < 3; ++c) {
-      lo[c] = std::min(lo[c], positions[k + c]);
-      hi[c] = std::max(hi[c], positions[k + c]);
-    }
-  }
-  return norm(sub(hi, lo));
-}
 
 AreaPolygon make_area(const std::vector<Vec3>& polygon, const std::string& line_name) {
   AreaPolygon area;
@@ -81,6 +69,19 @@ AreaPolygon make_area(const std::vector<Vec3>& polygon, const std::string& line_
 }
 
 }  // namespace
+
+double bounding_diagonal(const std::vector<double>& positions) {
+  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::infinity()};
+  Vec3 hi{-lo[0], -lo[1], -lo[2]};
+  for (std::size_t k = 0; k + 2 < positions.size(); k += 3) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], positions[k + c]);
+      hi[c] = std::max(hi[c], positions[k + c]);
+    }
+  }
+  return norm(sub(hi, lo));
+}
 
 bool AreaTest::contains(const Vec3& point) const {
   bool inside = false;
@@ -190,7 +191,8 @@ SubdivLine plan_limiting(const LimitModel& model, const charline::LimitingLine& 
 }  // namespace
 
 SubdivPlan plan_subdiv_feature(const LimitModel& model,
-                               const charline::CharacterLineFeature& feature) {
+                               const charline::CharacterLineFeature& feature,
+                               SolveFootprint* footprint) {
   if (feature.targets.empty()) fail("targets: at least one target line is needed");
   if (!(std::isfinite(feature.force_density) && feature.force_density > 0.0))
     fail("force_density: must be finite and > 0");
@@ -251,9 +253,18 @@ SubdivPlan plan_subdiv_feature(const LimitModel& model,
   }
   for (SubdivLine& line : limiting) plan.lines.push_back(std::move(line));
 
+  if (footprint != nullptr) {
+    footprint->diagonal = plan.diagonal;
+    footprint->near_face.resize(static_cast<std::size_t>(model.stencils.face_count()), 0);
+    // Inside a part, a point is within its radius of the mean plane and
+    // inside the polygon, whose corners lie within the radius of the
+    // centre: within sqrt(2) x radius of it (rounded up).
+    for (const AreaPolygon& part : plan.area.parts) footprint->area.push_back({part.centre, part.radius * 1.4143});
+  }
+
   // The support test: a control vertex is free when its stencil weight
   // exceeds the threshold at some limit-surface sample inside the area.
-  constexpr int samples = 8;
+  constexpr int samples = kSupportSamples;
   plan.fixed.assign(static_cast<std::size_t>(model.stencils.vertex_count()), true);
   for (int f = 0; f < model.stencils.face_count(); ++f) {
     if (!model.stencils.has_limit(f)) continue;
@@ -262,6 +273,7 @@ SubdivPlan plan_subdiv_feature(const LimitModel& model,
         const LimitStencil s =
             model.stencils.stencil({f, static_cast<double>(a) / samples, static_cast<double>(b) / samples});
         if (!plan.area.contains(apply(s.p, s.nodes, model.data.positions))) continue;
+        if (footprint != nullptr) footprint->near_face[static_cast<std::size_t>(f)] = 1;
         for (std::size_t k = 0; k < s.nodes.size(); ++k)
           if (std::abs(s.p[k]) > feature.influence_threshold && s.p[k] != 0.0)
             plan.fixed[static_cast<std::size_t>(s.nodes[k])] = false;

@@ -12,6 +12,7 @@
 #include "core/mesh/mesh_data.h"
 #include "core/subdiv_charline/limit_projection.h"
 #include "core/subdiv_charline/limit_stencils.h"
+#include "core/subdiv_charline/solve_footprint.h"
 
 namespace linea::subdiv_charline {
 
@@ -76,7 +77,13 @@ struct LimitModel {
 // also when a point is farther than 5% of the diagonal from the limit
 // surface, "limiting.count: ...", the same for "extra_limiting[K].line" /
 // ".count", "force_density: ...", ...).
-SubdivPlan plan_subdiv_feature(const LimitModel& model, const charline::CharacterLineFeature& feature);
+// With `footprint`, the diagonal, a ball round each limiting line's region
+// and the faces with a support-test sample in the area are added to it.
+SubdivPlan plan_subdiv_feature(const LimitModel& model, const charline::CharacterLineFeature& feature,
+                               SolveFootprint* footprint = nullptr);
+
+// The diagonal of the bounding box of `positions` (3 doubles per point).
+double bounding_diagonal(const std::vector<double>& positions);
 
 // The constraint point at `fraction` of `line`, found like the planned ones.
 SubdivPoint plan_subdiv_point(const LimitModel& model, const SubdivLine& line, double fraction,
