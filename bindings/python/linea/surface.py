@@ -291,6 +291,11 @@ class Surface(Handle):
         the one before; returns one Edit per member."""
         return _sweep.insert_generated_pattern(self, feature, count, transform)
 
+    def apply_character_line(self, line):
+        """Deforms the surface to carry a CharacterLine on its limit surface (Catmull-Clark
+        only), recorded in the history as one entry; returns its CharlineReport."""
+        return _model.apply_character_line(self, line)
+
     # The feature model (see model.py)
     @property
     def history(self):
