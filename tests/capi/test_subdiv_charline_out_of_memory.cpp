@@ -87,5 +87,44 @@ TEST(SubdivCharlineOutOfMemory, ApplyCharacterLineChangesNothingUntilItSucceeds)
   EXPECT_EQ(features, 2u);
 }
 
+TEST(SubdivCharlineOutOfMemory, SetCharlineParamsChangesNothingUntilItSucceeds) {
+  SurfaceGuard g{create(flat_grid(8, 8))};
+  ASSERT_EQ(linea_surface_refine(g.s, 1), LINEA_OK);
+  SubdivRidge first(0.2, 4.0, 4.0, 2.5), second(0.3, 4.0, 4.0, 2.5);
+  for (SubdivRidge* r : {&first, &second}) {
+    r->target = {3.2, 3.6, r->target[2], 4.8, 4.4, r->target[5]};
+    r->params.target = r->target.data();
+    r->params.target_points = 4;
+    r->params.limiting_points = 12;
+  }
+  // A control-point move before the line, so that the edit regenerates from
+  // an earlier entry as well as solving the line.
+  const double far[3] = {7.1, 0.2, 0.0};
+  ASSERT_EQ(linea_surface_move_vertex(g.s, 7, far), LINEA_OK);
+  ASSERT_EQ(linea_surface_apply_character_line(g.s, &first.params, nullptr), LINEA_OK) << linea_last_error_message();
+  allocations = 0;
+  fail_at = 1L << 40;  // counts without failing
+  ASSERT_EQ(linea_surface_feature_set_charline_params(g.s, 1, &second.params, nullptr, nullptr), LINEA_OK)
+      << linea_last_error_message();
+  fail_at = 0;
+  const long count = allocations;
+  ASSERT_GT(count, 0);
+  const std::vector<double> edited = state_of(g.s);
+  ASSERT_EQ(linea_surface_undo(g.s), LINEA_OK);
+  const long stride = count > 150 ? count / 150 + 1 : 1;
+  linea_charline_report report;
+  std::memset(&report, 0, sizeof report);
+  report.struct_size = sizeof report;
+  EXPECT_GT(fail_allocations(
+                g.s, [&] { return linea_surface_feature_set_charline_params(g.s, 1, &second.params, &report, nullptr); },
+                stride),
+            0);
+  // The history grew by one step, the surface is the edited one.
+  EXPECT_TRUE(same_bits(state_of(g.s), edited));
+  EXPECT_EQ(report.target_constraints, 4);
+  // The same with the move suppressed: the line is re-applied or solved again.
+  EXPECT_GT(fail_allocations(g.s, [&] { return linea_surface_feature_suppress(g.s, 0, 1); }, stride), 0);
+}
+
 }  // namespace
 }  // namespace linea::test
