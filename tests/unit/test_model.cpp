@@ -1,7 +1,9 @@
 // Unit tests of the feature model: regeneration equals a fresh build, undo/redo bit-identity, ids, random edits.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <memory>
 #include <random>
 
 #include "core/error.h"
@@ -258,22 +260,45 @@ TEST(FeatureModel, CreasesAfterTheFirstFeatureAreHistoryEntries) {
   EXPECT_EQ(m.surface.edge_sharpness(a, b), 0.0);
 }
 
-// 200 random operations: the surface stays a valid 2-manifold with the
-// grid's Euler characteristic, each recorded change undoes to the state
-// before it and redoes to the state after it bit for bit, and undoing them
-// all gives back the base.
+// The bumpy grid's height at any (x, y) (test::bumpy_height between its vertices).
+double height_at(double x, double y) { return 0.3 * std::sin(1.3 * x + 0.7 * y) + 0.1 * x * y / 7.0 - 0.05 * y; }
+
+// A short lifted line over (cx, cy) inside a circle of radius 2.5 drawn on the grid.
+bspline_model::CharlineParams lifted_line(double cx, double cy, double lift) {
+  bspline_model::CharlineParams p;
+  p.targets.push_back({{{cx - 1.0, cy - 0.5, height_at(cx - 1.0, cy - 0.5) + lift},
+                        {cx + 1.0, cy + 0.5, height_at(cx + 1.0, cy + 0.5) + lift}},
+                       {}});
+  std::vector<bspline_model::Vec3> circle;
+  for (int k = 0; k < 24; ++k) {
+    const double a = 2.0 * M_PI * k / 24, x = cx + 2.5 * std::cos(a), y = cy + 2.5 * std::sin(a);
+    circle.push_back({x, y, height_at(x, y)});
+  }
+  circle.push_back(circle.front());
+  p.limiting.push_back(circle);
+  p.target_points = 4;
+  p.limiting_points = 12;
+  p.max_steps = 0;
+  return p;
+}
+
+// 200 random operations, character lines among them: the surface stays a
+// valid 2-manifold with the grid's Euler characteristic, each recorded
+// change undoes to the state before it and redoes to the state after it
+// bit for bit, every 25 steps the history built from scratch gives the
+// same surface, and undoing them all gives back the base.
 TEST(FeatureModel, TwoHundredRandomOperationsKeepTheSurfaceValid) {
   subdiv::Surface surface = bumpy_surface();
   FeatureModel model;
   std::mt19937 random(7);
   const auto pick = [&](int n) { return static_cast<int>(random() % static_cast<unsigned>(n)); };
-  std::size_t done = 0;
+  std::size_t done = 0, lines = 0, total_solves = 0, total_reuses = 0;
   for (int step = 0; step < 200; ++step) {
     const std::size_t n = model.size();
     const Snapshot before = snapshot(surface);
     const std::size_t undo_before = model.undo_count();
     try {
-      switch (pick(7)) {
+      switch (pick(9)) {
         case 0:
         case 1: {
           const int row = 1 + pick(ny - 1), from = 1 + pick(5);
@@ -304,11 +329,33 @@ TEST(FeatureModel, TwoHundredRandomOperationsKeepTheSurfaceValid) {
                             {double(pick(12)), double(pick(10)), 0.1 * pick(5)});
           ++done;
           break;
+        case 7: {  // a character line (at most three): one that does not fit throws and changes nothing
+          std::size_t count = 0;
+          for (std::size_t i = 0; i < n; ++i) count += model.entry(i).kind == EntryKind::character_line;
+          if (count >= 3) break;
+          model.apply_character_line(surface, lifted_line(3.0 + pick(7), 3.0 + pick(5), 0.1 + 0.05 * pick(4)));
+          ++lines;
+          ++done;
+          break;
+        }
+        case 8: {  // a character line's parameters edited
+          std::vector<std::size_t> found;
+          for (std::size_t i = 0; i < n; ++i)
+            if (model.entry(i).kind == EntryKind::character_line) found.push_back(i);
+          if (found.empty()) break;
+          if (model.set_charline_params(surface, found[static_cast<std::size_t>(pick(int(found.size())))],
+                                        lifted_line(3.0 + pick(7), 3.0 + pick(5), 0.1 + 0.05 * pick(4)))
+                  .empty())
+            ++done;
+          break;
+        }
       }
     } catch (const Error& error) {
       // Refused operations (a directrix vertex beyond the mesh before that entry, ...) change nothing.
       EXPECT_NE(error.status(), Status::internal_error) << error.what();
     }
+    total_solves += model.last_charline_solves();
+    total_reuses += model.last_charline_reuses();
     if (model.undo_count() == undo_before + 1) {  // a recorded change: undo and redo it once
       const Snapshot after = snapshot(surface);
       model.undo(surface);
@@ -316,11 +363,25 @@ TEST(FeatureModel, TwoHundredRandomOperationsKeepTheSurfaceValid) {
       model.redo(surface);
       expect_identical(after, snapshot(surface));
     }
+    if (step % 25 == 24) {  // the history built from scratch gives the same surface
+      std::vector<Entry> entries;
+      for (std::size_t i = 0; i < model.size(); ++i) entries.push_back(model.entry(i));
+      std::unique_ptr<subdiv::Surface> scratch;
+      if (model.base()) {
+        FeatureModel::rebuild(std::make_shared<const subdiv::Surface>(*model.base()), entries, model.next_id(),
+                              scratch);
+        expect_identical(snapshot(*scratch), snapshot(surface));
+      }
+    }
     ASSERT_NO_THROW(mesh::ControlMesh(surface.control_mesh().to_mesh_data())) << "step " << step;
     EXPECT_EQ(surface.control_mesh().summary(mesh::Scheme::catmull_clark).euler_characteristic, 1) << step;
     ASSERT_EQ(surface.control_mesh().summary(mesh::Scheme::catmull_clark).components, 1u) << step;
   }
   EXPECT_GT(done, 50u);
+  EXPECT_GE(lines, 5u);
+  // Both ways of applying a line again ran, and gave the from-scratch bits above.
+  EXPECT_GT(total_solves, 0u);
+  EXPECT_GT(total_reuses, 0u);
   while (model.undo_count() > 0) model.undo(surface);
   expect_identical(snapshot(bumpy_surface()), snapshot(surface));
 }
