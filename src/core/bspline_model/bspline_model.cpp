@@ -2,6 +2,8 @@
 #include "core/bspline_model/bspline_model.h"
 
 #include <algorithm>
+#include <cstring>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -28,14 +30,68 @@ void BSplineModel::check_index(std::size_t index, const char* parameter) const {
                                           std::to_string(entries_.size()) + ")");
 }
 
+namespace {
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+// Whether two surfaces are the same bit for bit: degrees, knots, net and weights.
+bool same_surface(const bspline::BSplineSurface& a, const bspline::BSplineSurface& b) {
+  if (a.degree_u() != b.degree_u() || a.degree_v() != b.degree_v() || a.count_u() != b.count_u() ||
+      a.count_v() != b.count_v())
+    return false;
+  if (!same_bits(a.knots_u().knots(), b.knots_u().knots()) || !same_bits(a.knots_v().knots(), b.knots_v().knots()) ||
+      !same_bits(a.weights(), b.weights()))
+    return false;
+  const std::vector<Vec3>& p = a.control_points();
+  const std::vector<Vec3>& q = b.control_points();
+  return p.size() == q.size() && (p.empty() || std::memcmp(p.data(), q.data(), p.size() * sizeof(Vec3)) == 0);
+}
+
+// An active character line as the history last applied it.
+struct AppliedLine {
+  const Entry* entry;
+  const Applied* applied;
+  bspline::BSplineSurface before, after;
+};
+
+}  // namespace
+
 // Back to the state before entry `from` by reverting the stored changes of
 // the entries after it (last first), then `entries[from..]` applied again.
+// A character line reads the whole surface before it (its closest-point
+// searches sample all of it, its tolerances scale with the net's
+// diagonal): one whose parameters and surface before it are as they were
+// gets its last result back without a solve, bit for bit the same.
 BSplineModel::Regenerated BSplineModel::regenerate(const bspline::BSplineSurface& current, std::size_t from,
                                                    std::vector<Entry> entries) const {
   Regenerated r;
   r.surface = std::make_unique<bspline::BSplineSurface>(current);
-  for (std::size_t k = applied_.size(); k > from; --k) applied_[k - 1].change.revert(*r.surface);
-  for (std::size_t k = from; k < entries.size(); ++k) r.applied.push_back(apply_or_fail(*r.surface, entries[k]));
+  std::unordered_map<int32_t, AppliedLine> lines;  // by entry id: the surfaces before and after it
+  for (std::size_t k = applied_.size(); k > from; --k) {
+    const bool line = entries_[k - 1].kind == EntryKind::character_line && applied_[k - 1].state == EntryState::active;
+    std::optional<bspline::BSplineSurface> after;
+    if (line) after = *r.surface;
+    applied_[k - 1].change.revert(*r.surface);
+    if (line) lines.emplace(entries_[k - 1].id, AppliedLine{&entries_[k - 1], &applied_[k - 1], *r.surface, std::move(*after)});
+  }
+  std::size_t solves = 0, reuses = 0;
+  for (std::size_t k = from; k < entries.size(); ++k) {
+    const Entry& entry = entries[k];
+    const auto line = lines.find(entry.id);
+    if (line != lines.end() && !entry.suppressed && entry.kind == EntryKind::character_line &&
+        entry.params == line->second.entry->params && same_surface(*r.surface, line->second.before)) {
+      r.applied.push_back(*line->second.applied);
+      *r.surface = line->second.after;
+      ++reuses;
+      continue;
+    }
+    r.applied.push_back(apply_or_fail(*r.surface, entry));
+    if (entry.kind == EntryKind::character_line && r.applied.back().state == EntryState::active) ++solves;
+  }
+  last_solves_ = solves;
+  last_reuses_ = reuses;
   r.from = from;
   r.entries = std::move(entries);
   return r;

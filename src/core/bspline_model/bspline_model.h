@@ -53,6 +53,11 @@ class BSplineModel {
   void redo(bspline::BSplineSurface& current);
   std::size_t undo_count() const { return undo_.size(); }
   std::size_t redo_count() const { return redo_.size(); }
+  // Of the active character lines the last regeneration (committed or not)
+  // applied: how many were solved, and how many re-applied their last
+  // result because the surface before them was the one it was solved on.
+  std::size_t last_charline_solves() const { return last_solves_; }
+  std::size_t last_charline_reuses() const { return last_reuses_; }
 
   // A model from its stored parts (a model file): applies `entries` to
   // `base` and returns the surface they make in `surface`. Ids must be
@@ -89,6 +94,7 @@ class BSplineModel {
   std::vector<Applied> applied_;
   int32_t next_id_ = 1;
   std::vector<Step> undo_, redo_;
+  mutable std::size_t last_solves_ = 0, last_reuses_ = 0;  // counters of the const regenerate()
 };
 
 }  // namespace linea::bspline_model
