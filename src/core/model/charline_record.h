@@ -43,8 +43,8 @@ std::shared_ptr<const CharlineRecord> solve_and_record(const subdiv::Surface& su
 // searches read the whole mesh's sample clouds, so the faces whose limit
 // patch holds a dirty vertex are evaluated on `now`: none may touch a free
 // node, have a cloud sample within a recorded reach, or a support sample
-// inside the area's balls. O(mesh) comparisons plus the limit patches of
-// the dirty faces.
+// inside the area's balls. O(mesh) comparisons (and OpenSubdiv's topology
+// of `now` when a vertex is dirty) plus the limit patches of the dirty faces.
 bool charline_reusable(const CharlineRecord& record, const mesh::MeshData& now,
                        const subdiv::SurfaceOptions& options);
 
