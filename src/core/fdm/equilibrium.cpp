@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/fdm/ldlt_solve.h"
 #include "core/fdm/messages.h"
 
 namespace linea::fdm {
@@ -103,7 +104,8 @@ Eigen::MatrixXd Equilibrium::apply_inverse(const Eigen::MatrixXd& rhs) const {
                                               std::to_string(free_count()));
   }
   if (free_nodes_.empty()) return Eigen::MatrixXd(0, rhs.cols());
-  return factor_.solve(rhs);
+  // Several columns per sweep of the factor; the same values as factor_.solve(rhs).
+  return solve_in_sweeps(factor_, rhs);
 }
 
 Eigen::MatrixXd Equilibrium::free_positions(const Eigen::MatrixXd& forces,

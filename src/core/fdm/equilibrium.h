@@ -8,6 +8,7 @@
 #include <Eigen/SparseCore>
 
 #include "core/fdm/bar_network.h"
+#include "core/fdm/ldlt_solve.h"
 #include "core/subdiv/vec3.h"
 
 namespace linea::fdm {
@@ -79,7 +80,7 @@ class Equilibrium {
   std::vector<int> slot_;
   Eigen::SparseMatrix<double> dl_;
   Eigen::SparseMatrix<double> df_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor_;
+  LdltFactor factor_;
   int factorizations_ = 0;
 };
 
