@@ -191,8 +191,12 @@ std::optional<Eigen::VectorXd> well_conditioned_multipliers(
   // Rows whose directions are orthogonal do not couple (position rows x, y
   // and z never do): the Gram matrix splits into independent blocks, each
   // factored alone (three blocks of nG / 3 cost a ninth of one of nG).
+  // Blocks whose scaled matrices are equal entry for entry share one factor:
+  // the x, y and z rows of position constraints give three equal blocks.
   const std::vector<std::vector<Eigen::Index>> blocks = coupled_blocks(gram);
+  std::vector<Eigen::MatrixXd> distinct;  // the scaled matrix of each factor
   std::vector<Eigen::LLT<Eigen::MatrixXd>> factors;
+  std::vector<std::size_t> factor_of_block;
   factors.reserve(blocks.size());
   for (const std::vector<Eigen::Index>& rows : blocks) {
     const Eigen::Index n = static_cast<Eigen::Index>(rows.size());
@@ -202,6 +206,15 @@ std::optional<Eigen::VectorXd> well_conditioned_multipliers(
         scaled(a, b) = gram(rows[a], rows[b]) * inverse_norms(rows[a]) * inverse_norms(rows[b]);
       }
     }
+    const auto same = std::find_if(distinct.begin(), distinct.end(), [&](const Eigen::MatrixXd& m) {
+      return m.rows() == n && m == scaled;
+    });
+    if (same != distinct.end()) {
+      factor_of_block.push_back(static_cast<std::size_t>(same - distinct.begin()));
+      continue;
+    }
+    factor_of_block.push_back(factors.size());
+    distinct.push_back(scaled);
     factors.emplace_back(scaled);
     const Eigen::LLT<Eigen::MatrixXd>& llt = factors.back();
     if (llt.info() != Eigen::Success) return std::nullopt;
@@ -219,7 +232,7 @@ std::optional<Eigen::VectorXd> well_conditioned_multipliers(
       Eigen::VectorXd part(static_cast<Eigen::Index>(rows.size()));
       for (std::size_t a = 0; a < rows.size(); ++a)
         part(static_cast<Eigen::Index>(a)) = r(rows[a]) * inverse_norms(rows[a]);
-      factors[k].solveInPlace(part);
+      factors[factor_of_block[k]].solveInPlace(part);
       for (std::size_t a = 0; a < rows.size(); ++a)
         out(rows[a]) = part(static_cast<Eigen::Index>(a)) * inverse_norms(rows[a]);
     }
