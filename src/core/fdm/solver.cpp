@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <string>
@@ -132,8 +133,14 @@ Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Respo
     return y * lambda_of(mu);
   };
   // J (Jᵀ μ): row r is d_r · (y_{w_r}ᵀ Jᵀ μ), all the y_kᵀ (Jᵀ μ) in one product.
+  // The last μ and its Jᵀ μ are kept: the refinement usually ends on the μ
+  // it has just checked, whose forces are then the step's.
+  Eigen::VectorXd last_mu;
+  Eigen::MatrixXd last_forces;
   auto apply_gram = [&](const Eigen::VectorXd& mu) {
-    const Eigen::MatrixXd f = forces_of(mu);
+    last_mu = mu;
+    last_forces = forces_of(mu);
+    const Eigen::MatrixXd& f = last_forces;
     const Eigen::MatrixX3d projected = y.transpose() * f;
     Eigen::VectorXd out(n_g);
     for (Eigen::Index r = 0; r < n_g; ++r)
@@ -143,7 +150,10 @@ Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Respo
   const std::optional<Eigen::VectorXd> mu =
       well_conditioned_multipliers(gram, lin.residuals, apply_gram, residual_target);
   if (!mu) return {};
-  return -forces_of(*mu);
+  const bool checked = last_mu.size() == mu->size() &&
+                       std::memcmp(last_mu.data(), mu->data(),
+                                   sizeof(double) * static_cast<std::size_t>(mu->size())) == 0;
+  return -(checked ? last_forces : forces_of(*mu));
 }
 
 double max_abs(const Eigen::VectorXd& g) {
