@@ -3,7 +3,65 @@
 
 #include <algorithm>
 
+#include <Eigen/Core>
+
 namespace linea::fdm {
+
+namespace {
+
+using Index = Eigen::Index;
+
+// out[q] = a_q · b for the `count` columns a_q = a + q * stride (length n),
+// each summed exactly as Eigen's vectorised dot product of two columns
+// sums (Redux.h, linear traversal: two packet accumulators, joined, one
+// more packet, the lanes, then the odd last entries), with Eigen's own
+// packet operations; reading b once for four columns keeps the same sums
+// at a fraction of the loads.
+void dots_with(const double* a, Index stride, Index count, const double* b, Index n,
+               double* out) {
+  namespace ei = Eigen::internal;
+  using Packet = ei::packet_traits<double>::type;
+  constexpr Index P = ei::packet_traits<double>::size;
+  if (!ei::packet_traits<double>::Vectorizable || n < 2 * P) {
+    const Eigen::Map<const Eigen::VectorXd> bv(b, n);
+    for (Index q = 0; q < count; ++q)
+      out[q] = Eigen::Map<const Eigen::VectorXd>(a + q * stride, n).dot(bv);
+    return;
+  }
+  const Index end2 = (n / (2 * P)) * (2 * P);
+  const Index end1 = (n / P) * P;
+  constexpr int kBlock = 4;
+  for (Index first = 0; first < count; first += kBlock) {
+    const int width = static_cast<int>(std::min<Index>(kBlock, count - first));
+    const double* col[kBlock];
+    for (int q = 0; q < kBlock; ++q) col[q] = a + (first + std::min(q, width - 1)) * stride;
+    Packet r0[kBlock], r1[kBlock];
+    {
+      const Packet b0 = ei::ploadu<Packet>(b), b1 = ei::ploadu<Packet>(b + P);
+      for (int q = 0; q < kBlock; ++q) {
+        r0[q] = ei::pmul(ei::ploadu<Packet>(col[q]), b0);
+        r1[q] = ei::pmul(ei::ploadu<Packet>(col[q] + P), b1);
+      }
+    }
+    for (Index i = 2 * P; i < end2; i += 2 * P) {
+      const Packet b0 = ei::ploadu<Packet>(b + i), b1 = ei::ploadu<Packet>(b + i + P);
+      for (int q = 0; q < kBlock; ++q) {
+        r0[q] = ei::padd(r0[q], ei::pmul(ei::ploadu<Packet>(col[q] + i), b0));
+        r1[q] = ei::padd(r1[q], ei::pmul(ei::ploadu<Packet>(col[q] + i + P), b1));
+      }
+    }
+    for (int q = 0; q < width; ++q) {
+      Packet r = ei::padd(r0[q], r1[q]);
+      if (end1 > end2)
+        r = ei::padd(r, ei::pmul(ei::ploadu<Packet>(col[q] + end2), ei::ploadu<Packet>(b + end2)));
+      double sum = ei::predux(r);
+      for (Index i = end1; i < n; ++i) sum = sum + col[q][i] * b[i];
+      out[first + q] = sum;
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<int> Responses::columns_for(const Equilibrium& equilibrium,
                                         const Eigen::SparseMatrix<double>& weights) {
@@ -53,12 +111,12 @@ std::vector<int> Responses::columns_for(const Equilibrium& equilibrium,
   }
   y_.middleCols(count_, added) = y_new;
   // The new rows (and, by symmetry, columns) of Yᵀ Y, one dot product of
-  // two contiguous columns each (a few dozen columns: no blocked, threaded
-  // product needed), so the matrix is exactly symmetric.
+  // two contiguous columns each (four at a time, summed as Eigen's dot
+  // sums), so the matrix is exactly symmetric.
+  std::vector<double> row(static_cast<std::size_t>(total));
   for (Eigen::Index k = count_; k < total; ++k) {
-    for (Eigen::Index j = 0; j <= k; ++j) {
-      gram_(j, k) = gram_(k, j) = y_.col(j).dot(y_.col(k));
-    }
+    dots_with(y_.data(), y_.rows(), k + 1, y_.col(k).data(), nl, row.data());
+    for (Eigen::Index j = 0; j <= k; ++j) gram_(j, k) = gram_(k, j) = row[static_cast<std::size_t>(j)];
   }
   for (Eigen::Index k = 0; k < added; ++k) {
     index_.emplace(std::move(fresh[static_cast<std::size_t>(k)]), static_cast<int>(count_ + k));
