@@ -186,13 +186,38 @@ std::vector<ParamPoint> sample_checked(const bspline::BSplineSurface& surface, c
   std::vector<ParamPoint> samples;
   const AreaBox box = bounding_box(area);
   // Interior: a regular grid in each knot-span cell, kept where inside.
+  // inside_area's even-odd test casts a ray from p towards +u; along one
+  // row of samples (one v) the edges it crosses, and where, are the same
+  // for every sample, so they are found once per row (with inside()'s
+  // formula) and each sample counts the crossings beyond it: the same
+  // parity, so the same samples.
+  const std::size_t per_span = static_cast<std::size_t>(n);
+  std::vector<std::vector<double>> crossings((bv.size() - 1) * per_span);
+  for (std::size_t b = 0; b + 1 < bv.size(); ++b) {
+    for (int s = 0; s < n; ++s) {
+      const double v = bv[b] + (bv[b + 1] - bv[b]) * (s + 0.5) / n;
+      std::vector<double>& row = crossings[b * per_span + static_cast<std::size_t>(s)];
+      for (const std::vector<ParamPoint>& polygon : area) {
+        for (std::size_t e = 0, f = polygon.size() - 1; e < polygon.size(); f = e++) {
+          const ParamPoint& pa = polygon[e];
+          const ParamPoint& pb = polygon[f];
+          if ((pa[1] > v) != (pb[1] > v))
+            row.push_back(pa[0] + (v - pa[1]) * (pb[0] - pa[0]) / (pb[1] - pa[1]));
+        }
+      }
+    }
+  }
   for (std::size_t a = 0; a + 1 < bu.size(); ++a) {
     for (std::size_t b = 0; b + 1 < bv.size(); ++b) {
       for (int r = 0; r < n; ++r) {
         for (int s = 0; s < n; ++s) {
           const ParamPoint p{bu[a] + (bu[a + 1] - bu[a]) * (r + 0.5) / n,
                              bv[b] + (bv[b + 1] - bv[b]) * (s + 0.5) / n};
-          if (box.contains(p) && inside_area(area, p)) samples.push_back(p);
+          if (!box.contains(p)) continue;
+          bool in = false;
+          for (double u : crossings[b * per_span + static_cast<std::size_t>(s)])
+            in = in != (p[0] < u);
+          if (in) samples.push_back(p);
         }
       }
     }
