@@ -765,4 +765,31 @@ TEST(Influence, FixedFlagsDriveASolveThatStaysInsideTheArea) {
   EXPECT_NEAR(d.point(0.5, 0.5)[2], 0.05, 1e-10);
 }
 
+// The factored form's W holds, column by column, each point's basis
+// weights as basis_weights gives them (α; β and γ for a tangency).
+TEST(ConstraintSet, WeightColumnsAreTheBasisWeightsOfEachPoint) {
+  std::vector<double> weights(64, 1.0);
+  for (int k = 0; k < 64; ++k) weights[static_cast<std::size_t>(k)] = 1.0 + 0.25 * (k % 3);
+  const BSplineSurface s =
+      BSplineSurface::uniform(3, 2, 8, 8, flat_patch(8, 3).control_points(), weights);
+  ConstraintSet set;
+  set.add_position(0.3, 0.6, {0.1, 0.2, 0.3});
+  set.add_tangency(0.25, 0.75, {{}, {1.0, 1.0, 1.0}});
+  set.add_on_plane(1.0, 0.0, {{0.0, 0.0, 0.1}, {0.0, 1.0, 2.0}});
+  const Linearisation lin = set.linearise_factored(s);
+  ASSERT_EQ(lin.weights.cols(), 4);
+  const std::vector<std::pair<int, int>> column_of{{0, 0}, {1, 1}, {1, 2}, {2, 0}};
+  const double at[3][2] = {{0.3, 0.6}, {0.25, 0.75}, {1.0, 0.0}};
+  for (int c = 0; c < 4; ++c) {
+    const auto [k, which] = column_of[static_cast<std::size_t>(c)];
+    const linea::bspline::BasisWeights w = s.basis_weights(at[k][0], at[k][1]);
+    const std::vector<double>& want = which == 0 ? w.alpha : which == 1 ? w.beta : w.gamma;
+    Eigen::VectorXd dense = Eigen::VectorXd::Zero(64);
+    for (std::size_t m = 0; m < w.indices.size(); ++m) dense(w.indices[m]) = want[m];
+    EXPECT_EQ(lin.weights.col(c).nonZeros(), static_cast<Eigen::Index>(w.indices.size()));
+    EXPECT_EQ(Eigen::VectorXd(lin.weights.col(c)), dense) << "column " << c;
+  }
+  EXPECT_EQ(lin.weight_of_row, (std::vector<int>{0, 0, 0, 1, 2, 3}));
+}
+
 }  // namespace

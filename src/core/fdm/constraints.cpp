@@ -1,7 +1,10 @@
 // ConstraintSet: validation, naming and the linearisation of G through the basis weights.
 #include "core/fdm/constraints.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/fdm/messages.h"
@@ -122,7 +125,12 @@ Linearisation ConstraintSet::linearise_factored(const bspline::BSplineSurface& s
   out.residuals = Eigen::VectorXd::Zero(row_count());
   out.directions = Eigen::MatrixX3d::Zero(row_count(), 3);
   out.weight_of_row.assign(static_cast<std::size_t>(row_count()), 0);
-  std::vector<Eigen::Triplet<double>> weight_entries;
+  // W is built column by column in compressed form: a point's basis
+  // weights come in ascending node order (r-major over its (p+1) x (q+1)
+  // control points), which is the order a compressed column keeps.
+  std::vector<int> outer{0};
+  std::vector<int> inner;
+  std::vector<double> values;
   int columns = 0;
 
   for (int k = 0; k < size(); ++k) {
@@ -136,11 +144,24 @@ Linearisation ConstraintSet::linearise_factored(const bspline::BSplineSurface& s
     // A new column of W holding `coeff`, and the value Σ coeff_k x_k.
     auto weight_column = [&](const std::vector<double>& coeff, Vec3& value) {
       value = {0.0, 0.0, 0.0};
+      const std::size_t start = inner.size();
       for (std::size_t m = 0; m < w.indices.size(); ++m) {
-        weight_entries.emplace_back(w.indices[m], columns, coeff[m]);
+        inner.push_back(w.indices[m]);
+        values.push_back(coeff[m]);
         const Vec3& p = x[static_cast<std::size_t>(w.indices[m])];
         for (std::size_t d = 0; d < 3; ++d) value[d] += coeff[m] * p[d];
       }
+      if (!std::is_sorted(inner.begin() + static_cast<std::ptrdiff_t>(start), inner.end())) {
+        // Not the order basis_weights gives; sort the column's entries by node.
+        std::vector<std::pair<int, double>> column;
+        for (std::size_t e = start; e < inner.size(); ++e) column.emplace_back(inner[e], values[e]);
+        std::sort(column.begin(), column.end());
+        for (std::size_t e = 0; e < column.size(); ++e) {
+          inner[start + e] = column[e].first;
+          values[start + e] = column[e].second;
+        }
+      }
+      outer.push_back(static_cast<int>(inner.size()));
       return columns++;
     };
     auto set_row = [&](int row, int column, const Vec3& direction, double residual) {
@@ -178,8 +199,9 @@ Linearisation ConstraintSet::linearise_factored(const bspline::BSplineSurface& s
     }
   }
   const int nodes = static_cast<int>(x.size());
-  out.weights.resize(nodes, columns);
-  out.weights.setFromTriplets(weight_entries.begin(), weight_entries.end());
+  out.weights = Eigen::Map<const Eigen::SparseMatrix<double>>(
+      nodes, columns, static_cast<Eigen::Index>(inner.size()), outer.data(), inner.data(),
+      values.data());
   return out;
 }
 
