@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "core/error.h"
 #include "core/fdm/bar_network.h"
 #include "core/fdm/equilibrium.h"
 #include "core/fdm/responses.h"
@@ -73,6 +74,31 @@ TEST(FdmResponses, GramEntriesAreTheDotProductsOfTheKeptResponsesBitForBit) {
     for (int a = 0; a < eq.free_count(); ++a)
       EXPECT_EQ(bits(responses.response(kept[5])(a)), bits(y(a, 0))) << a;
   }
+}
+
+TEST(FdmResponses, TimesIsTheProductOfTheKeptResponses) {
+  BarNetwork net(12, 12);
+  net.fix_border();
+  const Equilibrium eq(net);
+  Responses responses;
+  responses.columns_for(eq, weights(net.node_count(), 23, 4));
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  Eigen::MatrixX3d lambda(responses.size(), 3);
+  for (Eigen::Index r = 0; r < lambda.rows(); ++r)
+    for (int c = 0; c < 3; ++c) lambda(r, c) = value(rng);
+  const Eigen::MatrixXd want = responses.all() * lambda;
+  const Eigen::MatrixXd got = responses.times(lambda);
+  ASSERT_EQ(got.rows(), eq.free_count());
+  ASSERT_EQ(got.cols(), 3);
+  // The same sums in the same order as Eigen's product (one depth block).
+  int differing = 0;
+  for (Eigen::Index c = 0; c < 3; ++c)
+    for (Eigen::Index r = 0; r < got.rows(); ++r)
+      if (bits(got(r, c)) != bits(want(r, c))) ++differing;
+  EXPECT_EQ(differing, 0);
+  // A lambda of the wrong height is refused.
+  EXPECT_THROW(responses.times(Eigen::MatrixX3d::Zero(3, 3)), linea::Error);
 }
 
 }  // namespace

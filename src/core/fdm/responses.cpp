@@ -2,8 +2,11 @@
 #include "core/fdm/responses.h"
 
 #include <algorithm>
+#include <string>
 
 #include <Eigen/Core>
+
+#include "core/error.h"
 
 namespace linea::fdm {
 
@@ -123,6 +126,58 @@ std::vector<int> Responses::columns_for(const Equilibrium& equilibrium,
   }
   count_ = static_cast<int>(total);
   return result;
+}
+
+// The kept responses times lambda: each entry is summed over k in order
+// from zero, as Eigen's matrix product kernel sums it when the kept count
+// fits in one of its depth blocks (some hundreds); here the rows go in
+// blocks of four packets with all three columns in registers, and nothing
+// is copied into a panel format first as Eigen does for every product.
+Eigen::MatrixXd Responses::times(const Eigen::MatrixX3d& lambda) const {
+  const double* y = y_.data();
+  const Eigen::Index stride = y_.rows();
+  const Eigen::Index n = y_.rows();
+  const Eigen::Index m = count_;
+  if (lambda.rows() != m) {
+    throw Error(Status::invalid_argument, "lambda: " + std::to_string(lambda.rows()) +
+                                              " rows given, " + std::to_string(m) +
+                                              " responses are kept");
+  }
+  namespace ei = Eigen::internal;
+  using Packet = ei::packet_traits<double>::type;
+  constexpr Eigen::Index P = ei::packet_traits<double>::size;
+  constexpr int kRows = 4;  // packets of rows per block
+  Eigen::MatrixXd out(n, 3);
+  Eigen::Index i = 0;
+  if (ei::packet_traits<double>::Vectorizable) {
+    for (; i + kRows * P <= n; i += kRows * P) {
+      Packet acc[kRows][3];
+      for (auto& row : acc)
+        for (Packet& a : row) a = ei::pset1<Packet>(0.0);
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const double* yk = y + k * stride + i;
+        const Packet l0 = ei::pset1<Packet>(lambda(k, 0));
+        const Packet l1 = ei::pset1<Packet>(lambda(k, 1));
+        const Packet l2 = ei::pset1<Packet>(lambda(k, 2));
+        for (int r = 0; r < kRows; ++r) {
+          const Packet a = ei::ploadu<Packet>(yk + r * P);
+          acc[r][0] = ei::padd(ei::pmul(a, l0), acc[r][0]);
+          acc[r][1] = ei::padd(ei::pmul(a, l1), acc[r][1]);
+          acc[r][2] = ei::padd(ei::pmul(a, l2), acc[r][2]);
+        }
+      }
+      for (int r = 0; r < kRows; ++r)
+        for (int c = 0; c < 3; ++c) ei::pstoreu(out.col(c).data() + i + r * P, acc[r][c]);
+    }
+  }
+  for (; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      double acc = 0.0;
+      for (Eigen::Index k = 0; k < m; ++k) acc = y[k * stride + i] * lambda(k, c) + acc;
+      out(i, c) = acc;
+    }
+  }
+  return out;
 }
 
 }  // namespace linea::fdm

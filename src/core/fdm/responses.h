@@ -37,6 +37,9 @@ class Responses {
   // All kept responses side by side (nl x size()), column k being response(k).
   auto all() const { return y_.leftCols(count_); }
   double gram(int i, int j) const { return gram_(i, j); }
+  // all() * lambda for a size() x 3 lambda (nl x 3): the same sums as
+  // Eigen's product, without its packing of all() on every call.
+  Eigen::MatrixXd times(const Eigen::MatrixX3d& lambda) const;
   int size() const { return count_; }
 
  private:

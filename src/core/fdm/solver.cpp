@@ -130,7 +130,7 @@ Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Respo
     return lambda;
   };
   auto forces_of = [&](const Eigen::VectorXd& mu) -> Eigen::MatrixXd {
-    return y * lambda_of(mu);
+    return responses.times(lambda_of(mu));
   };
   // J (Jᵀ μ): row r is d_r · (y_{w_r}ᵀ Jᵀ μ), all the y_kᵀ (Jᵀ μ) in one product.
   // The last μ and its Jᵀ μ are kept: the refinement usually ends on the μ
