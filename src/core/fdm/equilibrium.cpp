@@ -18,10 +18,21 @@ namespace {
 // would not (and round-off may even hide the failure from the factor).
 std::vector<int> floating_nodes(const BarNetwork& network) {
   const auto n = static_cast<std::size_t>(network.node_count());
-  std::vector<std::vector<int>> neighbours(n);
+  // The neighbours of node k are neighbours[start[k] .. start[k + 1]), in
+  // bar order (one array instead of a growing list per node).
+  std::vector<int> start(n + 1, 0);
   for (const Bar& bar : network.bars()) {
-    neighbours[static_cast<std::size_t>(bar.first)].push_back(bar.second);
-    neighbours[static_cast<std::size_t>(bar.second)].push_back(bar.first);
+    ++start[static_cast<std::size_t>(bar.first) + 1];
+    ++start[static_cast<std::size_t>(bar.second) + 1];
+  }
+  for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+  std::vector<int> neighbours(static_cast<std::size_t>(start[n]));
+  std::vector<int> filled(start.begin(), start.end() - 1);
+  for (const Bar& bar : network.bars()) {
+    neighbours[static_cast<std::size_t>(filled[static_cast<std::size_t>(bar.first)]++)] =
+        bar.second;
+    neighbours[static_cast<std::size_t>(filled[static_cast<std::size_t>(bar.second)]++)] =
+        bar.first;
   }
   std::vector<bool> anchored(n, false);
   std::deque<int> queue;
@@ -32,7 +43,9 @@ std::vector<int> floating_nodes(const BarNetwork& network) {
   while (!queue.empty()) {
     const int node = queue.front();
     queue.pop_front();
-    for (int next : neighbours[static_cast<std::size_t>(node)]) {
+    const auto k = static_cast<std::size_t>(node);
+    for (int e = start[k]; e < start[k + 1]; ++e) {
+      const int next = neighbours[static_cast<std::size_t>(e)];
       if (!anchored[static_cast<std::size_t>(next)]) {
         anchored[static_cast<std::size_t>(next)] = true;
         queue.push_back(next);
