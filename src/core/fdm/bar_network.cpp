@@ -169,16 +169,33 @@ Eigen::SparseMatrix<double> BarNetwork::columns(bool fixed) const {
   for (std::size_t k = 0; k < fixed_.size(); ++k) {
     if (fixed_[k] == fixed) column[k] = count++;
   }
-  std::vector<Eigen::Triplet<double>> entries;
-  for (std::size_t b = 0; b < bars_.size(); ++b) {
-    const int a = column[static_cast<std::size_t>(bars_[b].first)];
-    const int c = column[static_cast<std::size_t>(bars_[b].second)];
-    if (a >= 0) entries.emplace_back(static_cast<int>(b), a, 1.0);
-    if (c >= 0) entries.emplace_back(static_cast<int>(b), c, -1.0);
+  // Written in compressed form directly: the entries of each column are
+  // counted, then filled in bar order, which is the row order a compressed
+  // column keeps (a bar joins two different nodes, so no row repeats).
+  std::vector<int> outer(static_cast<std::size_t>(count) + 1, 0);
+  for (const Bar& bar : bars_) {
+    for (const int node : {bar.first, bar.second}) {
+      const int c = column[static_cast<std::size_t>(node)];
+      if (c >= 0) ++outer[static_cast<std::size_t>(c) + 1];
+    }
   }
-  Eigen::SparseMatrix<double> m(bar_count(), count);
-  m.setFromTriplets(entries.begin(), entries.end());
-  return m;
+  for (std::size_t c = 0; c < static_cast<std::size_t>(count); ++c) outer[c + 1] += outer[c];
+  std::vector<int> rows(static_cast<std::size_t>(outer.back()));
+  std::vector<double> values(rows.size());
+  std::vector<int> next(outer.begin(), outer.end() - 1);
+  for (std::size_t b = 0; b < bars_.size(); ++b) {
+    const int ends[2] = {bars_[b].first, bars_[b].second};
+    for (int e = 0; e < 2; ++e) {
+      const int c = column[static_cast<std::size_t>(ends[e])];
+      if (c < 0) continue;
+      const auto at = static_cast<std::size_t>(next[static_cast<std::size_t>(c)]++);
+      rows[at] = static_cast<int>(b);
+      values[at] = e == 0 ? 1.0 : -1.0;
+    }
+  }
+  return Eigen::Map<const Eigen::SparseMatrix<double>>(bar_count(), count,
+                                                       static_cast<Eigen::Index>(rows.size()),
+                                                       outer.data(), rows.data(), values.data());
 }
 
 Eigen::SparseMatrix<double> BarNetwork::free_columns() const {
