@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/bspline/evaluation_kernels.h"
 #include "core/bspline/messages.h"
 #include "core/error.h"
 
@@ -68,46 +69,6 @@ void validate(int degree, const std::vector<double>& knots, const std::string& n
   }
 }
 
-// A2.2 in place: the p + 1 basis functions of degree p that are non-zero at
-// t in `span`, into n[0..p].
-void basis_functions_in_place(const double* knots, int span, int p, double t, double* n) {
-  double left[max_degree + 1];
-  double right[max_degree + 1];
-  n[0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - knots[span + 1 - j];
-    right[j] = knots[span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      const double temp = n[r] / (right[r + 1] + left[j - r]);
-      n[r] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    n[j] = saved;
-  }
-}
-
-// A2.3's triangle: ndu[r][j] (r <= j) the basis functions of degree j and
-// ndu[j][r] (r < j) the knot differences; plain arrays, as the evaluation of
-// every sample runs through here.
-void basis_triangle(const double* knots, int span, int p, double t, double (*ndu)[max_degree + 1]) {
-  double left[max_degree + 1];
-  double right[max_degree + 1];
-  ndu[0][0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - knots[span + 1 - j];
-    right[j] = knots[span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
-}
-
 }  // namespace
 
 KnotVector::KnotVector(int degree, std::vector<double> knots, const std::string& name)
@@ -166,7 +127,7 @@ int KnotVector::find_span(double t, const char* parameter) const {
 std::vector<double> KnotVector::basis_functions(int span, double t) const {
   const int p = degree_;
   std::vector<double> n(static_cast<std::size_t>(p + 1), 0.0);
-  basis_functions_in_place(knots_.data(), span, p, t, n.data());
+  detail::basis_functions_in_place<0>(knots_.data(), span, p, t, n.data());
   return n;
 }
 
@@ -186,13 +147,13 @@ void KnotVector::basis_function_derivatives(int span, double t, int order, Basis
     // The functions alone (A2.2, in place): the same arithmetic as the
     // triangle below, without the table the derivatives need.
     std::array<double, max_degree + 1> n{};
-    basis_functions_in_place(knots_.data(), span, p, t, n.data());
+    detail::basis_functions_in_place<0>(knots_.data(), span, p, t, n.data());
     for (int j = 0; j <= p; ++j) ders(0, j) = n[j];
     return;
   }
   constexpr int size = max_degree + 1;
   double ndu[size][size];
-  basis_triangle(knots_.data(), span, p, t, ndu);
+  detail::basis_triangle<0>(knots_.data(), span, p, t, ndu);
   for (int j = 0; j <= p; ++j) ders(0, j) = ndu[j][p];
 
   double a[2][size];
@@ -230,49 +191,12 @@ void KnotVector::basis_function_derivatives(int span, double t, int order, Basis
 }
 
 void KnotVector::low_order_derivatives(int span, double t, int order, LowOrderBasis& ders) const {
-  const int p = degree_;
-  const int asked = std::clamp(order, 0, 2);
-  const int top = std::min(asked, p);
-  for (int k = top + 1; k <= asked; ++k) std::fill_n(ders[k].begin(), p + 1, 0.0);
-  constexpr int size = max_degree + 1;
-  if (top == 0) {
-    // A2.2 in place, as basis_function_derivatives does for order 0.
-    basis_functions_in_place(knots_.data(), span, p, t, ders[0].data());
-    return;
-  }
-  // The triangle of basis_function_derivatives: the functions of degrees
-  // p - 2, p - 1 and p (upper part) and the knot differences (lower part).
-  double ndu[size][size];
-  basis_triangle(knots_.data(), span, p, t, ndu);
-  for (int r = 0; r <= p; ++r) ders[0][r] = ndu[r][p];
-  // A2.3's loop for k = 1 and 2 written out: its coefficients a_{k,j} are
-  // a_{1,0} = 1 / (u_{i+p} - u_i) and a_{1,1} = -1 / (u_{i+p+1} - u_{i+1})
-  // (i = span - p + r), present where the function of degree p - 1 they
-  // weigh can be non-zero, and a_{2,j} their differences over the knot
-  // differences of degree p - 1. The same operations in the same order as
-  // the general loop (including d = 0 + ... where it adds to zero).
-  const double first = p;
-  const double second = first * (p - 1);
-  for (int r = 0; r <= p; ++r) {
-    double a10 = 0.0;
-    double a11 = 0.0;
-    double d = 0.0;
-    if (r >= 1) {
-      a10 = 1.0 / ndu[p][r - 1];
-      d = a10 * ndu[r - 1][p - 1];
-    }
-    if (r <= p - 1) {
-      a11 = -1.0 / ndu[p][r];
-      d += a11 * ndu[r][p - 1];
-    }
-    ders[1][r] = d * first;
-    if (top < 2) continue;
-    d = 0.0;
-    if (r >= 2) d = (a10 / ndu[p - 1][r - 2]) * ndu[r - 2][p - 2];
-    if (r >= 1 && r <= p - 1) d += ((a11 - a10) / ndu[p - 1][r - 1]) * ndu[r - 1][p - 2];
-    if (r <= p - 2) d += (-a11 / ndu[p - 1][r]) * ndu[r][p - 2];
-    ders[2][r] = d * second;
-  }
+  // The common degrees through kernels with the degree fixed (unrolled),
+  // the others through the same code with the degree a variable: the same
+  // values either way.
+  detail::with_degree(degree_, [&](auto fixed) {
+    detail::low_order_basis<decltype(fixed)::value>(knots_.data(), span, degree_, t, order, ders);
+  });
 }
 
 }  // namespace linea::bspline

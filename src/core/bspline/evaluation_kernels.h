@@ -1,0 +1,134 @@
+// The basis of low-order surface evaluation, for a degree fixed at compile time or not.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <type_traits>
+
+#include "core/bspline/knot_vector.h"
+
+namespace linea::bspline::detail {
+
+// Every kernel takes its degree as a template argument P (Q) when P > 0 and
+// from its runtime argument p otherwise. The arithmetic is the same either
+// way, in the same order, so a fixed-degree kernel returns the runtime one's
+// values bit for bit; with a constant degree the compiler unrolls the short
+// loops over the p + 1 functions, which is most of the cost of a sample.
+// KnotVector dispatches degrees 1 to 5 to the fixed kernels (styling
+// patches are mostly of degree 3 or 5).
+
+template <int P>
+constexpr int degree_of(int p) {
+  return P > 0 ? P : p;
+}
+
+// Calls f(std::integral_constant<int, D>{}) with D = degree for degrees 1 to
+// 5 and D = 0 (the runtime-degree kernels) for the others.
+template <class F>
+inline void with_degree(int degree, F&& f) {
+  switch (degree) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    default: return f(std::integral_constant<int, 0>{});
+  }
+}
+
+// A2.2 in place: the p + 1 basis functions of degree p that are non-zero at
+// t in `span`, into n[0..p].
+template <int P>
+inline void basis_functions_in_place(const double* knots, int span, int p_runtime, double t,
+                                     double* n) {
+  const int p = degree_of<P>(p_runtime);
+  double left[max_degree + 1];
+  double right[max_degree + 1];
+  n[0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - knots[span + 1 - j];
+    right[j] = knots[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      const double temp = n[r] / (right[r + 1] + left[j - r]);
+      n[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    n[j] = saved;
+  }
+}
+
+// A2.3's triangle: ndu[r][j] (r <= j) the basis functions of degree j and
+// ndu[j][r] (r < j) the knot differences.
+template <int P>
+inline void basis_triangle(const double* knots, int span, int p_runtime, double t,
+                           double (*ndu)[max_degree + 1]) {
+  const int p = degree_of<P>(p_runtime);
+  double left[max_degree + 1];
+  double right[max_degree + 1];
+  ndu[0][0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - knots[span + 1 - j];
+    right[j] = knots[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];
+      const double temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+}
+
+// KnotVector::low_order_derivatives (see there) on the knots of a degree-p
+// vector.
+template <int P>
+inline void low_order_basis(const double* knots, int span, int p_runtime, double t, int order,
+                            KnotVector::LowOrderBasis& ders) {
+  const int p = degree_of<P>(p_runtime);
+  const int asked = std::clamp(order, 0, 2);
+  const int top = std::min(asked, p);
+  for (int k = top + 1; k <= asked; ++k) std::fill_n(ders[static_cast<std::size_t>(k)].begin(), p + 1, 0.0);
+  constexpr int size = max_degree + 1;
+  if (top == 0) {
+    // A2.2 in place, as basis_function_derivatives does for order 0.
+    basis_functions_in_place<P>(knots, span, p, t, ders[0].data());
+    return;
+  }
+  // The triangle of basis_function_derivatives: the functions of degrees
+  // p - 2, p - 1 and p (upper part) and the knot differences (lower part).
+  double ndu[size][size];
+  basis_triangle<P>(knots, span, p, t, ndu);
+  for (int r = 0; r <= p; ++r) ders[0][static_cast<std::size_t>(r)] = ndu[r][p];
+  // A2.3's loop for k = 1 and 2 written out: its coefficients a_{k,j} are
+  // a_{1,0} = 1 / (u_{i+p} - u_i) and a_{1,1} = -1 / (u_{i+p+1} - u_{i+1})
+  // (i = span - p + r), present where the function of degree p - 1 they
+  // weigh can be non-zero, and a_{2,j} their differences over the knot
+  // differences of degree p - 1. The same operations in the same order as
+  // the general loop (including d = 0 + ... where it adds to zero).
+  const double first = p;
+  const double second = first * (p - 1);
+  for (int r = 0; r <= p; ++r) {
+    double a10 = 0.0;
+    double a11 = 0.0;
+    double d = 0.0;
+    if (r >= 1) {
+      a10 = 1.0 / ndu[p][r - 1];
+      d = a10 * ndu[r - 1][p - 1];
+    }
+    if (r <= p - 1) {
+      a11 = -1.0 / ndu[p][r];
+      d += a11 * ndu[r][p - 1];
+    }
+    ders[1][static_cast<std::size_t>(r)] = d * first;
+    if (top < 2) continue;
+    d = 0.0;
+    if (r >= 2) d = (a10 / ndu[p - 1][r - 2]) * ndu[r - 2][p - 2];
+    if (r >= 1 && r <= p - 1) d += ((a11 - a10) / ndu[p - 1][r - 1]) * ndu[r - 1][p - 2];
+    if (r <= p - 2) d += (-a11 / ndu[p - 1][r]) * ndu[r][p - 2];
+    ders[2][static_cast<std::size_t>(r)] = d * second;
+  }
+}
+
+}  // namespace linea::bspline::detail
