@@ -4,8 +4,10 @@
 #include <array>
 #include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
+#include "core/bspline/bspline_surface.h"
 #include "core/bspline/evaluation_kernels.h"
 #include "core/bspline/knot_vector.h"
 
@@ -92,6 +94,108 @@ TEST(FixedDegreeKernels, BasisEqualsTheRuntimeDegreeKernelBitForBit) {
   compared += compare_basis<4>(rng);
   compared += compare_basis<5>(rng);
   EXPECT_GT(compared, 3000);
+}
+
+// A net with coordinates of mixed signs and magnitudes, so that the order
+// of every sum shows in the last bits.
+std::vector<Vec3> random_net(int count, std::mt19937& rng) {
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  std::vector<Vec3> net(static_cast<std::size_t>(count));
+  for (Vec3& x : net) x = {coordinate(rng), 1e3 * coordinate(rng), 1e-3 * coordinate(rng)};
+  return net;
+}
+
+template <int Order, int P, int Q>
+int compare_sums(std::mt19937& rng) {
+  int compared = 0;
+  const KnotVector ku(P, uneven_knots(P, P + 3, rng));
+  const KnotVector kv(Q, uneven_knots(Q, Q + 4, rng));
+  const int count_v = kv.control_count();
+  const std::vector<Vec3> net = random_net(ku.control_count() * count_v, rng);
+  std::uniform_real_distribution<double> any(0.0, 1.0);
+  for (int trial = 0; trial < 25; ++trial) {
+    const double u = trial == 0 ? 0.0 : trial == 1 ? 1.0 : any(rng);
+    const double v = trial == 0 ? 1.0 : trial == 1 ? 0.0 : any(rng);
+    const int su = ku.find_span(u), sv = kv.find_span(v);
+    KnotVector::LowOrderBasis nu{}, nv{};
+    detail::low_order_basis<0>(ku.knots().data(), su, P, u, Order, nu);
+    detail::low_order_basis<0>(kv.knots().data(), sv, Q, v, Order, nv);
+    const Vec3* corner = net.data() + (su - P) * count_v + (sv - Q);
+    constexpr int size = (Order + 1) * (Order + 1);
+    std::array<Vec3, size> fixed{}, general{};
+    detail::polynomial_sums<Order, P, Q>(corner, count_v, P, Q, nu, nv, fixed.data());
+    detail::polynomial_sums<Order, 0, 0>(corner, count_v, P, Q, nu, nv, general.data());
+    for (int k = 0; k <= Order; ++k) {
+      for (int l = 0; k + l <= Order; ++l) {
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_TRUE(same_bits(fixed[static_cast<std::size_t>(k * (Order + 1) + l)][static_cast<std::size_t>(c)],
+                                general[static_cast<std::size_t>(k * (Order + 1) + l)][static_cast<std::size_t>(c)]))
+              << "degrees " << P << ", " << Q << " derivative (" << k << ", " << l << ") at (" << u
+              << ", " << v << ")";
+          ++compared;
+        }
+      }
+    }
+  }
+  return compared;
+}
+
+template <int Order, int P>
+int compare_sums_all_q(std::mt19937& rng) {
+  return compare_sums<Order, P, 1>(rng) + compare_sums<Order, P, 2>(rng) +
+         compare_sums<Order, P, 3>(rng) + compare_sums<Order, P, 4>(rng) +
+         compare_sums<Order, P, 5>(rng);
+}
+
+template <int Order>
+int compare_sums_all(std::mt19937& rng) {
+  return compare_sums_all_q<Order, 1>(rng) + compare_sums_all_q<Order, 2>(rng) +
+         compare_sums_all_q<Order, 3>(rng) + compare_sums_all_q<Order, 4>(rng) +
+         compare_sums_all_q<Order, 5>(rng);
+}
+
+TEST(FixedDegreeKernels, SumsEqualTheRuntimeDegreeKernelBitForBit) {
+  std::mt19937 rng(34);
+  const int compared = compare_sums_all<0>(rng) + compare_sums_all<1>(rng) + compare_sums_all<2>(rng);
+  // 25 degree pairs, 25 points each, 1 + 3 + 6 derivatives of 3 coordinates.
+  EXPECT_EQ(compared, 25 * 25 * 10 * 3);
+}
+
+// What the surface routes through the kernels (degrees 1-5 fixed, 6
+// variable, mixed pairs) agrees with the runtime-degree kernels on the
+// same bases, and point() with evaluate().
+TEST(FixedDegreeKernels, SurfaceEvaluationRoutesToTheSameSums) {
+  std::mt19937 rng(55);
+  std::uniform_real_distribution<double> any(0.0, 1.0);
+  const std::vector<std::pair<int, int>> degrees{{1, 1}, {3, 3}, {5, 5}, {3, 5}, {5, 2}, {6, 6}, {6, 3}};
+  for (const auto& [p, q] : degrees) {
+    const KnotVector ku(p, uneven_knots(p, p + 3, rng));
+    const KnotVector kv(q, uneven_knots(q, q + 2, rng));
+    const BSplineSurface s(ku, kv, random_net(ku.control_count() * kv.control_count(), rng));
+    for (int trial = 0; trial < 30; ++trial) {
+      const double u = any(rng), v = any(rng);
+      const int su = ku.find_span(u), sv = kv.find_span(v);
+      KnotVector::LowOrderBasis nu{}, nv{};
+      detail::low_order_basis<0>(ku.knots().data(), su, p, u, 2, nu);
+      detail::low_order_basis<0>(kv.knots().data(), sv, q, v, 2, nv);
+      std::array<Vec3, 9> want{};
+      detail::polynomial_sums<2, 0, 0>(s.control_points().data() + s.index(su - p, sv - q),
+                                       s.count_v(), p, q, nu, nv, want.data());
+      const SurfacePoint e = s.evaluate(u, v);
+      EXPECT_EQ(e.position, want[0]) << "degrees " << p << ", " << q;
+      EXPECT_EQ(e.dv, want[1]);
+      EXPECT_EQ(e.dvv, want[2]);
+      EXPECT_EQ(e.du, want[3]);
+      EXPECT_EQ(e.duv, want[4]);
+      EXPECT_EQ(e.duu, want[6]);
+      EXPECT_EQ(s.point(u, v), want[0]);
+      const BSplineSurface::Basis bu = s.basis_u(u), bv = s.basis_v(v);
+      const SurfacePoint g = s.evaluate(s.row_sums(bu, bv.span), bv);
+      EXPECT_EQ(g.position, want[0]);
+      EXPECT_EQ(g.duv, want[4]);
+      EXPECT_EQ(g.dvv, want[2]);
+    }
+  }
 }
 
 }  // namespace

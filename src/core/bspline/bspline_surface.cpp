@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/bspline/evaluation_kernels.h"
 #include "core/bspline/messages.h"
 #include "core/error.h"
 
@@ -216,62 +217,44 @@ void BSplineSurface::derivatives_into(double u, double v, int order, Vec3* skl) 
 
 namespace {
 
-// S and its derivatives up to Order (<= 2) of a polynomial surface:
-// row[k][s] = sum_r N^(k)_r(u) P(r, s) (u_sums), then skl[k][l] = sum_s
-// N^(l)_s(v) row[k][s] (v_sums). `net` is the control point (span_u - p,
-// span_v - q). Every sum starts at 0 and adds in r (then s) order, as
-// sum_derivatives does, so the values are the same bit for bit; the pass
-// over the control points serves all orders k at once. Rows of nu, nv above
-// the degree are zero, so their sums are exactly 0.
-using RowTable = double[3][max_degree + 1][3];
-
-template <int Order>
-void u_sums(const Vec3* net, int count_v, int p, int q, const KnotVector::LowOrderBasis& nu,
-            RowTable& row) {
-  for (int s = 0; s <= q; ++s) {
-    double acc[Order + 1][3] = {};
-    const Vec3* column = net + s;
-    for (int r = 0; r <= p; ++r) {
-      const Vec3& c = column[static_cast<std::ptrdiff_t>(r) * count_v];
-      for (int k = 0; k <= Order; ++k) {
-        const double b = nu[k][static_cast<std::size_t>(r)];
-        acc[k][0] += b * c[0];
-        acc[k][1] += b * c[1];
-        acc[k][2] += b * c[2];
-      }
-    }
-    for (int k = 0; k <= Order; ++k) {
-      row[k][s][0] = acc[k][0];
-      row[k][s][1] = acc[k][1];
-      row[k][s][2] = acc[k][2];
-    }
-  }
-}
-
-template <int Order>
-void v_sums(const RowTable& row, int q, const KnotVector::LowOrderBasis& nv, Vec3* skl) {
-  constexpr std::size_t size = Order + 1;
-  for (int k = 0; k <= Order; ++k) {
-    for (int l = 0; k + l <= Order; ++l) {
-      double x = 0.0, y = 0.0, z = 0.0;
-      for (int s = 0; s <= q; ++s) {
-        const double b = nv[l][static_cast<std::size_t>(s)];
-        x += b * row[k][s][0];
-        y += b * row[k][s][1];
-        z += b * row[k][s][2];
-      }
-      skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(l)] = {x, y, z};
-    }
-  }
-}
-
+// The kernels of evaluation_kernels.h for the degrees (p, q) of one
+// surface: fixed (unrolled) for degrees 1 to 5, variable above. The same
+// values either way.
 template <int Order>
 void polynomial_sums(const Vec3* net, int count_v, int p, int q,
                      const KnotVector::LowOrderBasis& nu, const KnotVector::LowOrderBasis& nv,
                      Vec3* skl) {
-  RowTable row;
-  u_sums<Order>(net, count_v, p, q, nu, row);
-  v_sums<Order>(row, q, nv, skl);
+  detail::with_degree(p, [&](auto fixed_p) {
+    detail::with_degree(q, [&](auto fixed_q) {
+      constexpr int P = decltype(fixed_p)::value, Q = decltype(fixed_q)::value;
+      // A fixed degree in one direction only falls back to both variable.
+      if constexpr ((P == 0) == (Q == 0)) {
+        detail::polynomial_sums<Order, P, Q>(net, count_v, p, q, nu, nv, skl);
+      } else {
+        detail::polynomial_sums<Order, 0, 0>(net, count_v, p, q, nu, nv, skl);
+      }
+    });
+  });
+}
+
+void u_sums_2(const Vec3* net, int count_v, int p, int q, const KnotVector::LowOrderBasis& nu,
+              detail::RowTable& row) {
+  detail::with_degree(p, [&](auto fixed_p) {
+    detail::with_degree(q, [&](auto fixed_q) {
+      constexpr int P = decltype(fixed_p)::value, Q = decltype(fixed_q)::value;
+      if constexpr ((P == 0) == (Q == 0)) {
+        detail::u_sums<2, P, Q>(net, count_v, p, q, nu, row);
+      } else {
+        detail::u_sums<2, 0, 0>(net, count_v, p, q, nu, row);
+      }
+    });
+  });
+}
+
+void v_sums_2(const detail::RowTable& row, int q, const KnotVector::LowOrderBasis& nv, Vec3* skl) {
+  detail::with_degree(q, [&](auto fixed_q) {
+    detail::v_sums<2, decltype(fixed_q)::value>(row, q, nv, skl);
+  });
 }
 
 // The rows of the general table that basis_function_derivatives would fill.
@@ -534,7 +517,7 @@ BSplineSurface::RowSums BSplineSurface::row_sums(const Basis& bu, int span_v) co
   }
   RowSums sums;
   sums.span_v = span_v;
-  u_sums<2>(points_.data() + index(bu.span - degree_u(), span_v - q), count_v(), degree_u(), q,
+  u_sums_2(points_.data() + index(bu.span - degree_u(), span_v - q), count_v(), degree_u(), q,
             bu.n, sums.row);
   return sums;
 }
@@ -547,7 +530,7 @@ SurfacePoint BSplineSurface::evaluate(const RowSums& sums, const Basis& bv) cons
   }
   std::array<Vec3, 9> d;
   std::fill(d.begin(), d.end(), Vec3{0.0, 0.0, 0.0});
-  v_sums<2>(sums.row, degree_v(), bv.n, d.data());
+  v_sums_2(sums.row, degree_v(), bv.n, d.data());
   return from_table(d);
 }
 

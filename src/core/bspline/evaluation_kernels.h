@@ -1,11 +1,14 @@
-// The basis of low-order surface evaluation, for a degree fixed at compile time or not.
+// The basis and the polynomial sums of low-order surface evaluation, for a degree fixed at compile time or not.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <type_traits>
 
+#include <Eigen/Core>
+
 #include "core/bspline/knot_vector.h"
+#include "core/subdiv/vec3.h"
 
 namespace linea::bspline::detail {
 
@@ -14,8 +17,8 @@ namespace linea::bspline::detail {
 // way, in the same order, so a fixed-degree kernel returns the runtime one's
 // values bit for bit; with a constant degree the compiler unrolls the short
 // loops over the p + 1 functions, which is most of the cost of a sample.
-// KnotVector dispatches degrees 1 to 5 to the fixed kernels (styling
-// patches are mostly of degree 3 or 5).
+// KnotVector and BSplineSurface dispatch degrees 1 to 5 to the fixed
+// kernels (styling patches are mostly of degree 3 or 5).
 
 template <int P>
 constexpr int degree_of(int p) {
@@ -129,6 +132,97 @@ inline void low_order_basis(const double* knots, int span, int p_runtime, double
     if (r <= p - 2) d += (-a11 / ndu[p - 1][r]) * ndu[r][p - 2];
     ders[2][static_cast<std::size_t>(r)] = d * second;
   }
+}
+
+// S and its derivatives up to Order (<= 2) of a polynomial surface in two
+// passes: row[k][s] = sum_r N^(k)_r(u) P(r, s) (u_sums), then skl[k][l] =
+// sum_s N^(l)_s(v) row[k][s] (v_sums). `net` points at the control point
+// (span_u - p, span_v - q) of a net count_v points wide. Every sum starts at
+// 0 and adds in r (then s) order, as the general sums of BSplineSurface do,
+// so the values are the same bit for bit. Rows of nu, nv above the degree
+// are zero, so their sums are exactly 0.
+using RowTable = double[3][max_degree + 1][3];
+
+// With Q fixed the q + 1
+// points of a row are one contiguous block of 3 (q + 1) coordinates, summed
+// as one fixed-size Eigen array: the same products and additions per
+// coordinate, two at a time.
+template <int Order, int P, int Q>
+inline void u_sums(const subdiv::Vec3* net, int count_v, int p_runtime, int q_runtime,
+                   const KnotVector::LowOrderBasis& nu, RowTable& row) {
+  static_assert(sizeof(subdiv::Vec3) == 3 * sizeof(double), "Vec3 holds three packed doubles");
+  const int p = degree_of<P>(p_runtime);
+  const int q = degree_of<Q>(q_runtime);
+  if constexpr (Q > 0) {
+    using Block = Eigen::Array<double, 3 * (Q + 1), 1>;
+    // One order at a time, so that its sums stay in registers.
+    for (int k = 0; k <= Order; ++k) {
+      Block acc = Block::Zero();
+      for (int r = 0; r <= p; ++r) {
+        const Eigen::Map<const Block> line(net[static_cast<std::ptrdiff_t>(r) * count_v].data());
+        acc += nu[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)] * line;
+      }
+      Eigen::Map<Block> out(&row[k][0][0]);
+      out = acc;
+    }
+  } else {
+    // One pass over the control points for all orders, a row of the net at
+    // a time (each sum still adds in r order).
+    for (int k = 0; k <= Order; ++k) {
+      for (int s = 0; s <= q; ++s) row[k][s][0] = row[k][s][1] = row[k][s][2] = 0.0;
+    }
+    for (int r = 0; r <= p; ++r) {
+      const subdiv::Vec3* line = net + static_cast<std::ptrdiff_t>(r) * count_v;
+      for (int k = 0; k <= Order; ++k) {
+        const double b = nu[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
+        for (int s = 0; s <= q; ++s) {
+          const subdiv::Vec3& c = line[s];
+          row[k][s][0] += b * c[0];
+          row[k][s][1] += b * c[1];
+          row[k][s][2] += b * c[2];
+        }
+      }
+    }
+  }
+}
+
+// skl holds (Order + 1)^2 entries, index k (Order + 1) + l; only k + l <=
+// Order are written. The sums over s run in s order; for each basis value
+// nv[l][s] all orders k take their term at once.
+template <int Order, int Q>
+inline void v_sums(const RowTable& row, int q_runtime, const KnotVector::LowOrderBasis& nv,
+                   subdiv::Vec3* skl) {
+  const int q = degree_of<Q>(q_runtime);
+  constexpr std::size_t size = Order + 1;
+  double acc[Order + 1][Order + 1][3];  // [l][k]
+  for (int l = 0; l <= Order; ++l) {
+    for (int k = 0; k + l <= Order; ++k) acc[l][k][0] = acc[l][k][1] = acc[l][k][2] = 0.0;
+  }
+  for (int l = 0; l <= Order; ++l) {
+    for (int s = 0; s <= q; ++s) {
+      const double b = nv[static_cast<std::size_t>(l)][static_cast<std::size_t>(s)];
+      for (int k = 0; k + l <= Order; ++k) {
+        acc[l][k][0] += b * row[k][s][0];
+        acc[l][k][1] += b * row[k][s][1];
+        acc[l][k][2] += b * row[k][s][2];
+      }
+    }
+  }
+  for (int l = 0; l <= Order; ++l) {
+    for (int k = 0; k + l <= Order; ++k) {
+      skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(l)] = {
+          acc[l][k][0], acc[l][k][1], acc[l][k][2]};
+    }
+  }
+}
+
+template <int Order, int P, int Q>
+inline void polynomial_sums(const subdiv::Vec3* net, int count_v, int p, int q,
+                            const KnotVector::LowOrderBasis& nu,
+                            const KnotVector::LowOrderBasis& nv, subdiv::Vec3* skl) {
+  RowTable row;
+  u_sums<Order, P, Q>(net, count_v, p, q, nu, row);
+  v_sums<Order, Q>(row, q, nv, skl);
 }
 
 }  // namespace linea::bspline::detail
