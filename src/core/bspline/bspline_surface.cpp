@@ -484,16 +484,26 @@ std::optional<double> BSplineSurface::try_gaussian(double u, double v) const {
 
 BSplineSurface::Basis BSplineSurface::basis_u(double u) const {
   Basis b;
-  b.span = knots_u_.find_span(u, "u");
-  knots_u_.low_order_derivatives(b.span, u, 2, b.n);
+  basis_u(u, b);
   return b;
 }
 
 BSplineSurface::Basis BSplineSurface::basis_v(double v) const {
   Basis b;
-  b.span = knots_v_.find_span(v, "v");
-  knots_v_.low_order_derivatives(b.span, v, 2, b.n);
+  basis_v(v, b);
   return b;
+}
+
+void BSplineSurface::basis_u(double u, Basis& b) const {
+  b.span = knots_u_.find_span(u, "u");
+  b.parameter = u;
+  knots_u_.low_order_derivatives(b.span, u, 2, b.n);
+}
+
+void BSplineSurface::basis_v(double v, Basis& b) const {
+  b.span = knots_v_.find_span(v, "v");
+  b.parameter = v;
+  knots_v_.low_order_derivatives(b.span, v, 2, b.n);
 }
 
 SurfacePoint BSplineSurface::evaluate(const Basis& bu, const Basis& bv) const {

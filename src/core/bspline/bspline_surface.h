@@ -2,6 +2,7 @@
 // geometry.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -132,10 +133,15 @@ class BSplineSurface {
   // basis, those of a column their v basis. Checks like evaluate().
   struct Basis {
     int span = 0;
+    // The u (v) it was computed at: NaN in a Basis not computed yet.
+    double parameter = std::numeric_limits<double>::quiet_NaN();
     KnotVector::LowOrderBasis n;
   };
   Basis basis_u(double u) const;
   Basis basis_v(double v) const;
+  // The same into an existing Basis (no copy of the tables).
+  void basis_u(double u, Basis& b) const;
+  void basis_v(double v, Basis& b) const;
   // evaluate(u, v) and try_gaussian(u, v) from basis_u(u) and basis_v(v):
   // the same sums, so the same result bit for bit.
   SurfacePoint evaluate(const Basis& bu, const Basis& bv) const;

@@ -73,9 +73,11 @@ constexpr double kSettled = 1e-12;
 
 // The foot point interpolated in fraction between the previous samples
 // around `fraction` (tried one turn either way on a closed line); false when
-// the previous measurement does not reach that far.
+// the previous measurement does not reach that far. `exact` is the index of
+// the previous foot point taken as it is, or -1 for an interpolated one.
 bool previous_foot(const std::vector<FootPoint>& feet, bool closed, double fraction, double& u,
-                   double& v) {
+                   double& v, std::ptrdiff_t& exact) {
+  exact = -1;
   if (feet.empty()) return false;
   for (const double shift : {0.0, -1.0, 1.0}) {
     const double f = fraction + shift;
@@ -88,6 +90,7 @@ bool previous_foot(const std::vector<FootPoint>& feet, bool closed, double fract
     if (at == feet.begin() || at->fraction == f) {
       u = at->u;
       v = at->v;
+      exact = at - feet.begin();
       return true;
     }
     const FootPoint& a = *(at - 1);
@@ -107,7 +110,10 @@ bool on_boundary(const bspline::BSplineSurface& surface, const SurfaceProjection
 }  // namespace
 
 LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const PlannedLine& line,
-                                int samples_per_interval, const LineDeviation* previous) {
+                                int samples_per_interval, const LineDeviation* previous,
+                                const std::vector<PointBases>* previous_bases,
+                                std::vector<PointBases>* bases) {
+  if (bases != nullptr) bases->clear();
   LineDeviation result;
   const std::size_t n = line.points.size();
   if (n == 0) return result;
@@ -118,6 +124,9 @@ LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const P
   const std::vector<double> lengths = curves::cumulative_lengths(line.geometry);
   const std::size_t intervals = line.geometry.closed ? n : n - 1;
   result.feet.reserve(intervals * static_cast<std::size_t>(samples_per_interval + 1));
+  if (bases != nullptr) bases->reserve(result.feet.capacity());
+  const bool reuse = previous != nullptr && previous_bases != nullptr &&
+                     previous_bases->size() == previous->feet.size();
   for (std::size_t a = 0; a < intervals; ++a) {
     const PlannedPoint& p = line.points[a];
     const PlannedPoint& q = line.points[(a + 1) % n];
@@ -130,14 +139,24 @@ LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const P
       const LinePoint sample = sample_at(line.geometry, lengths, fraction);
       const double cold_u = p.u + t * (q.u - p.u), cold_v = p.v + t * (q.v - p.v);
       double u0 = cold_u, v0 = cold_v;
-      const bool warm = previous != nullptr &&
-                        previous_foot(previous->feet, line.geometry.closed, fraction, u0, v0);
+      std::ptrdiff_t exact = -1;
+      const bool warm = previous != nullptr && previous_foot(previous->feet, line.geometry.closed,
+                                                             fraction, u0, v0, exact);
+      const PointBases* start = warm && reuse && exact >= 0
+                                    ? &(*previous_bases)[static_cast<std::size_t>(exact)]
+                                    : nullptr;
+      PointBases* end = bases != nullptr ? &bases->emplace_back() : nullptr;
       SurfaceProjection projection =
-          project_point_from(deformed, sample.point, u0, v0, kSettled);
+          project_point_from(deformed, sample.point, u0, v0, kSettled, start, end);
       if (warm && (!projection.converged || on_boundary(deformed, projection))) {
+        PointBases cold_end;
         const SurfaceProjection cold =
-            project_point_from(deformed, sample.point, cold_u, cold_v, kSettled);
-        if (cold.distance < projection.distance) projection = cold;
+            project_point_from(deformed, sample.point, cold_u, cold_v, kSettled, nullptr,
+                               end != nullptr ? &cold_end : nullptr);
+        if (cold.distance < projection.distance) {
+          projection = cold;
+          if (end != nullptr) *end = cold_end;
+        }
       }
       result.feet.push_back({fraction, projection.u, projection.v});
       if (projection.distance > interval.max_distance) {
@@ -162,16 +181,25 @@ double largest(const std::vector<LineDeviation>& deviations) {
   return d;
 }
 
+// The surface bases at the foot points of the last measurement, per line:
+// every deformed surface of the loop has the knots of the original.
+using LineBases = std::vector<std::vector<PointBases>>;
+
 // `previous` is the last measurement (empty before the first): each line
-// starts from its foot points.
+// starts from its foot points, with their bases `bases`, which then become
+// those of this measurement.
 std::vector<LineDeviation> measure_all(const bspline::BSplineSurface& deformed,
-                                       const FeaturePlan& plan, int samples,
+                                       const FeaturePlan& plan, int samples, LineBases& bases,
                                        const std::vector<LineDeviation>& previous = {}) {
   std::vector<LineDeviation> result;
+  LineBases next(plan.lines.size());
   for (std::size_t i = 0; i < plan.lines.size(); ++i) {
+    const bool warm = i < previous.size();
     result.push_back(measure_deviation(deformed, plan.lines[i], samples,
-                                       i < previous.size() ? &previous[i] : nullptr));
+                                       warm ? &previous[i] : nullptr,
+                                       warm && i < bases.size() ? &bases[i] : nullptr, &next[i]));
   }
+  bases = std::move(next);
   return result;
 }
 
@@ -270,8 +298,9 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
 
   result.solve = fdm::solve(equilibrium, original, build_constraints(plan), options.solve, &responses);
   result.total_iterations = result.solve.iterations;
+  LineBases bases;
   result.deviations = measure_all(original.with_control_points(result.solve.control_points), plan,
-                                  options.samples_per_interval);
+                                  options.samples_per_interval, bases);
   double demand = largest_demand(original, plan);
   result.amplification = amplification(result.solve, demand);
   if (too_wild(result.amplification, options)) {
@@ -363,7 +392,7 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
     }
     result.amplification = next_amplification;
     result.deviations = measure_all(original.with_control_points(next.control_points), plan,
-                                    options.samples_per_interval, result.deviations);
+                                    options.samples_per_interval, bases, result.deviations);
     result.solve = std::move(next);
     result.steps = steps;
     result.constraints_added = added_total;

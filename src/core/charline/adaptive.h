@@ -6,6 +6,7 @@
 
 #include "core/bspline/bspline_surface.h"
 #include "core/charline/character_line.h"
+#include "core/charline/projection.h"
 #include "core/fdm/equilibrium.h"
 #include "core/fdm/solver.h"
 
@@ -79,9 +80,15 @@ struct LineDeviation {
 // the foot point interpolated between the previous samples around it
 // instead; where that Newton does not converge or ends on the domain
 // boundary, the start between the two points is tried as well and the
-// nearer foot point kept.
+// nearer foot point kept. `bases`, when given, receives the surface bases
+// at every foot point (one per entry of the result's feet); with
+// `previous_bases` (those of `previous`, on a surface with the same knots)
+// a sample that starts exactly at a previous foot point takes them instead
+// of computing them again. The result is the same with or without them.
 LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const PlannedLine& line,
-                                int samples_per_interval, const LineDeviation* previous = nullptr);
+                                int samples_per_interval, const LineDeviation* previous = nullptr,
+                                const std::vector<PointBases>* previous_bases = nullptr,
+                                std::vector<PointBases>* bases = nullptr);
 
 struct AdaptiveResult {
   fdm::SolveResult solve;                 // the accepted solve

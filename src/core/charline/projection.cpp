@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "core/curves/vec3_ops.h"
 #include "core/error.h"
@@ -16,10 +18,20 @@ using curves::dot;
 using curves::norm;
 using curves::sub;
 
+// A basis of these knots at its parameter: its span holds the parameter (a
+// guard against bases of another surface, whose spans could lie outside
+// this net).
+bool fits(const bspline::BSplineSurface::Basis& b, const bspline::KnotVector& knots) {
+  if (b.span < knots.degree() || b.span >= knots.control_count()) return false;
+  const auto s = static_cast<std::size_t>(b.span);
+  return knots[s] <= b.parameter && b.parameter <= knots[s + 1];
+}
+
 }  // namespace
 
 SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, const Vec3& query,
-                                     double u0, double v0, double settled) {
+                                     double u0, double v0, double settled,
+                                     const PointBases* start, PointBases* end) {
   if (!curves::is_finite(query)) {
     throw Error(Status::invalid_argument, "query: the point is not finite");
   }
@@ -33,7 +45,28 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   // point() are the same sums, bit for bit), so when the full step is taken,
   // as it is near a minimum, the next step needs no evaluation of its own;
   // the halvings, rarely needed, take point() alone.
-  bspline::SurfacePoint sp = surface.evaluate(u, v);
+  // Every evaluation with derivatives goes through the bases of its (u, v)
+  // (the same sums as evaluate(u, v)). `bases` are those of `sp`: `start`,
+  // or one of two slots (the first is `end` itself, so that the result's
+  // bases are usually in place already); a trial takes the other slot.
+  PointBases local[2];
+  PointBases* const slots[2] = {end != nullptr ? end : &local[0], &local[1]};
+  const PointBases* bases = nullptr;
+  const auto evaluate_into = [&surface, &slots, &bases](double eu, double ev) {
+    PointBases* b = bases == slots[0] ? slots[1] : slots[0];
+    surface.basis_u(eu, b->u);
+    surface.basis_v(ev, b->v);
+    return std::make_pair(surface.evaluate(b->u, b->v), b);
+  };
+  bspline::SurfacePoint sp;
+  if (start != nullptr && start != end && start->u.parameter == u &&
+      start->v.parameter == v && fits(start->u, surface.knots_u()) &&
+      fits(start->v, surface.knots_v())) {
+    bases = start;
+    sp = surface.evaluate(start->u, start->v);
+  } else {
+    std::tie(sp, bases) = evaluate_into(u, v);
+  }
   Vec3 at = sp.position;
   double f = 0.0;
   {
@@ -44,7 +77,7 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   bool stale = false;  // sp is not yet evaluated at a point reached by halving
   for (int iteration = 0; iteration < 100; ++iteration) {
     if (stale) {
-      sp = surface.evaluate(u, v);
+      std::tie(sp, bases) = evaluate_into(u, v);
       stale = false;
     }
     const Vec3 r = sub(sp.position, query);
@@ -94,8 +127,9 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
       const double un = std::clamp(u + scale * step_u, u_lo, u_hi);
       const double vn = std::clamp(v + scale * step_v, v_lo, v_hi);
       bspline::SurfacePoint trial;
+      const PointBases* trial_bases = nullptr;
       if (halving == 0) {
-        trial = surface.evaluate(un, vn);
+        std::tie(trial, trial_bases) = evaluate_into(un, vn);
       } else {
         trial.position = surface.point(un, vn);
       }
@@ -110,6 +144,7 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
         moved = change > 1e-16 * span;
         if (halving == 0) {
           sp = trial;
+          bases = trial_bases;
         } else {
           stale = true;
         }
@@ -119,6 +154,13 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
     if (!moved || std::abs(scale * step_u) + std::abs(scale * step_v) < 1e-15 * span) {
       converged = true;
       break;
+    }
+  }
+  if (end != nullptr) {
+    if (stale) {
+      *end = PointBases{};  // the last evaluation was not at (u, v)
+    } else if (bases != end) {
+      *end = *bases;
     }
   }
   SurfaceProjection result;

@@ -51,6 +51,15 @@ class ProjectionSeeds {
   std::vector<Seed> seeds_;
 };
 
+// The bases of one surface point (BSplineSurface::basis_u(u), basis_v(v)):
+// they depend on the knots alone, so a projection on a surface with the same
+// knots (another control net, e.g. the next adaptive step) that starts
+// where an earlier one ended can take them instead of computing them again.
+struct PointBases {
+  bspline::BSplineSurface::Basis u;
+  bspline::BSplineSurface::Basis v;
+};
+
 // Newton's method on f(u, v) = |S(u, v) - query|^2 / 2 from (u0, v0) (clamped
 // into the domain): the full Hessian where it is positive definite, the
 // Gauss-Newton one elsewhere, with step halving so that f never grows.
@@ -64,8 +73,14 @@ class ProjectionSeeds {
 // coordinates, and trials would only halve against round-off). settled = 0
 // keeps every round-off step, which the plan needs (its points on knot
 // lines must land bit-for-bit).
+// `start`, when its parameters are the (clamped) (u0, v0), gives the bases
+// of the first evaluation; it must come from a surface with the same knot
+// vectors. `end` receives the bases of the result's (u, v) (parameters NaN
+// when the last evaluation was elsewhere). The result is the same with or
+// without them, bit for bit.
 SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, const Vec3& query,
-                                     double u0, double v0, double settled = 0.0);
+                                     double u0, double v0, double settled = 0.0,
+                                     const PointBases* start = nullptr, PointBases* end = nullptr);
 
 // project_point for every point of the polyline, in order.
 std::vector<SurfaceProjection> project_polyline(const bspline::BSplineSurface& surface,
