@@ -2,6 +2,8 @@
 #include "core/charline/report.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -11,6 +13,23 @@
 #include "core/fdm/influence.h"
 
 namespace linea::charline {
+
+namespace {
+
+// A parameter's bits mixed by one multiplication: the sample parameters
+// are distinct doubles, not adversarial keys, and std::hash<double> hashes
+// the bytes (most of a basis lookup). Both zeros hash alike, as they
+// compare equal.
+struct ParameterHash {
+  std::size_t operator()(double x) const {
+    if (x == 0.0) return 0;
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &x, sizeof bits);
+    return static_cast<std::size_t>((bits * 0x9E3779B97F4A7C15ull) >> 17);
+  }
+};
+
+}  // namespace
 
 FeatureReport make_report(const bspline::BSplineSurface& deformed, const FeaturePlan& plan,
                           const fdm::Equilibrium& equilibrium, const AdaptiveResult& adaptive,
@@ -41,15 +60,20 @@ FeatureReport make_report(const bspline::BSplineSurface& deformed, const Feature
   double k_max = -std::numeric_limits<double>::infinity();
   // The interior samples lie on a grid: each u (each v) recurs along a
   // whole row (column), so its basis functions are computed once.
-  std::unordered_map<double, bspline::BSplineSurface::Basis> basis_u, basis_v;
+  using Bases = std::unordered_map<double, bspline::BSplineSurface::Basis, ParameterHash>;
+  Bases basis_u, basis_v;
+  // Consecutive samples of a cell's row share u: its basis is looked up once.
+  Bases::const_iterator bu = basis_u.end();
   // Within a knot-span cell consecutive samples share u and the v span, so
   // on a polynomial surface they share the sums over u as well.
   const bool polynomial = !deformed.is_rational();
   bspline::BSplineSurface::RowSums sums;
   double sums_u = std::numeric_limits<double>::quiet_NaN();
   for (const fdm::ParamPoint& uv : fdm::sample_area(deformed, plan.area, samples_per_span)) {
-    auto bu = basis_u.find(uv[0]);
-    if (bu == basis_u.end()) bu = basis_u.emplace(uv[0], deformed.basis_u(uv[0])).first;
+    if (bu == basis_u.end() || !(bu->first == uv[0])) {
+      bu = basis_u.find(uv[0]);
+      if (bu == basis_u.end()) bu = basis_u.emplace(uv[0], deformed.basis_u(uv[0])).first;
+    }
     auto bv = basis_v.find(uv[1]);
     if (bv == basis_v.end()) bv = basis_v.emplace(uv[1], deformed.basis_v(uv[1])).first;
     std::optional<double> k;
