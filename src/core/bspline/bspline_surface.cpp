@@ -494,14 +494,14 @@ BSplineSurface::Basis BSplineSurface::basis_v(double v) const {
   return b;
 }
 
-void BSplineSurface::basis_u(double u, Basis& b) const {
-  b.span = knots_u_.find_span(u, "u");
+void BSplineSurface::basis_u(double u, Basis& b, int hint) const {
+  b.span = knots_u_.find_span(u, hint, "u");
   b.parameter = u;
   knots_u_.low_order_derivatives(b.span, u, 2, b.n);
 }
 
-void BSplineSurface::basis_v(double v, Basis& b) const {
-  b.span = knots_v_.find_span(v, "v");
+void BSplineSurface::basis_v(double v, Basis& b, int hint) const {
+  b.span = knots_v_.find_span(v, hint, "v");
   b.parameter = v;
   knots_v_.low_order_derivatives(b.span, v, 2, b.n);
 }

@@ -139,9 +139,10 @@ class BSplineSurface {
   };
   Basis basis_u(double u) const;
   Basis basis_v(double v) const;
-  // The same into an existing Basis (no copy of the tables).
-  void basis_u(double u, Basis& b) const;
-  void basis_v(double v, Basis& b) const;
+  // The same into an existing Basis (no copy of the tables); `hint` is a
+  // span to try first (KnotVector::find_span), e.g. that of a nearby point.
+  void basis_u(double u, Basis& b, int hint = -1) const;
+  void basis_v(double v, Basis& b, int hint = -1) const;
   // evaluate(u, v) and try_gaussian(u, v) from basis_u(u) and basis_v(v):
   // the same sums, so the same result bit for bit.
   SurfacePoint evaluate(const Basis& bu, const Basis& bv) const;

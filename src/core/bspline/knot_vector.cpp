@@ -124,6 +124,16 @@ int KnotVector::find_span(double t, const char* parameter) const {
   return static_cast<int>(std::upper_bound(first, last, t) - knots_.begin()) - 1;
 }
 
+int KnotVector::find_span(double t, int hint, const char* parameter) const {
+  // u_hint <= t < u_{hint+1} names one non-empty span, the one the search
+  // returns (t at the end, or NaN, fails the test and takes the search).
+  if (hint >= degree_ && hint < control_count()) {
+    const auto s = static_cast<std::size_t>(hint);
+    if (knots_[s] <= t && t < knots_[s + 1]) return hint;
+  }
+  return find_span(t, parameter);
+}
+
 std::vector<double> KnotVector::basis_functions(int span, double t) const {
   const int p = degree_;
   std::vector<double> n(static_cast<std::size_t>(p + 1), 0.0);

@@ -50,6 +50,9 @@ class KnotVector {
   // The same; the name is only made into a string for the error (surface
   // evaluation finds two spans per sample).
   int find_span(double t, const char* parameter = "t") const;
+  // The same, trying span `hint` first (e.g. the span of a nearby t found
+  // before): one comparison pair instead of a search when t is still in it.
+  int find_span(double t, int hint, const char* parameter) const;
 
   // N_{s-p,p}(t), ..., N_{s,p}(t): the p + 1 basis functions that can be
   // non-zero on span s (A2.2). They are >= 0 and sum to 1.

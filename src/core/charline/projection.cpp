@@ -54,8 +54,9 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   const PointBases* bases = nullptr;
   const auto evaluate_into = [&surface, &slots, &bases](double eu, double ev) {
     PointBases* b = bases == slots[0] ? slots[1] : slots[0];
-    surface.basis_u(eu, b->u);
-    surface.basis_v(ev, b->v);
+    // Newton's steps are short: the current point's spans are tried first.
+    surface.basis_u(eu, b->u, bases != nullptr ? bases->u.span : -1);
+    surface.basis_v(ev, b->v, bases != nullptr ? bases->v.span : -1);
     return std::make_pair(surface.evaluate(b->u, b->v), b);
   };
   bspline::SurfacePoint sp;
