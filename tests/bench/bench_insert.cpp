@@ -183,9 +183,12 @@ int main(int argc, char** argv) {
   const double cut_base = median(cut_samples()[100]);
   std::printf("\nInsertion of a rib along a slanted curve cut into the grid (median of %zu insertions per size)\n",
               cut_samples()[100].size());
-  std::printf("%10s %12s %14s\n", "quads", "median ms", "t / t(10k)");
+  // The first insertion into each grid also makes the mesh's vertex grid
+  // (one pass over its vertices, once per mesh), which the later ones reuse.
+  std::printf("%10s %12s %14s %12s\n", "quads", "median ms", "t / t(10k)", "first ms");
   for (const auto& [n, v] : cut_samples())
-    std::printf("%10d %12.4f %14.3f\n", n * n, median(v), cut_base > 0 ? median(v) / cut_base : 0.0);
+    std::printf("%10d %12.4f %14.3f %12.4f\n", n * n, median(v), cut_base > 0 ? median(v) / cut_base : 0.0,
+                v.empty() ? 0.0 : v.front());
   benchmark::Shutdown();
   return 0;
 }

@@ -130,6 +130,26 @@ std::size_t ControlMesh::valence(int32_t v) const {
   return faces == 0 ? 0 : faces + (is_boundary_vertex(v) ? 1 : 0);
 }
 
+int32_t ControlMesh::nearest_vertex(const Point3& p) const {
+  auto isolated = [this](int32_t v) { return vertex_faces_[static_cast<std::size_t>(v)].empty(); };
+  const int32_t found = grid_.get(positions_).nearest(p, positions_, isolated);
+  if (found != -2) return found;
+  // The walk the grid stands in for: far queries and coordinates out of the
+  // grid's range.
+  int32_t best = -1;
+  double best_squared = INFINITY;
+  for (int32_t v = 0; v < static_cast<int32_t>(positions_.size()); ++v) {
+    const Point3& q = positions_[static_cast<std::size_t>(v)];
+    const double x = q[0] - p[0], y = q[1] - p[1], z = q[2] - p[2];
+    const double squared = x * x + y * y + z * z;
+    if (squared < best_squared && !isolated(v)) {
+      best_squared = squared;
+      best = v;
+    }
+  }
+  return best;
+}
+
 void ControlMesh::copy_positions(std::vector<double>& out) const {
   out.resize(3 * positions_.size());
   for (std::size_t v = 0; v < positions_.size(); ++v)

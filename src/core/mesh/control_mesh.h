@@ -8,6 +8,7 @@
 
 #include "core/mesh/mesh_data.h"
 #include "core/mesh/region_edit.h"
+#include "core/mesh/vertex_grid.h"
 
 namespace linea::mesh {
 
@@ -61,6 +62,12 @@ class ControlMesh {
   std::vector<int32_t> neighbours(int32_t v) const;
   // Number of edges at v.
   std::size_t valence(int32_t v) const;
+  // The vertex on a face nearest p (the lowest index among equals), or -1
+  // when none is at a finite distance. It reads the cells of a spatial grid
+  // round p: the grid is made on the first call (O(vertices), once per mesh
+  // and per copy) and replace_region keeps it up to date, so later calls
+  // cost what lies near p, not the mesh.
+  int32_t nearest_vertex(const Point3& p) const;
 
   void copy_positions(std::vector<double>& out) const;
   void copy_faces(std::vector<int32_t>& sizes, std::vector<int32_t>& vertices) const;
@@ -94,6 +101,7 @@ class ControlMesh {
  private:
   void check_region(const RegionEdit& edit) const;
   void move_vertex(int32_t from, int32_t to) noexcept;
+  void update_grid(const TopologyEdit& report, const std::vector<Point3>& removed_positions) noexcept;
   void move_face(int32_t from, int32_t to) noexcept;
   void check_vertex(int32_t v, const char* parameter) const;
   void check_edge(int32_t v0, int32_t v1) const;
@@ -105,6 +113,7 @@ class ControlMesh {
   std::vector<double> vertex_sharpness_;
   std::unordered_map<uint64_t, double> edge_sharpness_;  // key: (min << 32) | max; only > 0
   std::size_t face_vertex_count_ = 0;
+  VertexGridCache grid_;
 };
 
 // The key of the undirected edge (a, b) in edge maps.

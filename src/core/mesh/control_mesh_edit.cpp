@@ -244,6 +244,17 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
       static_cast<double>(edge_sharpness_.bucket_count()) * edge_sharpness_.max_load_factor())
     edge_sharpness_.reserve(creases_after);
 
+  // The grid's update after the commit must not allocate: room for the added
+  // vertices now, and where the removed ones were. A grid that could not
+  // take a vertex is dropped after the commit instead.
+  std::vector<Point3> removed_positions;
+  bool grid_kept = false;
+  if (VertexGrid* grid = grid_.existing()) {
+    removed_positions.reserve(report.removed_vertices.size());
+    for (int32_t v : report.removed_vertices) removed_positions.push_back(position(v));
+    grid_kept = grid->reserve_for(edit.new_vertices);
+  }
+
   // The commit: nothing below allocates.
   for (int32_t f : edit.remove_faces) face_vertex_count_ -= face(f).size();
   positions_.resize(vertex_room);
@@ -282,7 +293,26 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
   positions_.resize(report.vertices_after);
   vertex_faces_.resize(report.vertices_after);
   vertex_sharpness_.resize(report.vertices_after);
+  if (grid_kept) {
+    update_grid(report, removed_positions);
+  } else {
+    grid_.drop();
+  }
   return report;
+}
+
+// The same steps as the commit, in its order: removed vertices leave, added
+// ones take their slots (in the room reserve_for made), and the moved ones
+// change their index within their cell.
+void ControlMesh::update_grid(const TopologyEdit& report, const std::vector<Point3>& removed_positions) noexcept {
+  VertexGrid& grid = *grid_.existing();
+  for (std::size_t k = 0; k < report.removed_vertices.size(); ++k)
+    grid.erase(report.removed_vertices[k], removed_positions[k]);
+  for (int32_t v : report.added_vertices) grid.insert(v, position(v));
+  for (const auto& [from, to] : report.moved_vertices) {
+    grid.erase(from, position(to));
+    grid.insert(to, position(to));
+  }
 }
 
 void ControlMesh::move_face(int32_t from, int32_t to) noexcept {

@@ -16,20 +16,6 @@ namespace {
   throw Error(Status::invalid_argument, "directrix_curve: " + message);
 }
 
-int32_t nearest_vertex(const mesh::ControlMesh& mesh, const Vec3& p) {
-  int32_t best = -1;
-  double best_distance = INFINITY;
-  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
-    if (mesh.is_isolated(v)) continue;
-    const double d = curves::distance(mesh.position(v), p);
-    if (d < best_distance) {
-      best_distance = d;
-      best = v;
-    }
-  }
-  return best;
-}
-
 // Dijkstra over edges, visiting only vertices within `tolerance` of `curve`
 // and not in `avoid`; the path from `from` to `to`, both included.
 std::vector<int32_t> path_in_tube(const mesh::ControlMesh& mesh, const curves::Polyline& curve,
@@ -86,7 +72,7 @@ int32_t half_way_vertex(const mesh::ControlMesh& mesh, const curves::Polyline& c
   int32_t best = -1;
   double best_distance = tolerance;
   for (const Vec3& p : candidates) {
-    const int32_t v = nearest_vertex(mesh, p);
+    const int32_t v = mesh.nearest_vertex(p);
     if (v < 0 || v == start) continue;
     const double d = curves::distance(mesh.position(v), p);
     if (d <= best_distance) {
@@ -110,31 +96,10 @@ std::string curve_snapping_problem(const curves::Polyline& curve, double toleran
 CurveEnds nearest_curve_ends(const mesh::ControlMesh& mesh, const curves::Polyline& curve) {
   CurveEnds ends;
   if (curve.points.empty()) return ends;
-  const Vec3& first = curve.points.front();
-  const Vec3& last = curve.points.back();
-  // Squared distances, and the isolation test only for a vertex that comes
-  // closer: the pass reads the positions alone.
-  auto squared = [](const Vec3& a, const Vec3& b) {
-    const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
-    return x * x + y * y + z * z;
-  };
-  double to_start = INFINITY, to_end = INFINITY;
-  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
-    const Vec3& p = mesh.position(v);
-    const double s = squared(p, first);
-    const double e = curve.closed ? INFINITY : squared(p, last);
-    if (!(s < to_start) && !(e < to_end)) continue;
-    if (mesh.is_isolated(v)) continue;
-    if (s < to_start) {
-      to_start = s;
-      ends.start = v;
-    }
-    if (e < to_end) {
-      to_end = e;
-      ends.end = v;
-    }
-  }
-  if (curve.closed) ends.end = ends.start;
+  // The mesh's grid answers from the cells round each end, so snapping and
+  // cutting a curve cost what lies along it, not the mesh.
+  ends.start = mesh.nearest_vertex(curve.points.front());
+  ends.end = curve.closed ? ends.start : mesh.nearest_vertex(curve.points.back());
   return ends;
 }
 

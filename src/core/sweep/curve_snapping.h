@@ -25,8 +25,9 @@ struct SnappedPath {
 std::string curve_snapping_problem(const curves::Polyline& curve, double tolerance);
 
 // The mesh vertices nearest the curve's first and last points (for a
-// closed curve both are the first's), found in one pass over the vertices:
-// the one step of snapping and cutting whose cost is the mesh's, not the curve's.
+// closed curve both are the first's), found through the mesh's vertex grid
+// (ControlMesh::nearest_vertex): after the grid's first use, the cost of
+// the cells round the ends, not of the mesh.
 struct CurveEnds {
   int32_t start = -1, end = -1;
 };

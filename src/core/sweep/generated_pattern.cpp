@@ -1,7 +1,6 @@
 // Generated patterns: copies of a directrix translated or rotated, re-projected and snapped onto edge paths.
 #include "core/sweep/generated_pattern.h"
 
-#include <limits>
 #include <optional>
 #include <string>
 
@@ -35,19 +34,10 @@ Vec3 moved(const Vec3& p, const PatternTransform& t, int times) {
 // when no vertex is at a finite distance (p is beyond the range of doubles,
 // or so far that the distance overflows).
 std::optional<Vec3> project_onto_mesh(const mesh::ControlMesh& mesh, const Vec3& p) {
-  int32_t nearest = -1;
-  double best = std::numeric_limits<double>::infinity();
-  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
-    if (mesh.is_isolated(v)) continue;
-    const double d = curves::distance(mesh.position(v), p);
-    if (d < best) {
-      best = d;
-      nearest = v;
-    }
-  }
+  const int32_t nearest = mesh.nearest_vertex(p);
   if (nearest < 0) return std::nullopt;
   Vec3 result = mesh.position(nearest);
-  best = curves::distance(result, p);
+  double best = curves::distance(result, p);
   for (int32_t f : mesh.vertex_faces(nearest)) {
     const auto& loop = mesh.face(f);
     for (std::size_t k = 1; k + 1 < loop.size(); ++k) {

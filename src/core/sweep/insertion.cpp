@@ -87,7 +87,7 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
   if (snaps_a_curve(params)) {
     const curves::Polyline curve{params.directrix.snap_curve, params.directrix.closed};
     const bool malformed = !curve_snapping_problem(curve, params.directrix.snap_tolerance).empty();
-    // One pass over the mesh for both the snapping and the cut.
+    // The ends found once for both the snapping and the cut.
     const CurveEnds ends = malformed ? CurveEnds{} : nearest_curve_ends(surface.control_mesh(), curve);
     try {
       const SnappedPath snapped = malformed
