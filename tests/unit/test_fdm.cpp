@@ -705,6 +705,36 @@ TEST(Influence, CornerAreaFreesExactlyTheSupportingControlPoints) {
   for (bool f : fixed_outside_polygon(s, big)) EXPECT_FALSE(f);
 }
 
+// A small area inside the net: the supports beside its bounding box stay
+// fixed, and those ending exactly on its border (a knot) as well.
+TEST(Influence, SmallInnerAreaFreesOnlyTheSupportsOverIt) {
+  const BSplineSurface s = flat_patch(10, 3);
+  // u in the span [knot 5, knot 6), v across [knot 6, knot 8).
+  const std::vector<ParamPoint> square{{0.3, 0.5}, {0.4, 0.5}, {0.4, 0.6}, {0.3, 0.6}};
+  std::vector<bool> fixed = fixed_outside_polygon(s, square);
+  for (int i = 0; i < 10; ++i) {
+    for (int j = 0; j < 10; ++j) {
+      const bool free = i >= 2 && i <= 5 && j >= 3 && j <= 7;
+      EXPECT_EQ(fixed[static_cast<std::size_t>(s.index(i, j))], !free) << i << ", " << j;
+    }
+  }
+  // The cell [knot 5, knot 6] x [knot 6, knot 7] itself: supports that end
+  // or start on its sides do not meet it (open supports).
+  const double u0 = s.knots_u()[5], u1 = s.knots_u()[6];
+  const double v0 = s.knots_v()[6], v1 = s.knots_v()[7];
+  const std::vector<ParamPoint> cell{{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+  fixed = fixed_outside_polygon(s, cell);
+  for (int i = 0; i < 10; ++i) {
+    for (int j = 0; j < 10; ++j) {
+      const bool free = i >= 2 && i <= 5 && j >= 3 && j <= 6;
+      EXPECT_EQ(fixed[static_cast<std::size_t>(s.index(i, j))], !free) << i << ", " << j;
+    }
+  }
+  // The same as dense sampling of the area finds.
+  EXPECT_EQ(fixed_outside_samples(s, sample_polygon(s, square, 16)),
+            fixed_outside_polygon(s, square));
+}
+
 TEST(Influence, ThresholdFixesControlPointsOfNegligibleInfluence) {
   const BSplineSurface s = flat_patch(10, 3);
   std::vector<ParamPoint> samples;

@@ -174,6 +174,17 @@ AreaBox bounding_box(const ParamArea& area) {
   return box;
 }
 
+// A support (lo, hi) that ends at or before the widened box on one side
+// does not meet the area, so area_meets_open_box would say false: every
+// vertex lies strictly beyond that side of the box, so each edge's clipping
+// ends on the far side (rounding is monotone: the edge's t stays <= 0 or
+// >= 1 there), and the support's centre lies on or beyond the box's border,
+// past every edge crossing, so outside the area (see AreaBox). Most
+// supports of a net lie beside a small area.
+bool support_beside_box(const AreaBox& box, const ParamPoint& lo, const ParamPoint& hi) {
+  return hi[0] <= box.lo[0] || lo[0] >= box.hi[0] || hi[1] <= box.lo[1] || lo[1] >= box.hi[1];
+}
+
 std::vector<ParamPoint> sample_checked(const bspline::BSplineSurface& surface, const ParamArea& area,
                                        int samples_per_span) {
   if (samples_per_span < 1 || samples_per_span > 1000) {
@@ -253,12 +264,14 @@ std::vector<bool> fixed_checked(const bspline::BSplineSurface& surface, const Pa
   const bspline::KnotVector& kv = surface.knots_v();
   const int p = surface.degree_u();
   const int q = surface.degree_v();
+  const AreaBox box = bounding_box(area);
   std::vector<bool> fixed(surface.control_points().size(), true);
   for (int i = 0; i < surface.count_u(); ++i) {
     for (int j = 0; j < surface.count_v(); ++j) {
       const ParamPoint lo{ku[static_cast<std::size_t>(i)], kv[static_cast<std::size_t>(j)]};
       const ParamPoint hi{ku[static_cast<std::size_t>(i + p + 1)],
                           kv[static_cast<std::size_t>(j + q + 1)]};
+      if (support_beside_box(box, lo, hi)) continue;
       if (area_meets_open_box(area, lo, hi))
         fixed[static_cast<std::size_t>(surface.index(i, j))] = false;
     }
