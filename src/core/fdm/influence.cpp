@@ -68,6 +68,12 @@ namespace {
 // the border of its support.
 bool segment_meets_open_box(const ParamPoint& a, const ParamPoint& b, const ParamPoint& lo,
                             const ParamPoint& hi) {
+  // Both ends at or beyond one side: the clipping below would end with
+  // t_min >= t_max (rounding is monotone, so the t of that side stays <= 0
+  // or >= 1), without its divisions.
+  for (int d = 0; d < 2; ++d) {
+    if ((a[d] >= hi[d] && b[d] >= hi[d]) || (a[d] <= lo[d] && b[d] <= lo[d])) return false;
+  }
   double t_min = 0.0;
   double t_max = 1.0;
   for (int d = 0; d < 2; ++d) {
