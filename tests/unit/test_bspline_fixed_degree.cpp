@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <utility>
 #include <vector>
@@ -199,3 +200,62 @@ TEST(FixedDegreeKernels, SurfaceEvaluationRoutesToTheSameSums) {
 }
 
 }  // namespace
+
+// The derivative-only v sums (what a curvature sample takes) are the full
+// sums bit for bit without the position, and try_gaussian from row sums
+// is try_gaussian from the two bases.
+template <int Q>
+int compare_derivative_sums(std::mt19937& rng) {
+  int compared = 0;
+  const KnotVector kv(Q, uneven_knots(Q, Q + 4, rng));
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  for (int trial = 0; trial < 25; ++trial) {
+    const double v = trial == 0 ? 0.0 : trial == 1 ? 1.0 : std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    KnotVector::LowOrderBasis nv{};
+    detail::low_order_basis<0>(kv.knots().data(), kv.find_span(v), Q, v, 2, nv);
+    detail::RowTable row{};
+    for (auto& order : row) {
+      for (auto& point : order) {
+        for (double& c : point) c = coordinate(rng);
+      }
+    }
+    std::array<Vec3, 9> full{}, derivatives{}, general{};
+    detail::v_sums<2, Q>(row, Q, nv, full.data());
+    detail::v_sums<2, Q, false>(row, Q, nv, derivatives.data());
+    detail::v_sums<2, 0, false>(row, Q, nv, general.data());  // the variable-degree kernel
+    EXPECT_EQ(derivatives[0], (Vec3{0.0, 0.0, 0.0}));
+    EXPECT_EQ(general[0], (Vec3{0.0, 0.0, 0.0}));
+    for (const std::size_t k : {1u, 2u, 3u, 4u, 6u}) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        EXPECT_TRUE(same_bits(full[k][c], derivatives[k][c]))
+            << "degree " << Q << " entry " << k << " at " << v;
+        EXPECT_TRUE(same_bits(full[k][c], general[k][c]));
+        ++compared;
+      }
+    }
+  }
+  return compared;
+}
+
+TEST(FixedDegreeKernels, CurvatureSumsAreTheFullSumsWithoutThePosition) {
+  std::mt19937 rng(89);
+  const int compared = compare_derivative_sums<1>(rng) + compare_derivative_sums<2>(rng) +
+                       compare_derivative_sums<3>(rng) + compare_derivative_sums<4>(rng) +
+                       compare_derivative_sums<5>(rng) + compare_derivative_sums<6>(rng);
+  EXPECT_EQ(compared, 6 * 25 * 5 * 3);
+
+  std::uniform_real_distribution<double> any(0.0, 1.0);
+  const std::vector<std::pair<int, int>> degrees{{3, 3}, {5, 5}, {3, 5}, {6, 2}};
+  for (const auto& [p, q] : degrees) {
+    const KnotVector ku(p, uneven_knots(p, p + 3, rng));
+    const KnotVector kv(q, uneven_knots(q, q + 2, rng));
+    const BSplineSurface s(ku, kv, random_net(ku.control_count() * kv.control_count(), rng));
+    for (int trial = 0; trial < 30; ++trial) {
+      const BSplineSurface::Basis bu = s.basis_u(any(rng)), bv = s.basis_v(any(rng));
+      const std::optional<double> want = s.try_gaussian(bu, bv);
+      const std::optional<double> got = s.try_gaussian(s.row_sums(bu, bv.span), bv);
+      ASSERT_EQ(got.has_value(), want.has_value()) << "degrees " << p << ", " << q;
+      if (want) EXPECT_TRUE(same_bits(*got, *want)) << "degrees " << p << ", " << q;
+    }
+  }
+}

@@ -257,6 +257,14 @@ void v_sums_2(const detail::RowTable& row, int q, const KnotVector::LowOrderBasi
   });
 }
 
+// v_sums_2 without the sum of S itself (skl[0] is left as it is).
+void v_sums_2_derivatives(const detail::RowTable& row, int q, const KnotVector::LowOrderBasis& nv,
+                          Vec3* skl) {
+  detail::with_degree(q, [&](auto fixed_q) {
+    detail::v_sums<2, decltype(fixed_q)::value, false>(row, q, nv, skl);
+  });
+}
+
 // The rows of the general table that basis_function_derivatives would fill.
 KnotVector::BasisTable to_table(const KnotVector::LowOrderBasis& n, int degree, int order) {
   const int rows = std::min(order, degree) + 1;
@@ -532,12 +540,20 @@ BSplineSurface::RowSums BSplineSurface::row_sums(const Basis& bu, int span_v) co
   return sums;
 }
 
-SurfacePoint BSplineSurface::evaluate(const RowSums& sums, const Basis& bv) const {
+namespace {
+
+void check_row_span(const BSplineSurface::RowSums& sums, const BSplineSurface::Basis& bv) {
   if (bv.span != sums.span_v) {
     throw Error(Status::invalid_argument, "bv: its knot span " + std::to_string(bv.span) +
                                               " is not the row sums' " +
                                               std::to_string(sums.span_v));
   }
+}
+
+}  // namespace
+
+SurfacePoint BSplineSurface::evaluate(const RowSums& sums, const Basis& bv) const {
+  check_row_span(sums, bv);
   std::array<Vec3, 9> d;
   std::fill(d.begin(), d.end(), Vec3{0.0, 0.0, 0.0});
   v_sums_2(sums.row, degree_v(), bv.n, d.data());
@@ -545,7 +561,13 @@ SurfacePoint BSplineSurface::evaluate(const RowSums& sums, const Basis& bv) cons
 }
 
 std::optional<double> BSplineSurface::try_gaussian(const RowSums& sums, const Basis& bv) const {
-  return gaussian_of(evaluate(sums, bv));
+  check_row_span(sums, bv);
+  // K needs the derivatives only: the position's sum is skipped (it stays 0
+  // and gaussian_of does not read it); the derivative sums are evaluate's.
+  std::array<Vec3, 9> d;
+  std::fill(d.begin(), d.end(), Vec3{0.0, 0.0, 0.0});
+  v_sums_2_derivatives(sums.row, degree_v(), bv.n, d.data());
+  return gaussian_of(from_table(d));
 }
 
 

@@ -188,8 +188,10 @@ inline void u_sums(const subdiv::Vec3* net, int count_v, int p_runtime, int q_ru
 
 // skl holds (Order + 1)^2 entries, index k (Order + 1) + l; only k + l <=
 // Order are written. The sums over s run in s order; for each basis value
-// nv[l][s] all orders k take their term at once.
-template <int Order, int Q>
+// nv[l][s] all orders k take their term at once. Without Position the
+// sum of S itself (k = l = 0, what a curvature does not need) is left out
+// and skl[0] is not written; the other sums are the same.
+template <int Order, int Q, bool Position = true>
 inline void v_sums(const RowTable& row, int q_runtime, const KnotVector::LowOrderBasis& nv,
                    subdiv::Vec3* skl) {
   const int q = degree_of<Q>(q_runtime);
@@ -198,18 +200,41 @@ inline void v_sums(const RowTable& row, int q_runtime, const KnotVector::LowOrde
   for (int l = 0; l <= Order; ++l) {
     for (int k = 0; k + l <= Order; ++k) acc[l][k][0] = acc[l][k][1] = acc[l][k][2] = 0.0;
   }
-  for (int l = 0; l <= Order; ++l) {
+  if constexpr (Position) {
+    for (int l = 0; l <= Order; ++l) {
+      for (int s = 0; s <= q; ++s) {
+        const double b = nv[static_cast<std::size_t>(l)][static_cast<std::size_t>(s)];
+        for (int k = 0; k + l <= Order; ++k) {
+          acc[l][k][0] += b * row[k][s][0];
+          acc[l][k][1] += b * row[k][s][1];
+          acc[l][k][2] += b * row[k][s][2];
+        }
+      }
+    }
+  } else {
+    // The l = 0 pass on its own, from k = 1, so that each pass keeps a
+    // fixed count of sums (each sum still adds in s order).
     for (int s = 0; s <= q; ++s) {
-      const double b = nv[static_cast<std::size_t>(l)][static_cast<std::size_t>(s)];
-      for (int k = 0; k + l <= Order; ++k) {
-        acc[l][k][0] += b * row[k][s][0];
-        acc[l][k][1] += b * row[k][s][1];
-        acc[l][k][2] += b * row[k][s][2];
+      const double b = nv[0][static_cast<std::size_t>(s)];
+      for (int k = 1; k <= Order; ++k) {
+        acc[0][k][0] += b * row[k][s][0];
+        acc[0][k][1] += b * row[k][s][1];
+        acc[0][k][2] += b * row[k][s][2];
+      }
+    }
+    for (int l = 1; l <= Order; ++l) {
+      for (int s = 0; s <= q; ++s) {
+        const double b = nv[static_cast<std::size_t>(l)][static_cast<std::size_t>(s)];
+        for (int k = 0; k + l <= Order; ++k) {
+          acc[l][k][0] += b * row[k][s][0];
+          acc[l][k][1] += b * row[k][s][1];
+          acc[l][k][2] += b * row[k][s][2];
+        }
       }
     }
   }
   for (int l = 0; l <= Order; ++l) {
-    for (int k = 0; k + l <= Order; ++k) {
+    for (int k = Position || l > 0 ? 0 : 1; k + l <= Order; ++k) {
       skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(l)] = {
           acc[l][k][0], acc[l][k][1], acc[l][k][2]};
     }
