@@ -294,13 +294,8 @@ CurveCut CurveWalk::run(const CurveEnds& ends) {
 }  // namespace
 
 CurveCut cut_along_curve(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance) {
-  return cut_along_curve(mesh, curve, tolerance, nearest_curve_ends(mesh, curve));
-}
-
-CurveCut cut_along_curve(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance,
-                         const CurveEnds& ends) {
   if (curve.points.size() < 2) refuse("a curve needs at least 2 points");
-  return CurveWalk(mesh, curve, tolerance).run(ends);
+  return CurveWalk(mesh, curve, tolerance).run(nearest_curve_ends(mesh, curve));
 }
 
 }  // namespace linea::sweep

@@ -45,11 +45,8 @@ struct CurveCut {
 // that is not its neighbour (across a diagonal: the pieces would be two
 // triangles and no new vertex, which refinement does better); an edge it
 // crosses is creased or a face it crosses is a hole.
-// The cost follows the curve, apart from finding the vertex nearest each end.
+// The cost follows the curve (the end vertices come from the mesh's vertex
+// grid, nearest_curve_ends).
 CurveCut cut_along_curve(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance);
-// The same from the curve's end vertices, found already (nearest_curve_ends):
-// then the cost follows the curve alone.
-CurveCut cut_along_curve(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance,
-                         const CurveEnds& ends);
 
 }  // namespace linea::sweep

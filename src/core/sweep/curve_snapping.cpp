@@ -107,13 +107,7 @@ SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Pol
                                 double tolerance) {
   const std::string problem = curve_snapping_problem(curve, tolerance);
   if (!problem.empty()) refuse(problem);
-  return snap_curve_to_edges(mesh, curve, tolerance, nearest_curve_ends(mesh, curve));
-}
-
-SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance,
-                                const CurveEnds& ends) {
-  const std::string problem = curve_snapping_problem(curve, tolerance);
-  if (!problem.empty()) refuse(problem);
+  const CurveEnds ends = nearest_curve_ends(mesh, curve);
   SnappedPath snapped;
   snapped.closed = curve.closed;
   const int32_t start = ends.start;

@@ -42,8 +42,5 @@ CurveEnds nearest_curve_ends(const mesh::ControlMesh& mesh, const curves::Polyli
 // than the tolerance from every edge path) or curve_snapping_problem names one.
 SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve,
                                 double tolerance);
-// The same from the curve's end vertices, found already.
-SnappedPath snap_curve_to_edges(const mesh::ControlMesh& mesh, const curves::Polyline& curve, double tolerance,
-                                const CurveEnds& ends);
 
 }  // namespace linea::sweep

@@ -41,13 +41,12 @@ Diagnostic cut_refusal(const std::string& error_text) {
 
 }  // namespace
 
-CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params, const CurveEnds& ends) {
+CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params) {
   CutFeature out;
   const mesh::ControlMesh& mesh = surface.control_mesh();
   CurveCut cut;
   try {
-    cut = cut_along_curve(mesh, {params.directrix.snap_curve, params.directrix.closed}, params.directrix.snap_tolerance,
-                          ends);
+    cut = cut_along_curve(mesh, {params.directrix.snap_curve, params.directrix.closed}, params.directrix.snap_tolerance);
   } catch (const Error& error) {
     out.refused.push_back(cut_refusal(error.what()));
     return out;

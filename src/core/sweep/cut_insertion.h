@@ -29,8 +29,7 @@ struct CutFeature {
 // edit. The checks and the construction run on a copy of the crossed faces
 // and three rings of faces around them, cut: everything the feature's 1-ring
 // and the surface normals at the directrix see, so the cost follows the
-// curve, not the mesh. `ends` are the curve's end vertices (nearest_curve_ends).
-// Changes nothing.
-CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params, const CurveEnds& ends);
+// curve, not the mesh. Changes nothing.
+CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params);
 
 }  // namespace linea::sweep

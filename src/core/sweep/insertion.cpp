@@ -52,13 +52,12 @@ bool only_too_wide(const std::vector<Diagnostic>& diagnostics) {
 
 // A curve that did not snap, cut into the control mesh (cut_insertion.h);
 // false, with the reason in prepared.cut_refusal, when the cut is refused.
-bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, const CurveEnds& ends,
-                 PreparedInsertion& prepared) {
+bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, PreparedInsertion& prepared) {
   if (params.scaling.behaviour == Behaviour::mixed) {
     prepared.cut_refusal = "a mixed behaviour's portions start at positions of a path the stylist chose";
     return false;
   }
-  CutFeature cut = build_cut_feature(surface, params, ends);
+  CutFeature cut = build_cut_feature(surface, params);
   if (!cut.refused.empty()) {
     const Diagnostic& why = cut.refused.front();
     prepared.cut_refusal = why.parameter == "directrix_curve" ? why.message : why.parameter + ": " + why.message;
@@ -86,14 +85,8 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
   FeatureParams params = given;
   if (snaps_a_curve(params)) {
     const curves::Polyline curve{params.directrix.snap_curve, params.directrix.closed};
-    const bool malformed = !curve_snapping_problem(curve, params.directrix.snap_tolerance).empty();
-    // The ends found once for both the snapping and the cut.
-    const CurveEnds ends = malformed ? CurveEnds{} : nearest_curve_ends(surface.control_mesh(), curve);
     try {
-      const SnappedPath snapped = malformed
-                                      ? snap_curve_to_edges(surface.control_mesh(), curve, params.directrix.snap_tolerance)
-                                      : snap_curve_to_edges(surface.control_mesh(), curve,
-                                                            params.directrix.snap_tolerance, ends);
+      const SnappedPath snapped = snap_curve_to_edges(surface.control_mesh(), curve, params.directrix.snap_tolerance);
       params.directrix.vertices = snapped.vertices;
       params.directrix.closed = snapped.closed;
       result.embedding = DirectrixEmbedding::snapped;
@@ -101,7 +94,8 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
       const std::string text = error.what();
       result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "directrix_curve",
                                     text.substr(text.find(": ") + 2)});
-      if (may_cut && !malformed && prepare_cut(surface, params, ends, prepared)) prepared.prepare_ms = elapsed_ms(start);
+      const bool malformed = !curve_snapping_problem(curve, params.directrix.snap_tolerance).empty();
+      if (may_cut && !malformed && prepare_cut(surface, params, prepared)) prepared.prepare_ms = elapsed_ms(start);
       return prepared;
     }
   }
