@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/bspline_model/entry_application.h"
+#include "core/charline/footprint_check.h"
 #include "core/error.h"
 
 namespace linea::bspline_model {
@@ -56,14 +57,36 @@ struct AppliedLine {
   bspline::BSplineSurface before, after;
 };
 
+// Whether `line` gives its last result on `now` without a solve: the same
+// parameters, and a surface before it that agrees with the one it was
+// solved on in everything the solve read (all of it, bit for bit, when
+// the footprint is incomplete).
+bool reusable(const AppliedLine& line, const Entry& entry, const bspline::BSplineSurface& now) {
+  if (entry.suppressed || entry.kind != EntryKind::character_line || !(entry.params == line.entry->params))
+    return false;
+  if (same_surface(now, line.before)) return true;
+  return line.applied->footprint != nullptr && line.applied->change.before_net == nullptr &&
+         charline::footprint_holds(*line.applied->footprint, line.before, now);
+}
+
+// The line's result on `now`, where reusable() said it holds: `now` with
+// the control points the line moved where its solve put them.
+bspline::BSplineSurface reapplied(const AppliedLine& line, const bspline::BSplineSurface& now) {
+  if (line.applied->change.before_net != nullptr) return line.after;  // the same surface as before
+  std::vector<Vec3> points = now.control_points();
+  for (int k : line.applied->change.indices)
+    points[static_cast<std::size_t>(k)] = line.after.control_points()[static_cast<std::size_t>(k)];
+  return now.with_control_points(std::move(points));
+}
+
 }  // namespace
 
 // Back to the state before entry `from` by reverting the stored changes of
 // the entries after it (last first), then `entries[from..]` applied again.
-// A character line reads the whole surface before it (its closest-point
-// searches sample all of it, its tolerances scale with the net's
-// diagonal): one whose parameters and surface before it are as they were
-// gets its last result back without a solve, bit for bit the same.
+// A character line whose parameters are as they were and whose surface
+// before it agrees with the one it was solved on in everything its solve
+// read (its footprint) gets its last result back without a solve, bit for
+// bit the same.
 BSplineModel::Regenerated BSplineModel::regenerate(const bspline::BSplineSurface& current, std::size_t from,
                                                    std::vector<Entry> entries) const {
   Regenerated r;
@@ -80,10 +103,9 @@ BSplineModel::Regenerated BSplineModel::regenerate(const bspline::BSplineSurface
   for (std::size_t k = from; k < entries.size(); ++k) {
     const Entry& entry = entries[k];
     const auto line = lines.find(entry.id);
-    if (line != lines.end() && !entry.suppressed && entry.kind == EntryKind::character_line &&
-        entry.params == line->second.entry->params && same_surface(*r.surface, line->second.before)) {
+    if (line != lines.end() && reusable(line->second, entry, *r.surface)) {
       r.applied.push_back(*line->second.applied);
-      *r.surface = line->second.after;
+      *r.surface = reapplied(line->second, *r.surface);
       ++reuses;
       continue;
     }

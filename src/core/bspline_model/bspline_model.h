@@ -55,7 +55,8 @@ class BSplineModel {
   std::size_t redo_count() const { return redo_.size(); }
   // Of the active character lines the last regeneration (committed or not)
   // applied: how many were solved, and how many re-applied their last
-  // result because the surface before them was the one it was solved on.
+  // result because the surface before them agreed with the one it was
+  // solved on in everything the solve read (charline::footprint_holds).
   std::size_t last_charline_solves() const { return last_solves_; }
   std::size_t last_charline_reuses() const { return last_reuses_; }
 

@@ -2,6 +2,7 @@
 #include "core/bspline_model/entry_application.h"
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -14,9 +15,14 @@ namespace {
 Applied apply_charline(bspline::BSplineSurface& surface, const Entry& entry) {
   check_params(entry.params);
   const CharlineSolve solve = solve_of(entry.params);
+  auto footprint = std::make_shared<charline::SolveFootprint>(surface);
+  const charline::ObservedFootprint observing(footprint.get());
   charline::SlidingResult slid = charline::apply_sliding_character_line(
       surface, solve.feature, solve.options, solve.max_refinements);
+  footprint->finish(slid.result.plan.fixed, fdm::BarNetwork(surface.count_u(), surface.count_v(),
+                                                             solve.feature.topology, solve.feature.force_density));
   Applied applied;
+  applied.footprint = std::move(footprint);
   applied.change = NetChange::between(surface, slid.result.surface);
   applied.report = std::move(slid.result.report);
   surface = std::move(slid.result.surface);

@@ -2,11 +2,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/bspline_model/charline_params.h"
 #include "core/bspline_model/net_change.h"
 #include "core/charline/report.h"
+#include "core/charline/solve_footprint.h"
 #include "core/sweep/diagnostic.h"
 
 namespace linea::bspline_model {
@@ -33,6 +35,9 @@ struct Applied {
   std::vector<sweep::Diagnostic> diagnostics;  // why it failed (empty otherwise)
   NetChange change;                            // what it changed (empty unless active)
   charline::FeatureReport report;              // a character line's report
+  // What an active character line's solve read on the surface before it
+  // (charline::footprint_holds tells where its result still holds).
+  std::shared_ptr<const charline::SolveFootprint> footprint;
   int32_t count_u = 0, count_v = 0;            // the net size before the entry
 };
 

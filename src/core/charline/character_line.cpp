@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/charline/projection.h"
+#include "core/charline/solve_footprint.h"
 #include "core/curves/vec3_ops.h"
 #include "core/error.h"
 
@@ -125,6 +126,7 @@ PlannedPoint plan_point(const bspline::BSplineSurface& surface, const PlannedLin
   }
   result.u = projection.u;
   result.v = projection.v;
+  if (SolveFootprint* f = observed_footprint()) f->note_point(surface, result.u, result.v);
   if (line.sliding) {
     const std::optional<Vec3> n = surface.try_normal(result.u, result.v);
     if (!n) {

@@ -7,6 +7,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/charline/solve_footprint.h"
 #include "core/curves/vec3_ops.h"
 #include "core/error.h"
 
@@ -57,6 +58,7 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
     // Newton's steps are short: the current point's spans are tried first.
     surface.basis_u(eu, b->u, bases != nullptr ? bases->u.span : -1);
     surface.basis_v(ev, b->v, bases != nullptr ? bases->v.span : -1);
+    if (SolveFootprint* f = observed_footprint()) f->note_spans(surface, b->u.span, b->v.span);
     return std::make_pair(surface.evaluate(b->u, b->v), b);
   };
   bspline::SurfacePoint sp;
@@ -64,6 +66,7 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
       start->v.parameter == v && fits(start->u, surface.knots_u()) &&
       fits(start->v, surface.knots_v())) {
     bases = start;
+    if (SolveFootprint* f = observed_footprint()) f->note_spans(surface, start->u.span, start->v.span);
     sp = surface.evaluate(start->u, start->v);
   } else {
     std::tie(sp, bases) = evaluate_into(u, v);
@@ -132,6 +135,7 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
       if (halving == 0) {
         std::tie(trial, trial_bases) = evaluate_into(un, vn);
       } else {
+        if (SolveFootprint* f = observed_footprint()) f->note_point(surface, un, vn);
         trial.position = surface.point(un, vn);
       }
       const Vec3 rn = sub(trial.position, query);
@@ -185,6 +189,7 @@ ProjectionSeeds::ProjectionSeeds(const bspline::BSplineSurface& surface, int gri
     for (int b = 0; b < grid_size; ++b) {
       const double v =
           surface.v_start() + (surface.v_end() - surface.v_start()) * b / (grid_size - 1);
+      if (SolveFootprint* f = observed_footprint()) f->note_seed(surface, u, v);
       seeds_.push_back({u, v, surface.point(u, v)});
     }
   }
@@ -205,6 +210,7 @@ SurfaceProjection ProjectionSeeds::project(const Vec3& query) const {
       best_v = seed.v;
     }
   }
+  if (SolveFootprint* f = observed_footprint()) f->note_search(surface_, query, best, best_u, best_v);
   return project_point_from(surface_, query, best_u, best_v);
 }
 

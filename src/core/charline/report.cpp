@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/charline/solve_footprint.h"
 #include "core/error.h"
 #include "core/fdm/influence.h"
 
@@ -76,6 +77,7 @@ FeatureReport make_report(const bspline::BSplineSurface& deformed, const Feature
     }
     auto bv = basis_v.find(uv[1]);
     if (bv == basis_v.end()) bv = basis_v.emplace(uv[1], deformed.basis_v(uv[1])).first;
+    if (SolveFootprint* f = observed_footprint()) f->note_spans(deformed, bu->second.span, bv->second.span);
     std::optional<double> k;
     if (polynomial) {
       if (!(sums_u == uv[0]) || sums.span_v != bv->second.span) {
