@@ -1,4 +1,5 @@
-// Unit tests of a B-spline history's character line re-applied without a solve when an edit does not reach what its solve read.
+// Unit tests of a B-spline history's character line re-applied without a solve when an edit does
+// not reach what its solve read.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -43,8 +44,8 @@ CharlineParams ridge(double cu, double lift) {
 constexpr double kLeft = 0.22, kRight = 0.78;
 
 bool identical(const BSplineSurface& a, const BSplineSurface& b) {
-  return a.count_u() == b.count_u() && a.count_v() == b.count_v() && a.knots_u().knots() == b.knots_u().knots() &&
-         a.knots_v().knots() == b.knots_v().knots() &&
+  return a.count_u() == b.count_u() && a.count_v() == b.count_v() &&
+         a.knots_u().knots() == b.knots_u().knots() && a.knots_v().knots() == b.knots_v().knots() &&
          std::memcmp(a.control_points().data(), b.control_points().data(),
                      a.control_points().size() * sizeof(Vec3)) == 0;
 }
@@ -117,7 +118,8 @@ TEST(BSplineModelCharlineLocality, AnAdaptiveLineWithTangencyOrSlidingIsReapplie
     right.relaxation = 0.2;
     right.sliding = sliding;
     right.target_points = 3;
-    right.targets[0].points = {{kRight - 0.06, 0.48, 0.04}, {kRight, 0.53, 0.06}, {kRight + 0.06, 0.49, 0.04}};
+    right.targets[0].points = {
+        {kRight - 0.06, 0.48, 0.04}, {kRight, 0.53, 0.06}, {kRight + 0.06, 0.49, 0.04}};
     BSplineSurface s = plate();
     BSplineModel model;
     model.apply_charline(s, ridge(kLeft, 0.05));
@@ -203,7 +205,8 @@ TEST(BSplineModelCharlineLocality, TheFootprintReadsTheAreaAndItsRingAndNothingF
   const charline::SolveFootprint& f = *r.applied.footprint;
   ASSERT_TRUE(f.complete);
   EXPECT_FALSE(f.searches.empty());
-  EXPECT_EQ(f.seeds.size(), 144u);  // the 12 x 12 seed grid, searched by every projection of the plan
+  EXPECT_EQ(f.seeds.size(),
+            144u);  // the 12 x 12 seed grid, searched by every projection of the plan
   EXPECT_TRUE(charline::footprint_holds(f, r.before, r.before));
   // Far points: the left half of the plate.
   for (int i = 0; i < 8; ++i) {
@@ -222,7 +225,8 @@ TEST(BSplineModelCharlineLocality, TheFootprintReadsTheAreaAndItsRingAndNothingF
       break;
     }
   ASSERT_GE(free_node, 0);
-  EXPECT_FALSE(charline::footprint_holds(f, r.before, r.moved(free_node / 24, free_node % 24, 0.01)));
+  EXPECT_FALSE(
+      charline::footprint_holds(f, r.before, r.moved(free_node / 24, free_node % 24, 0.01)));
   // A bounding-box corner.
   EXPECT_FALSE(charline::footprint_holds(f, r.before, r.moved(0, 0, 0.01)));
   // A knot inserted far from the line: another net, solved again.
@@ -237,7 +241,8 @@ TEST(BSplineModelCharlineLocality, WhereTheFootprintHoldsASolveGivesTheSameBits)
   std::vector<BSplineSurface> nows;
   {
     std::vector<Vec3> points = r.before.control_points();
-    for (int j = 1; j < 24; ++j) points[static_cast<std::size_t>(r.before.index(1, j))][2] = 0.02 * j / 24;
+    for (int j = 1; j < 24; ++j)
+      points[static_cast<std::size_t>(r.before.index(1, j))][2] = 0.02 * j / 24;
     for (int j = 0; j < 24; ++j) points[static_cast<std::size_t>(r.before.index(4, j))][2] = -0.03;
     nows.push_back(r.before.with_control_points(std::move(points)));
   }
@@ -299,7 +304,8 @@ TEST(BSplineModelCharlineLocality, ACellOrASeedTheSolveReadMakesTheCheckFail) {
   // lifting it brings it nearer than the nearest.
   const Vec3 above = {0.1, 0.9, 0.3};
   const Vec3 seed = before.point(0.1, 0.9);
-  const double d2 = (seed[0] - above[0]) * (seed[0] - above[0]) + (seed[1] - above[1]) * (seed[1] - above[1]) +
+  const double d2 = (seed[0] - above[0]) * (seed[0] - above[0]) +
+                    (seed[1] - above[1]) * (seed[1] - above[1]) +
                     (seed[2] - above[2]) * (seed[2] - above[2]);
   charline::SolveFootprint g(before);
   g.note_seed(before, 0.1, 0.9);

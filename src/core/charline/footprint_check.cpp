@@ -11,14 +11,18 @@ namespace linea::charline {
 namespace {
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
-bool same_bits(const bspline::Vec3& a, const bspline::Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof a) == 0; }
+bool same_bits(const bspline::Vec3& a, const bspline::Vec3& b) {
+  return std::memcmp(a.data(), b.data(), sizeof a) == 0;
+}
 
 bool same_frame(const bspline::BSplineSurface& a, const bspline::BSplineSurface& b) {
-  return a.degree_u() == b.degree_u() && a.degree_v() == b.degree_v() && a.count_u() == b.count_u() &&
-         a.count_v() == b.count_v() && same_bits(a.knots_u().knots(), b.knots_u().knots()) &&
+  return a.degree_u() == b.degree_u() && a.degree_v() == b.degree_v() &&
+         a.count_u() == b.count_u() && a.count_v() == b.count_v() &&
+         same_bits(a.knots_u().knots(), b.knots_u().knots()) &&
          same_bits(a.knots_v().knots(), b.knots_v().knots()) && same_bits(a.weights(), b.weights());
 }
 
@@ -48,8 +52,10 @@ bool touches_cell(const SolveFootprint& f, int i, int j) {
 bool in_support(const bspline::BSplineSurface& s, int i, int j, double u, double v) {
   const auto& ku = s.knots_u();
   const auto& kv = s.knots_v();
-  return ku[static_cast<std::size_t>(i)] <= u && u <= ku[static_cast<std::size_t>(i + s.degree_u() + 1)] &&
-         kv[static_cast<std::size_t>(j)] <= v && v <= kv[static_cast<std::size_t>(j + s.degree_v() + 1)];
+  return ku[static_cast<std::size_t>(i)] <= u &&
+         u <= ku[static_cast<std::size_t>(i + s.degree_u() + 1)] &&
+         kv[static_cast<std::size_t>(j)] <= v &&
+         v <= kv[static_cast<std::size_t>(j + s.degree_v() + 1)];
 }
 
 // As ProjectionSeeds::project measures it.
@@ -69,8 +75,8 @@ bool footprint_holds(const SolveFootprint& footprint, const bspline::BSplineSurf
   for (std::size_t k = 0; k < old_points.size(); ++k)
     if (!same_bits(old_points[k], new_points[k])) dirty.push_back(static_cast<int>(k));
   if (dirty.empty()) return true;
-  if (!footprint.complete || footprint.count_u != now.count_u() || footprint.count_v != now.count_v() ||
-      footprint.read_nodes.size() != new_points.size())
+  if (!footprint.complete || footprint.count_u != now.count_u() ||
+      footprint.count_v != now.count_v() || footprint.read_nodes.size() != new_points.size())
     return false;
   bspline::Vec3 old_low{}, old_high{}, new_low{}, new_high{};
   bounds(old_points, old_low, old_high);

@@ -1,4 +1,5 @@
-// Whether a character line's recorded solve on one B-spline surface gives the same result on another, without solving.
+// Whether a character line's recorded solve on one B-spline surface gives the same result on
+// another, without solving.
 #pragma once
 
 #include "core/bspline/bspline_surface.h"

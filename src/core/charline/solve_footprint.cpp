@@ -30,16 +30,19 @@ SolveFootprint::SolveFootprint(const bspline::BSplineSurface& surface)
       degree_v(surface.degree_v()),
       count_u(surface.count_u()),
       count_v(surface.count_v()),
-      cells(static_cast<std::size_t>(count_u - degree_u) * static_cast<std::size_t>(count_v - degree_v), 0) {}
+      cells(static_cast<std::size_t>(count_u - degree_u) *
+                static_cast<std::size_t>(count_v - degree_v),
+            0) {}
 
 bool SolveFootprint::cell(int span_u, int span_v) const {
-  return cells[static_cast<std::size_t>(span_u - degree_u) * static_cast<std::size_t>(count_v - degree_v) +
+  return cells[static_cast<std::size_t>(span_u - degree_u) *
+                   static_cast<std::size_t>(count_v - degree_v) +
                static_cast<std::size_t>(span_v - degree_v)] != 0;
 }
 
 void SolveFootprint::note_spans(const bspline::BSplineSurface& surface, int span_u, int span_v) {
-  if (surface.count_u() != count_u || surface.count_v() != count_v || span_u < degree_u || span_u >= count_u ||
-      span_v < degree_v || span_v >= count_v) {
+  if (surface.count_u() != count_u || surface.count_v() != count_v || span_u < degree_u ||
+      span_u >= count_u || span_v < degree_v || span_v >= count_v) {
     complete = false;
     return;
   }
@@ -48,7 +51,10 @@ void SolveFootprint::note_spans(const bspline::BSplineSurface& surface, int span
 }
 
 void SolveFootprint::note_point(const bspline::BSplineSurface& surface, double u, double v) {
-  if (surface.count_u() != count_u || surface.count_v() != count_v) {
+  // A parameter the evaluation itself refuses leaves the solve's error to it.
+  if (surface.count_u() != count_u || surface.count_v() != count_v ||
+      !(u >= surface.u_start() && u <= surface.u_end()) ||
+      !(v >= surface.v_start() && v <= surface.v_end())) {
     complete = false;
     return;
   }
@@ -62,8 +68,8 @@ void SolveFootprint::note_seed(const bspline::BSplineSurface& surface, double u,
   seeds.push_back({u, v});
 }
 
-void SolveFootprint::note_search(const bspline::BSplineSurface& surface, const bspline::Vec3& query, double best,
-                                 double u, double v) {
+void SolveFootprint::note_search(const bspline::BSplineSurface& surface, const bspline::Vec3& query,
+                                 double best, double u, double v) {
   if (surface.count_u() != count_u || surface.count_v() != count_v) complete = false;
   searches.push_back({query, best, u, v});
 }
@@ -83,10 +89,16 @@ void SolveFootprint::finish(const std::vector<bool>& fixed, const fdm::BarNetwor
   }
 }
 
-SolveFootprint* observed_footprint() { return observed; }
+SolveFootprint* observed_footprint() {
+  return observed;
+}
 
-ObservedFootprint::ObservedFootprint(SolveFootprint* footprint) : previous_(observed) { observed = footprint; }
+ObservedFootprint::ObservedFootprint(SolveFootprint* footprint) : previous_(observed) {
+  observed = footprint;
+}
 
-ObservedFootprint::~ObservedFootprint() { observed = previous_; }
+ObservedFootprint::~ObservedFootprint() {
+  observed = previous_;
+}
 
 }  // namespace linea::charline

@@ -1,4 +1,5 @@
-// What a character-line solve on a B-spline surface read: the knot-span cells it evaluated, its seed searches, its nodes.
+// What a character-line solve on a B-spline surface read: the knot-span cells it evaluated, its
+// seed searches, its nodes.
 #pragma once
 
 #include <array>
@@ -39,8 +40,8 @@ struct SolveFootprint {
   // The cells whose closed span box holds (u, v) (both sides of a knot).
   void note_point(const bspline::BSplineSurface& surface, double u, double v);
   void note_seed(const bspline::BSplineSurface& surface, double u, double v);
-  void note_search(const bspline::BSplineSurface& surface, const bspline::Vec3& query, double best, double u,
-                   double v);
+  void note_search(const bspline::BSplineSurface& surface, const bspline::Vec3& query, double best,
+                   double u, double v);
   // After the solve: its fixed flags (per control point) and the bars of its
   // network; the seeds are sorted and made unique.
   void finish(const std::vector<bool>& fixed, const fdm::BarNetwork& network);
@@ -49,10 +50,10 @@ struct SolveFootprint {
 
   bool complete = true;
   int degree_u = 0, degree_v = 0, count_u = 0, count_v = 0;
-  std::vector<char> cells;                  // per cell, (span_u - p) * (count_v - q) + span_v - q
-  std::vector<std::array<double, 2>> seeds; // (u, v) of every seed of the searched grids
+  std::vector<char> cells;                   // per cell, (span_u - p) * (count_v - q) + span_v - q
+  std::vector<std::array<double, 2>> seeds;  // (u, v) of every seed of the searched grids
   std::vector<SeedSearch> searches;
-  std::vector<char> read_nodes;             // per control point: free, or a bar's fixed end at a free one
+  std::vector<char> read_nodes;  // per control point: free, or a bar's fixed end at a free one
 };
 
 // The footprint the solves running on this thread note their reads into, or
