@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
 #include <vector>
 
 #include "core/bspline/knot_insertion.h"
 #include "core/bspline_model/bspline_model.h"
 #include "core/bspline_model/entry_application.h"
 #include "core/charline/footprint_check.h"
+#include "core/error.h"
 #include "support/charline_patches.h"
 
 namespace linea::bspline_model {
@@ -58,7 +60,7 @@ BSplineSurface from_scratch(const BSplineModel& model) {
   return s;
 }
 
-// The moves and lines of the left/right pair: the plate with both ridges.
+// The plate with both ridges, the left one first.
 struct TwoLines {
   BSplineSurface s = plate();
   BSplineModel model;
@@ -179,6 +181,86 @@ TEST(BSplineModelCharlineLocality, AMoveThatChangesTheDiagonalSolvesBothAgain) {
   EXPECT_EQ(t.model.last_charline_solves(), 2u);
   EXPECT_EQ(t.model.last_charline_reuses(), 0u);
   EXPECT_TRUE(identical(t.s, from_scratch(t.model)));
+}
+
+// Random interleavings of edits, suppressions, deletions, moves near and
+// far, reorders, undo and redo: after every operation the surface equals
+// building the history from scratch, bit for bit, and some lines are
+// re-applied without a solve along the way.
+TEST(BSplineModelCharlineLocality, RandomOperationsEqualBuildingTheHistoryFromScratch) {
+  std::mt19937 random(5);
+  const auto pick = [&random](int n) {
+    return std::uniform_int_distribution<int>(0, n - 1)(random);
+  };
+  BSplineSurface s = plate();
+  BSplineModel model;
+  model.apply_charline(s, ridge(kLeft, 0.05));
+  model.apply_charline(s, ridge(kRight, 0.05));
+  std::size_t reuses = 0, solves = 0;
+  for (int step = 0; step < 80; ++step) {
+    const int n = static_cast<int>(model.size());
+    switch (pick(8)) {
+      case 0: {  // a line's lift
+        std::vector<std::size_t> lines;
+        for (std::size_t k = 0; k < model.size(); ++k)
+          if (model.entry(k).kind == EntryKind::character_line) lines.push_back(k);
+        if (lines.empty()) break;
+        const std::size_t k = lines[static_cast<std::size_t>(pick(static_cast<int>(lines.size())))];
+        const double cu = model.entry(k).params.targets[0].points[0][0] + 0.05;
+        model.set_params(s, k, ridge(cu, 0.02 + 0.01 * pick(6)));
+        break;
+      }
+      case 1:  // a move anywhere, mostly within the bounding box, put anywhere in the history
+        if (s.count_u() == 24) {
+          const int i = 1 + pick(22), j = 1 + pick(22);
+          const Vec3 at = plate().control_point(i, j);
+          model.move_control_point(s, i, j, {at[0], at[1], 0.01 * (pick(9) - 4)});
+          try {
+            model.reorder(s, model.size() - 1, static_cast<std::size_t>(pick(n + 1)));
+          } catch (const Error&) {
+          }
+        }
+        break;
+      case 2:
+        if (n > 0) {
+          const std::size_t k = static_cast<std::size_t>(pick(n));
+          model.set_suppressed(s, k, !model.entry(k).suppressed);
+        }
+        break;
+      case 3:
+        if (n > 2) model.remove(s, static_cast<std::size_t>(pick(n)));
+        break;
+      case 4:
+        if (n > 1) {
+          try {
+            model.reorder(s, static_cast<std::size_t>(pick(n)), static_cast<std::size_t>(pick(n)));
+          } catch (const Error&) {
+          }
+        }
+        break;
+      case 5:
+        if (model.undo_count() > 0) model.undo(s);
+        break;
+      case 6:
+        if (model.redo_count() > 0) model.redo(s);
+        break;
+      default: {  // the left or right line again, when the history has lost one
+        bool left = false, right = false;
+        for (std::size_t k = 0; k < model.size(); ++k) {
+          if (model.entry(k).kind != EntryKind::character_line) continue;
+          (model.entry(k).params.targets[0].points[0][0] < 0.5 ? left : right) = true;
+        }
+        if (!left) model.apply_charline(s, ridge(kLeft, 0.05));
+        if (!right) model.apply_charline(s, ridge(kRight, 0.05));
+        break;
+      }
+    }
+    reuses += model.last_charline_reuses();
+    solves += model.last_charline_solves();
+    ASSERT_TRUE(identical(s, from_scratch(model))) << "step " << step;
+  }
+  EXPECT_GT(reuses, 0u);
+  EXPECT_GT(solves, 0u);
 }
 
 // The footprint itself: what the solve of the right line read, checked
