@@ -297,18 +297,12 @@ TEST(BSplineModelCharlineLocality, TheFootprintReadsTheAreaAndItsRingAndNothingF
       EXPECT_TRUE(charline::footprint_holds(f, r.before, r.moved(i, j, 0.01))) << i << ", " << j;
     }
   }
-  // A free node, the fixed end of one of its bars, a point whose support
-  // holds the line's evaluations: each is read.
-  EXPECT_FALSE(charline::footprint_holds(f, r.before, r.moved(18, 12, 0.01)));
-  int free_node = -1;
-  for (std::size_t k = 0; k < f.read_nodes.size(); ++k)
-    if (f.read_nodes[k] && (k == 0 || !f.read_nodes[k - 1])) {
-      free_node = static_cast<int>(k);
-      break;
-    }
-  ASSERT_GE(free_node, 0);
-  EXPECT_FALSE(
-      charline::footprint_holds(f, r.before, r.moved(free_node / 24, free_node % 24, 0.01)));
+  // Every free node and every fixed end of one of their bars is read: the
+  // point nearest the area's centre among them.
+  EXPECT_TRUE(f.reads_node(r.before.index(18, 12)));
+  ASSERT_FALSE(f.read_nodes.empty());
+  for (int k : f.read_nodes)
+    EXPECT_FALSE(charline::footprint_holds(f, r.before, r.moved(k / 24, k % 24, 0.01))) << k;
   // A bounding-box corner.
   EXPECT_FALSE(charline::footprint_holds(f, r.before, r.moved(0, 0, 0.01)));
   // A knot inserted far from the line: another net, solved again.

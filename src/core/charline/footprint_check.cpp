@@ -76,7 +76,7 @@ bool footprint_holds(const SolveFootprint& footprint, const bspline::BSplineSurf
     if (!same_bits(old_points[k], new_points[k])) dirty.push_back(static_cast<int>(k));
   if (dirty.empty()) return true;
   if (!footprint.complete || footprint.count_u != now.count_u() ||
-      footprint.count_v != now.count_v() || footprint.read_nodes.size() != new_points.size())
+      footprint.count_v != now.count_v())
     return false;
   bspline::Vec3 old_low{}, old_high{}, new_low{}, new_high{};
   bounds(old_points, old_low, old_high);
@@ -84,7 +84,7 @@ bool footprint_holds(const SolveFootprint& footprint, const bspline::BSplineSurf
   if (!(old_low == new_low && old_high == new_high)) return false;
   const int count_v = now.count_v();
   for (int k : dirty) {
-    if (footprint.read_nodes[static_cast<std::size_t>(k)]) return false;
+    if (footprint.reads_node(k)) return false;
     if (touches_cell(footprint, k / count_v, k % count_v)) return false;
   }
   // The seeds whose point may have changed: those in a dirty point's support.

@@ -30,14 +30,23 @@ SolveFootprint::SolveFootprint(const bspline::BSplineSurface& surface)
       degree_v(surface.degree_v()),
       count_u(surface.count_u()),
       count_v(surface.count_v()),
-      cells(static_cast<std::size_t>(count_u - degree_u) *
+      noted(static_cast<std::size_t>(count_u - degree_u) *
                 static_cast<std::size_t>(count_v - degree_v),
             0) {}
 
+std::size_t SolveFootprint::cell_index(int span_u, int span_v) const {
+  return static_cast<std::size_t>(span_u - degree_u) *
+             static_cast<std::size_t>(count_v - degree_v) +
+         static_cast<std::size_t>(span_v - degree_v);
+}
+
 bool SolveFootprint::cell(int span_u, int span_v) const {
-  return cells[static_cast<std::size_t>(span_u - degree_u) *
-                   static_cast<std::size_t>(count_v - degree_v) +
-               static_cast<std::size_t>(span_v - degree_v)] != 0;
+  return std::binary_search(cells.begin(), cells.end(),
+                            static_cast<int>(cell_index(span_u, span_v)));
+}
+
+bool SolveFootprint::reads_node(int node) const {
+  return std::binary_search(read_nodes.begin(), read_nodes.end(), node);
 }
 
 void SolveFootprint::note_spans(const bspline::BSplineSurface& surface, int span_u, int span_v) {
@@ -46,8 +55,7 @@ void SolveFootprint::note_spans(const bspline::BSplineSurface& surface, int span
     complete = false;
     return;
   }
-  cells[static_cast<std::size_t>(span_u - degree_u) * static_cast<std::size_t>(count_v - degree_v) +
-        static_cast<std::size_t>(span_v - degree_v)] = 1;
+  noted[cell_index(span_u, span_v)] = 1;
 }
 
 void SolveFootprint::note_point(const bspline::BSplineSurface& surface, double u, double v) {
@@ -77,16 +85,21 @@ void SolveFootprint::note_search(const bspline::BSplineSurface& surface, const b
 void SolveFootprint::finish(const std::vector<bool>& fixed, const fdm::BarNetwork& network) {
   std::sort(seeds.begin(), seeds.end());
   seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+  for (std::size_t k = 0; k < noted.size(); ++k)
+    if (noted[k]) cells.push_back(static_cast<int>(k));
+  std::vector<char>().swap(noted);
   if (fixed.size() != static_cast<std::size_t>(count_u) * static_cast<std::size_t>(count_v)) {
     complete = false;
     return;
   }
-  read_nodes.assign(fixed.size(), 0);
-  for (std::size_t k = 0; k < fixed.size(); ++k) read_nodes[k] = fixed[k] ? 0 : 1;
+  std::vector<char> read(fixed.size(), 0);
+  for (std::size_t k = 0; k < fixed.size(); ++k) read[k] = fixed[k] ? 0 : 1;
   for (const fdm::Bar& bar : network.bars()) {
     const auto a = static_cast<std::size_t>(bar.first), b = static_cast<std::size_t>(bar.second);
-    if (!fixed[a] || !fixed[b]) read_nodes[a] = read_nodes[b] = 1;
+    if (!fixed[a] || !fixed[b]) read[a] = read[b] = 1;
   }
+  for (std::size_t k = 0; k < read.size(); ++k)
+    if (read[k]) read_nodes.push_back(static_cast<int>(k));
 }
 
 SolveFootprint* observed_footprint() {

@@ -43,17 +43,24 @@ struct SolveFootprint {
   void note_search(const bspline::BSplineSurface& surface, const bspline::Vec3& query, double best,
                    double u, double v);
   // After the solve: its fixed flags (per control point) and the bars of its
-  // network; the seeds are sorted and made unique.
+  // network. The noted cells become a list (the footprint then costs the
+  // size of what the solve read, not of the net); the seeds are sorted and
+  // made unique.
   void finish(const std::vector<bool>& fixed, const fdm::BarNetwork& network);
 
-  bool cell(int span_u, int span_v) const;
+  bool cell(int span_u, int span_v) const;  // after finish()
+  bool reads_node(int node) const;          // after finish()
 
   bool complete = true;
   int degree_u = 0, degree_v = 0, count_u = 0, count_v = 0;
-  std::vector<char> cells;                   // per cell, (span_u - p) * (count_v - q) + span_v - q
+  std::vector<char> noted;                   // while solving: per cell, at cell_index()
+  std::vector<int> cells;                    // ascending cell_index() of the noted cells
   std::vector<std::array<double, 2>> seeds;  // (u, v) of every seed of the searched grids
   std::vector<SeedSearch> searches;
-  std::vector<char> read_nodes;  // per control point: free, or a bar's fixed end at a free one
+  std::vector<int> read_nodes;  // ascending: the free nodes and the fixed ends of their bars
+
+ private:
+  std::size_t cell_index(int span_u, int span_v) const;  // (span_u - p) (count_v - q) + span_v - q
 };
 
 // The footprint the solves running on this thread note their reads into, or
