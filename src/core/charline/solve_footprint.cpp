@@ -88,6 +88,9 @@ void SolveFootprint::finish(const std::vector<bool>& fixed, const fdm::BarNetwor
   for (std::size_t k = 0; k < noted.size(); ++k)
     if (noted[k]) cells.push_back(static_cast<int>(k));
   std::vector<char>().swap(noted);
+  // A search whose seed grid was not noted (built before the solve, e.g.
+  // kept from another one) would leave the grid's reads unchecked.
+  if (!searches.empty() && seeds.empty()) complete = false;
   if (fixed.size() != static_cast<std::size_t>(count_u) * static_cast<std::size_t>(count_v)) {
     complete = false;
     return;
