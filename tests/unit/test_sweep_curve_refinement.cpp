@@ -215,10 +215,10 @@ TEST(SweepCurveRefinement, NoLevelWithMoreThanTheFaceLimitIsBuilt) {
 }
 
 TEST(SweepCurveRefinement, TheCurvesLevelWinsOverTheSectionsWidth) {
-  // The curve snaps first at level 1, whose ring (half a unit each side) the
-  // 1.2-wide section does not fit; level 0's ring would, but its edges miss the curve.
+  // The curve snaps first at level 1, whose 2-ring (a unit each side) the
+  // 2.4-wide section does not fit; level 0's ring would, but its edges miss the curve.
   FeatureParams wide = rib_on_curve(half_way, 0.2);
-  wide.scaling.alpha = 6.0;
+  wide.scaling.alpha = 12.0;
   subdiv::Surface surface(to_mesh_data(test::flat_grid(4, 4)), {});
   const Snapshot before(surface);
   const InsertionResult refused = insert_feature(surface, wide);

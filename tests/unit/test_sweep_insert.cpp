@@ -212,7 +212,7 @@ TEST(SweepInsertion, RefusedInsertionsReportAndChangeNothing) {
   std::set<DiagnosticCode> produced;
 
   FeatureParams wide = rib_along_row(3, 2, 7, nx);
-  wide.scaling.k = 5.0;
+  wide.scaling.k = 8.0;  // 4.8 wide: more than the 2-ring (two units each side)
   FeatureParams to_boundary = rib_along_row(3, 0, 4, nx);  // its first vertex is on the boundary
   FeatureParams boss = rib_along_row(3, 2, 7, nx, FeatureClass::boss);
   boss.section.points = {{0, 0, 0}, {0.2, 0, 0}, {0.2, 0.2, 0}, {0, 0.2, 0}};

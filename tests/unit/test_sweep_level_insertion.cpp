@@ -94,7 +94,7 @@ TEST(SweepLevelInsertion, ASectionTooWideForLevelOneGoesIntoLevelZero) {
 
 TEST(SweepLevelInsertion, ASectionTooWideForEveryLevelIsRefusedAndChangesNothing) {
   FeatureParams wide = rib_at_level(1);
-  wide.scaling.alpha = 6.0;  // 2.4 wide: more than level 0's 1-ring too (a unit each side)
+  wide.scaling.alpha = 12.0;  // 4.8 wide: more than level 0's 2-ring too (two units each side)
   subdiv::Surface surface(to_mesh_data(test::flat_grid(6, 4)), {});
   const mesh::MeshData before = surface.control_mesh().to_mesh_data();
   const InsertionResult refused = insert_feature(surface, wide);
@@ -136,7 +136,7 @@ TEST(SweepLevelInsertion, APathOffTheCoarserLevelsEdgesStaysRefused) {
   FeatureParams wide = rib_at_level(1);
   wide.directrix.snap_curve.clear();
   wide.directrix.vertices = path;
-  wide.scaling.alpha = 3.0;
+  wide.scaling.alpha = 6.0;  // 2.4 wide: more than level 1's 2-ring (a unit each side)
   const InsertionResult refused = insert_feature(surface, wide);
   ASSERT_EQ(refused.diagnostics.size(), 1u);
   EXPECT_EQ(refused.diagnostics[0].code, DiagnosticCode::section_wider_than_ring);

@@ -15,7 +15,8 @@ namespace {
 
 // Rings of faces around the crossed ones the local copy holds: the feature's
 // 1-ring lies in the first, the surface normals at its directrix vertices
-// see the second, and the third keeps every vertex of those with all its faces.
+// (and a widened feature's 2-ring) see the second, and the third keeps every
+// vertex of those with all its faces.
 constexpr int patch_rings = 3;
 
 std::vector<int32_t> faces_around(const mesh::ControlMesh& mesh, const std::vector<int32_t>& crossed) {
@@ -41,7 +42,7 @@ Diagnostic cut_refusal(const std::string& error_text) {
 
 }  // namespace
 
-CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params) {
+CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params, RingReach reach) {
   CutFeature out;
   const mesh::ControlMesh& mesh = surface.control_mesh();
   CurveCut cut;
@@ -98,7 +99,7 @@ CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams
     out.refused = check_feature(along, copied.control_mesh());
     if (!out.refused.empty()) return out;
     const DirectrixPath path = normalise_directrix(along.directrix);
-    built = build_feature_edit(copied.control_mesh(), along, copied.vertex_limit_normals(path.vertices));
+    built = build_feature_edit(copied.control_mesh(), along, copied.vertex_limit_normals(path.vertices), reach);
   } catch (const FeatureBuildError& error) {
     out.refused.push_back(error.diagnostic());
     return out;
@@ -155,6 +156,7 @@ CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams
   for (int32_t h : feature.new_holes) edit.new_holes.push_back(first_feature_face + h);
   for (const auto& c : feature.new_creases) edit.new_creases.push_back({mapped(c.v0), mapped(c.v1), c.sharpness});
   out.feature.influence_faces = edit.remove_faces.size();
+  out.feature.influence_rings = built.influence_rings;
   out.feature.section_points = built.section_points;
   out.feature.directrix_vertices = built.directrix_vertices;
   out.directrix = cut.path;

@@ -29,7 +29,9 @@ struct CutFeature {
 // edit. The checks and the construction run on a copy of the crossed faces
 // and three rings of faces around them, cut: everything the feature's 1-ring
 // and the surface normals at the directrix see, so the cost follows the
-// curve, not the mesh. Changes nothing.
-CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params);
+// curve, not the mesh (the 2-ring, when `reach` lets a wide section widen
+// the area to it, lies in the second). Changes nothing.
+CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params,
+                             RingReach reach = RingReach::one_ring);
 
 }  // namespace linea::sweep

@@ -11,6 +11,7 @@
 #include "core/sweep/directrix_split.h"
 #include "core/sweep/end_snapping.h"
 #include "core/sweep/region_sweep.h"
+#include "core/sweep/ring_widening.h"
 #include "core/sweep/scaling.h"
 #include "core/sweep/section_copies.h"
 #include "core/sweep/section_frame.h"
@@ -74,7 +75,7 @@ std::vector<std::vector<int32_t>> split_if_concave(const std::vector<int32_t>& l
 }  // namespace
 
 FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParams& params,
-                               const std::vector<Vec3>& normals) {
+                               const std::vector<Vec3>& normals, RingReach reach) {
   if (sweeps_region(params.feature_class)) {
     SectionRegion region;
     return build_region_sweep_edit(mesh, params, region);
@@ -125,7 +126,7 @@ FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParam
   const Positions at(mesh, edit.new_vertices);
 
   // The 1-ring: each face takes the section end of its side for every directrix vertex it holds.
-  std::map<int32_t, std::vector<int32_t>> ring;
+  ReplacedFaces ring;
   for (std::size_t i = 0; i < n; ++i) {
     const SplitVertex& column = split.columns[i];
     if (column.vertex < 0) continue;
@@ -137,16 +138,56 @@ FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParam
       }
     }
   }
+  int32_t turned = -1;
   for (const auto& [f, loop] : ring) {
     const Vec3 before = newell_normal(mesh.face(f), Positions(mesh, {}));
     if (dot(newell_normal(loop, at), before) <= 0.0) {
-      throw FeatureBuildError(DiagnosticCode::section_wider_than_ring, "section",
-                              "the section is wider than the directrix's 1-ring: face " + std::to_string(f) +
-                                  " next to the directrix would turn over (use a narrower section, a "
-                                  "smaller scale, or insert at a coarser level)");
+      turned = f;
+      break;
     }
+  }
+  // Moved 1-ring vertices: their index in the edit, where they have one.
+  std::map<int32_t, int32_t> moved;
+  auto renamed = [&](int32_t v) {
+    const auto it = moved.find(v);
+    return it == moved.end() ? v : it->second;
+  };
+  if (turned >= 0 && reach == RingReach::one_ring) {
+    throw FeatureBuildError(DiagnosticCode::section_wider_than_ring, "section",
+                            "the section is wider than the directrix's 1-ring: face " + std::to_string(turned) +
+                                " next to the directrix would turn over (use a narrower section, a "
+                                "smaller scale, or insert at a coarser level)");
+  }
+  if (turned >= 0) {
+    // The ends go onto the 2-ring's faces of their side, and the 1-ring
+    // vertices they pass move out of their way (ring_widening.h).
+    std::vector<ColumnEnds> ends(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const SplitVertex& column = split.columns[i];
+      if (column.vertex < 0) continue;
+      ends[i] = {ids[i].front(), ids[i].back()};
+      const auto& copy = copies[i];
+      edit.new_vertices[static_cast<std::size_t>(ids[i].front() - base)] = snap_end_onto_faces(
+          mesh, side_two_ring(mesh, split, column.left_faces), copy[1], copy.front(), frames[i].normal);
+      edit.new_vertices[static_cast<std::size_t>(ids[i].back() - base)] = snap_end_onto_faces(
+          mesh, side_two_ring(mesh, split, column.right_faces), copy[m - 2], copy.back(), frames[i].normal);
+    }
+    WidenedRing wide = widen_to_two_ring(mesh, split, ends, ring, edit.new_vertices);
+    for (std::size_t k = 0; k < wide.moved.size(); ++k) {
+      moved.emplace(wide.moved[k], base + static_cast<int32_t>(edit.new_vertices.size()));
+      edit.new_vertices.push_back(wide.positions[k]);
+      edit.remove_vertices.push_back(wide.moved[k]);
+    }
+    ring = std::move(wide.faces);
+    result.influence_rings = 2;
+  }
+  for (const auto& [f, loop] : ring) {
     edit.remove_faces.push_back(f);
-    for (auto& piece : split_if_concave(loop, at)) edit.new_faces.push_back(std::move(piece));
+    const bool hole = result.influence_rings == 2 && mesh.is_hole(f);
+    for (auto& piece : split_if_concave(loop, at)) {
+      if (hole) edit.new_holes.push_back(static_cast<int32_t>(edit.new_faces.size()));
+      edit.new_faces.push_back(std::move(piece));
+    }
   }
   result.influence_faces = ring.size();
 
@@ -191,7 +232,18 @@ FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParam
       const auto& loop = ring.at(f >= 0 ? f : mesh.face_of_directed_edge(w, v));
       const auto& original = mesh.face(f >= 0 ? f : mesh.face_of_directed_edge(w, v));
       const auto k = std::find(original.begin(), original.end(), v) - original.begin();
-      edit.new_creases.push_back({loop[k], w, s});
+      edit.new_creases.push_back({loop[k], renamed(w), s});
+    }
+  }
+  // Creases on the other edges of moved 1-ring vertices move with them.
+  for (const auto& [u, id] : moved) {
+    for (int32_t w : mesh.neighbours(u)) {
+      const double s = mesh.edge_sharpness(u, w);
+      if (s <= 0.0 || (moved.count(w) && w < u)) continue;
+      const auto on_path = std::find(path.vertices.begin(), path.vertices.end(), w);
+      if (on_path != path.vertices.end() && split.columns[static_cast<std::size_t>(on_path - path.vertices.begin())].vertex >= 0)
+        continue;  // an edge from the directrix: above
+      edit.new_creases.push_back({id, renamed(w), s});
     }
   }
   return result;

@@ -10,12 +10,14 @@
 #include "core/mesh/region_edit.h"
 #include "core/sweep/diagnostic.h"
 #include "core/sweep/feature_params.h"
+#include "core/sweep/ring_widening.h"
 
 namespace linea::sweep {
 
 struct FeatureEdit {
   mesh::RegionEdit edit;
-  std::size_t influence_faces = 0;     // faces of the directrix 1-ring that are replaced
+  std::size_t influence_faces = 0;     // faces of the influence area that are replaced
+  int32_t influence_rings = 1;         // 1: the directrix 1-ring; 2: widened to the 2-ring
   std::size_t section_points = 0;      // m: rows of Mf
   std::size_t directrix_vertices = 0;  // n: columns of Mf
 };
@@ -39,11 +41,15 @@ class FeatureBuildError : public Error {
 // (the left and right sides of its fan take one each), the section copies
 // become quads between them, full-size open ends close with a fan of
 // triangles to the anchor Pa, vanishing ends collapse onto the endpoint, and
-// a 1-ring quad made concave is split in two triangles. Throws
-// FeatureBuildError when the section is wider than the 1-ring (a face of
-// the ring would turn over) or the cut cannot be made (an end on the
-// boundary, no anchor), naming the directrix vertex.
+// a 1-ring quad made concave is split in two triangles. When the section
+// is wider than the 1-ring (a face of the ring would turn over) and `reach`
+// is two_ring, the influence area widens to the 2-ring (ring_widening.h):
+// the ends land on the 2-ring's faces and the 1-ring vertices they pass
+// move outward, with the same topology. Throws FeatureBuildError when the
+// section is wider than the ring allowed (section_wider_than_ring, naming
+// `section`) or the cut cannot be made (an end on the boundary, no anchor),
+// naming the directrix vertex.
 FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParams& params,
-                               const std::vector<Vec3>& normals);
+                               const std::vector<Vec3>& normals, RingReach reach = RingReach::one_ring);
 
 }  // namespace linea::sweep

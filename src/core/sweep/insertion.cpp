@@ -52,12 +52,13 @@ bool only_too_wide(const std::vector<Diagnostic>& diagnostics) {
 
 // A curve that did not snap, cut into the control mesh (cut_insertion.h);
 // false, with the reason in prepared.cut_refusal, when the cut is refused.
-bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, PreparedInsertion& prepared) {
+bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, RingReach reach,
+                 PreparedInsertion& prepared) {
   if (params.scaling.behaviour == Behaviour::mixed) {
     prepared.cut_refusal = "a mixed behaviour's portions start at positions of a path the stylist chose";
     return false;
   }
-  CutFeature cut = build_cut_feature(surface, params);
+  CutFeature cut = build_cut_feature(surface, params, reach);
   if (!cut.refused.empty()) {
     const Diagnostic& why = cut.refused.front();
     prepared.cut_refusal = why.parameter == "directrix_curve" ? why.message : why.parameter + ": " + why.message;
@@ -68,6 +69,7 @@ bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, Pr
   result.diagnostics.clear();
   result.edit = surface.control_mesh().plan_region(cut.feature.edit);
   result.influence_faces = cut.feature.influence_faces;
+  result.influence_rings = cut.feature.influence_rings;
   result.directrix = std::move(cut.directrix);
   result.embedding = DirectrixEmbedding::cut;
   prepared.region = std::move(cut.feature.edit);
@@ -76,9 +78,10 @@ bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, Pr
 
 // Level 0: the directrix curve snapped onto the control mesh's edges (or,
 // when it snaps onto none and `may_cut`, the mesh cut along it), the checks,
-// and the feature built as a local edit of the control mesh.
+// and the feature built as a local edit of the control mesh, in the 1-ring
+// or, when `reach` allows and the 1-ring is too narrow, the 2-ring.
 PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const FeatureParams& given,
-                                          bool may_cut) {
+                                          bool may_cut, RingReach reach) {
   const auto start = std::chrono::steady_clock::now();
   PreparedInsertion prepared;
   InsertionResult& result = prepared.result;
@@ -95,7 +98,7 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
       result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "directrix_curve",
                                     text.substr(text.find(": ") + 2)});
       const bool malformed = !curve_snapping_problem(curve, params.directrix.snap_tolerance).empty();
-      if (may_cut && !malformed && prepare_cut(surface, params, prepared)) prepared.prepare_ms = elapsed_ms(start);
+      if (may_cut && !malformed && prepare_cut(surface, params, reach, prepared)) prepared.prepare_ms = elapsed_ms(start);
       return prepared;
     }
   }
@@ -109,12 +112,13 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
       result.section_loop = region.loop;
     } else {
       const DirectrixPath path = normalise_directrix(params.directrix);
-      feature = build_feature_edit(surface.control_mesh(), params, surface.vertex_limit_normals(path.vertices));
+      feature = build_feature_edit(surface.control_mesh(), params, surface.vertex_limit_normals(path.vertices), reach);
       result.directrix = path.vertices;
     }
     result.edit = surface.control_mesh().plan_region(feature.edit);
     prepared.region = std::move(feature.edit);
     result.influence_faces = feature.influence_faces;
+    result.influence_rings = feature.influence_rings;
   } catch (const FeatureBuildError& error) {
     result.diagnostics.push_back(error.diagnostic());
   }
@@ -127,7 +131,8 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
 // worked at (level n - k of the new control mesh, when it had been refined to n).
 // The new surface is made aside (the whole control mesh is replaced anyway, so
 // this costs no more): the commit only moves it in.
-PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const FeatureParams& params, bool may_cut) {
+PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const FeatureParams& params, bool may_cut,
+                                   RingReach reach) {
   const int32_t k = params.insertion_level;
   const auto start = std::chrono::steady_clock::now();
   PreparedInsertion prepared;
@@ -143,12 +148,13 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
   at_level.insertion_level = 0;
   // Straight into level k's control mesh: the fallbacks to other levels are
   // the caller's (a curve refined again here would land at no level of `surface`).
-  PreparedInsertion inner_prepared = prepare_in_control_mesh(level, at_level, may_cut);
+  PreparedInsertion inner_prepared = prepare_in_control_mesh(level, at_level, may_cut, reach);
   if (!inner_prepared.result.diagnostics.empty()) return inner_prepared;
   commit_insertion(level, inner_prepared);
   InsertionResult& inner = inner_prepared.result;
   prepared.replacement = replace_by_level(surface, k, level.control_mesh(), result.edit);
   result.influence_faces = inner.influence_faces;
+  result.influence_rings = inner.influence_rings;
   result.insertion_level = k;
   result.directrix = std::move(inner.directrix);
   result.embedding = inner.embedding;
@@ -164,14 +170,18 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
 // portions start at positions of the asked level's path, which a coarser
 // path does not have: it stays at level k. A curve that did not snap at
 // level k and was not cut there only because the cut's ring was too narrow
-// goes the same way, snapped or cut at the coarser levels. When no level
-// holds the section, level k's diagnostic is the answer.
+// goes the same way, snapped or cut at the coarser levels. When no level's
+// 1-ring holds the section, the coarsest level tried widens its area to the
+// 2-ring (ring_widening.h); when that is too narrow too, its refusal is the
+// answer (level k's, when the curve was not cut there for its width: the
+// finer levels are the caller's to try).
 PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const FeatureParams& given) {
-  PreparedInsertion asked = prepare_at_level(surface, given, true);
+  PreparedInsertion asked = prepare_at_level(surface, given, true, RingReach::one_ring);
   const bool too_wide = only_too_wide(asked.result.diagnostics) || asked.cut_too_narrow;
-  if (!too_wide || given.scaling.behaviour == Behaviour::mixed) return asked;
+  if (!too_wide) return asked;
   const bool curve = snaps_a_curve(given);
   FeatureParams params = given;
+  FeatureParams coarsest = given;  // the coarsest level whose 1-ring was too narrow
   std::unique_ptr<subdiv::Surface> refined;  // the levels a vertex path is carried down through
   if (!params.directrix.vertices.empty()) {
     const DirectrixPath path = normalise_directrix(params.directrix);
@@ -180,17 +190,22 @@ PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const
     refined = std::make_unique<subdiv::Surface>(surface);
     refined->refine(given.insertion_level);
   }
-  for (int32_t level = given.insertion_level - 1; level >= 0; --level) {
+  const int32_t first_coarser = given.scaling.behaviour == Behaviour::mixed ? -1 : given.insertion_level - 1;
+  for (int32_t level = first_coarser; level >= 0; --level) {
     if (refined) {
       auto coarser = refined->parent_level_path(level + 1, params.directrix.vertices, params.directrix.closed);
       if (!coarser) break;
       params.directrix.vertices = std::move(*coarser);
     }
     params.insertion_level = level;
-    PreparedInsertion attempt = prepare_at_level(surface, params, curve);
+    PreparedInsertion attempt = prepare_at_level(surface, params, curve, RingReach::one_ring);
     if (attempt.result.diagnostics.empty()) return attempt;
     if (!only_too_wide(attempt.result.diagnostics) && !attempt.cut_too_narrow) break;
+    coarsest = params;
   }
+  PreparedInsertion widened = prepare_at_level(surface, coarsest, true, RingReach::two_ring);
+  if (widened.result.diagnostics.empty()) return widened;
+  if (only_too_wide(widened.result.diagnostics) && !asked.cut_too_narrow) return widened;
   return asked;
 }
 
@@ -262,7 +277,7 @@ PreparedInsertion prepare_at_finer_level(const subdiv::Surface& surface, const F
   FeatureParams params = given;
   for (int32_t level = asked + 1; level <= levels.finest; ++level) {
     params.insertion_level = level;
-    PreparedInsertion attempt = prepare_at_level(surface, params, false);
+    PreparedInsertion attempt = prepare_at_level(surface, params, false, RingReach::two_ring);
     if (attempt.result.diagnostics.empty()) {
       attempt.result.embedding = DirectrixEmbedding::refined;
       return attempt;
@@ -320,7 +335,7 @@ mesh::TopologyEdit plan_replacement(const subdiv::Surface& surface, const mesh::
 PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& given) {
   const auto start = std::chrono::steady_clock::now();
   PreparedInsertion prepared = given.insertion_level > 0 ? prepare_at_fitting_level(surface, given)
-                                                          : prepare_in_control_mesh(surface, given, true);
+                                                          : prepare_in_control_mesh(surface, given, true, RingReach::two_ring);
   if (!curve_did_not_snap(given, prepared.result.diagnostics)) return prepared;
   prepared = prepare_at_finer_level(surface, given, std::move(prepared));
   prepared.prepare_ms = elapsed_ms(start);  // the levels where the curve did not snap included

@@ -27,7 +27,10 @@ const char* embedding_name(DirectrixEmbedding embedding);
 struct InsertionResult {
   std::vector<Diagnostic> diagnostics;  // empty when the feature was inserted
   mesh::TopologyEdit edit;              // what changed in the control mesh
-  std::size_t influence_faces = 0;      // faces of the directrix 1-ring replaced
+  std::size_t influence_faces = 0;      // faces of the influence area replaced
+  // 1: the directrix 1-ring; 2: a section wider than every 1-ring tried,
+  // its area widened to the 2-ring of the level it went into (ring_widening.h).
+  int32_t influence_rings = 1;
   double insert_ms = 0.0;               // the construction and the edit, nothing else
   // The vertex path the feature was inserted along. After a cut: in the
   // cut mesh, whose t-th new vertex is vertices_before + t (all of them

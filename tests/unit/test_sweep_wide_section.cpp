@@ -1,0 +1,464 @@
+// Unit tests of sections wider than the directrix 1-ring: the influence area widened to the 2-ring.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <set>
+
+#include "core/model/feature_model.h"
+#include "core/subdiv/surface.h"
+#include "core/subdiv/vec3.h"
+#include "core/sweep/insertion.h"
+#include "support/core_meshes.h"
+
+namespace linea::sweep {
+namespace {
+
+using test::to_mesh_data;
+using Point2 = std::array<double, 2>;  // (across, up) in a cutting plane
+
+constexpr int nx = 12, ny = 8;  // the plane: row 4 is the directrix, rows 3 and 5 its 1-ring's outer vertices
+constexpr int refinement_level = 4;
+
+int32_t grid_vertex(int i, int j) { return j * (nx + 1) + i; }
+
+// A tent `half` each side of the directrix and `height` high.
+std::vector<Vec3> tent(double half, double height) {
+  return {{-half, 0, 0}, {-half / 2, 0, height}, {half / 2, 0, height}, {half, 0, 0}};
+}
+
+// A constant rib along row 4 of the plane, 1.6 times as wide as the 1-ring
+// (a unit each side): the section's ends lie between rows 2 and 3 (and 5 and 6).
+FeatureParams wide_rib(double half = 1.6) {
+  FeatureParams p;
+  p.section.points = tent(half, 0.8);
+  for (int i = 2; i <= 10; ++i) p.directrix.vertices.push_back(grid_vertex(i, 4));
+  return p;
+}
+
+subdiv::Surface plane() { return subdiv::Surface(to_mesh_data(test::flat_grid(nx, ny)), {}); }
+
+// A tube of radius 2 round the z axis, `around` quads round and `along` long
+// (unit spacing), open at both ends and oriented outward; vertex (s, r) at
+// angle 2 pi s / around and z = r has index r * around + s.
+constexpr int around = 16, along = 12;
+constexpr double radius = 2.0;
+
+mesh::MeshData cylinder() {
+  test::TestMesh m;
+  const double pi = std::acos(-1.0);
+  for (int r = 0; r <= along; ++r)
+    for (int s = 0; s < around; ++s)
+      m.add_vertex(radius * std::cos(2 * pi * s / around), radius * std::sin(2 * pi * s / around), r);
+  for (int r = 0; r < along; ++r)
+    for (int s = 0; s < around; ++s)
+      m.add_face({r * around + s, r * around + (s + 1) % around, (r + 1) * around + (s + 1) % around,
+                  (r + 1) * around + s});
+  return to_mesh_data(m);
+}
+
+// Half the width of the cylinder's 1-ring: the chord to the next generator.
+double cylinder_ring_half_width() { return 2 * radius * std::sin(std::acos(-1.0) / around); }
+
+// A rib along the generator at angle 0, from z = 2 to z = 10.
+FeatureParams cylinder_rib(double half) {
+  FeatureParams p;
+  p.section.points = tent(half, 0.5);
+  for (int r = 2; r <= along - 2; ++r) p.directrix.vertices.push_back(r * around);
+  return p;
+}
+
+InsertionResult inserted(subdiv::Surface& surface, const FeatureParams& params) {
+  InsertionResult result = insert_feature(surface, params);
+  EXPECT_TRUE(result.diagnostics.empty()) << to_string(result.diagnostics.front());
+  return result;
+}
+
+// Index after an edit of a vertex that existed before it.
+int32_t after_edit(const mesh::TopologyEdit& edit, int32_t v) {
+  for (const auto& [from, to] : edit.moved_vertices)
+    if (from == v) return to;
+  return v;
+}
+
+Vec3 newell(const mesh::ControlMesh& mesh, const std::vector<int32_t>& loop) {
+  Vec3 n{0, 0, 0};
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const Vec3 &a = mesh.position(loop[k]), &b = mesh.position(loop[(k + 1) % loop.size()]);
+    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  return n;
+}
+
+// The sound-mesh properties every insertion keeps: a valid 2-manifold (each
+// directed edge once: consistently oriented), the Euler characteristic, no
+// repeated or degenerate face, no NaN; `outward(p)` is the side every face
+// must face, as before the insertion.
+template <typename Outward>
+void expect_sound(const mesh::ControlMesh& mesh, int32_t euler, Outward outward) {
+  EXPECT_NO_THROW(mesh::ControlMesh check(mesh.to_mesh_data()));
+  EXPECT_EQ(mesh.summary(mesh::Scheme::catmull_clark).euler_characteristic, euler);
+  std::set<std::vector<int32_t>> seen;
+  for (int32_t f = 0; f < static_cast<int32_t>(mesh.face_count()); ++f) {
+    std::vector<int32_t> loop = mesh.face(f);
+    for (int32_t v : loop)
+      for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(mesh.position(v)[c]));
+    const Vec3 n = newell(mesh, loop);
+    EXPECT_GT(std::sqrt(subdiv::dot(n, n)), 1e-3) << "face " << f << " is degenerate";
+    Vec3 centre{0, 0, 0};
+    for (int32_t v : loop) centre = curves::add_scaled(centre, mesh.position(v), 1.0 / loop.size());
+    EXPECT_GT(subdiv::dot(n, outward(centre)), 0.0) << "face " << f << " turned over";
+    std::sort(loop.begin(), loop.end());
+    EXPECT_TRUE(std::adjacent_find(loop.begin(), loop.end()) == loop.end()) << "face " << f << " repeats a vertex";
+    EXPECT_TRUE(seen.insert(loop).second) << "face " << f << " is repeated";
+  }
+}
+
+// The vertices of the faces sharing a vertex with the directrix's 1-ring: the 2-ring.
+std::set<int32_t> two_ring_vertices(const mesh::ControlMesh& mesh, const std::vector<int32_t>& directrix) {
+  std::set<int32_t> one, two;
+  for (int32_t v : directrix)
+    for (int32_t f : mesh.vertex_faces(v))
+      for (int32_t w : mesh.face(f)) one.insert(w);
+  for (int32_t w : one)
+    for (int32_t f : mesh.vertex_faces(w))
+      for (int32_t x : mesh.face(f)) two.insert(x);
+  return two;
+}
+
+// What moved: the removed vertices off the directrix (1-ring vertices moved
+// outward), each with its new position (the edit adds them after the m x n
+// feature vertices, in the order of their old indices).
+std::map<int32_t, Vec3> moved_ring_vertices(const subdiv::Surface& surface, const InsertionResult& done,
+                                            std::size_t feature_vertices) {
+  std::map<int32_t, Vec3> out;
+  const std::set<int32_t> directrix(done.directrix.begin(), done.directrix.end());
+  std::size_t k = feature_vertices;
+  for (int32_t v : done.edit.removed_vertices) {
+    if (directrix.count(v)) continue;
+    out.emplace(v, surface.control_mesh().position(done.edit.added_vertices.at(k++)));
+  }
+  EXPECT_EQ(k, done.edit.added_vertices.size());
+  return out;
+}
+
+// --- The limit cross-section, measured as test_sweep_limit_cross_section.cpp does.
+
+struct CuttingPlane {
+  Vec3 origin, normal, across, up;
+  double radius;  // only the part of the surface this close to the origin counts
+};
+
+Point2 in_plane(const CuttingPlane& plane, const Vec3& p) {
+  const Vec3 d = curves::sub(p, plane.origin);
+  return {subdiv::dot(d, plane.across), subdiv::dot(d, plane.up)};
+}
+
+// Where the edges of the refined surface's limit points cross the plane, sorted across.
+std::vector<Point2> cross_section(subdiv::Surface surface, const CuttingPlane& plane) {
+  surface.refine(refinement_level);
+  std::vector<double> flat(3 * surface.level_vertex_count(refinement_level));
+  surface.limit_points(refinement_level, flat.data(), nullptr);
+  std::vector<int32_t> sizes(surface.level_face_count(refinement_level)),
+      loops(surface.level_face_vertex_count(refinement_level));
+  surface.level_faces(refinement_level, sizes.data(), loops.data());
+  auto point = [&](int32_t v) { return Vec3{flat[3 * v], flat[3 * v + 1], flat[3 * v + 2]}; };
+  std::vector<Point2> out;
+  std::set<std::pair<int32_t, int32_t>> seen;
+  std::size_t at = 0;
+  for (int32_t size : sizes) {
+    for (int32_t k = 0; k < size; ++k) {
+      const int32_t a = loops[at + k], b = loops[at + (k + 1) % size];
+      if (!seen.insert({std::min(a, b), std::max(a, b)}).second) continue;
+      const Vec3 p = point(a), q = point(b);
+      const double dp = subdiv::dot(curves::sub(p, plane.origin), plane.normal);
+      const double dq = subdiv::dot(curves::sub(q, plane.origin), plane.normal);
+      if ((dp > 0) == (dq > 0) || dp == dq) continue;
+      const Vec3 x = curves::lerp(p, q, dp / (dp - dq));
+      if (curves::distance(x, plane.origin) <= plane.radius) out.push_back(in_plane(plane, x));
+    }
+    at += static_cast<std::size_t>(size);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The control vertices in the plane, sorted across: the polygon Catmull-Clark refines into the cross-section.
+std::vector<Point2> control_polygon(const mesh::ControlMesh& mesh, const CuttingPlane& plane) {
+  std::vector<Point2> out;
+  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
+    const Vec3& p = mesh.position(v);
+    if (std::fabs(subdiv::dot(curves::sub(p, plane.origin), plane.normal)) > 1e-9) continue;
+    if (curves::distance(p, plane.origin) <= plane.radius) out.push_back(in_plane(plane, p));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<Point2> uniform_cubic_bspline(const std::vector<Point2>& control) {
+  std::vector<Point2> out;
+  for (std::size_t i = 0; i + 3 < control.size(); ++i) {
+    for (int s = 0; s <= 200; ++s) {
+      const double t = s / 200.0, u = 1 - t;
+      const double b[4] = {u * u * u / 6, (3 * t * t * t - 6 * t * t + 4) / 6,
+                           (-3 * t * t * t + 3 * t * t + 3 * t + 1) / 6, t * t * t / 6};
+      Point2 p{0, 0};
+      for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 2; ++c) p[c] += b[k] * control[i + k][c];
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+// Up coordinate of a sorted cross-section at `across`, linearly between its points (0 when empty).
+double up_at(const std::vector<Point2>& section, double across) {
+  if (section.empty()) return 0.0;
+  const auto it = std::lower_bound(section.begin(), section.end(), Point2{across, -INFINITY});
+  if (it == section.begin()) return it->at(1);
+  if (it == section.end()) return section.back()[1];
+  const Point2 &a = *(it - 1), &b = *it;
+  return b[0] == a[0] ? a[1] : a[1] + (across - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+}
+
+// Height: the largest rise over `base` (the plane's cut before the insertion);
+// width: how far across the rise stays at half the height or more.
+struct Measure {
+  double height = 0.0, width = 0.0;
+};
+
+Measure measure(const std::vector<Point2>& section, const std::vector<Point2>& base = {}) {
+  std::vector<Point2> rise;
+  for (const auto& p : section) rise.push_back({p[0], p[1] - up_at(base, p[0])});
+  double extreme = 0.0;
+  for (const auto& p : rise)
+    if (std::fabs(p[1]) > std::fabs(extreme)) extreme = p[1];
+  const double half = extreme / 2;
+  double left = INFINITY, right = -INFINITY;
+  for (std::size_t i = 0; i + 1 < rise.size(); ++i) {
+    const Point2 &a = rise[i], &b = rise[i + 1];
+    if ((a[1] - half) * (b[1] - half) > 0 || a[1] == b[1]) continue;
+    const double x = a[0] + (half - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+    left = std::min(left, x);
+    right = std::max(right, x);
+  }
+  return {std::fabs(extreme), right - left};
+}
+
+// The limit cross-section is the B-spline of the control polygon in the plane, in height and width.
+void expect_the_sections_bspline(const subdiv::Surface& surface, const CuttingPlane& plane, double section_size,
+                                 const std::vector<Point2>& base = {}) {
+  const std::vector<Point2> limit = cross_section(surface, plane);
+  const std::vector<Point2> expected = uniform_cubic_bspline(control_polygon(surface.control_mesh(), plane));
+  ASSERT_GT(limit.size(), 20u);
+  ASSERT_GT(expected.size(), 20u);
+  const Measure got = measure(limit, base), want = measure(expected, base);
+  EXPECT_GT(got.height, 0.1 * section_size);
+  EXPECT_NEAR(got.height, want.height, 0.02 * section_size);
+  EXPECT_NEAR(got.width, want.width, 0.02 * section_size);
+}
+
+// ---
+
+TEST(SweepWideSection, ARibWiderThanThe1RingOfAPlaneGoesIntoIts2Ring) {
+  subdiv::Surface surface = plane();
+  const mesh::MeshData before = surface.control_mesh().to_mesh_data();
+  const FeatureParams rib = wide_rib();
+  const std::set<int32_t> two_ring = two_ring_vertices(surface.control_mesh(), rib.directrix.vertices);
+  const InsertionResult done = inserted(surface, rib);
+  EXPECT_EQ(done.influence_rings, 2);
+  EXPECT_EQ(done.insertion_level, 0);
+  const mesh::ControlMesh& mesh = surface.control_mesh();
+  expect_sound(mesh, 1, [](const Vec3&) { return Vec3{0, 0, 1}; });
+
+  // The 9 directrix vertices and the 2 x 9 next to them in rows 3 and 5 go;
+  // the 9 sections of 4 points and the 18 moved vertices come.
+  const std::map<int32_t, Vec3> moved = moved_ring_vertices(surface, done, 4 * 9);
+  ASSERT_EQ(moved.size(), 18u);
+  EXPECT_EQ(mesh.vertex_count(), before.vertex_count() - 9 - 18 + 36 + 18);
+  // The influence area: the 1-ring's 2 x 10 faces and the 2 x 10 faces beyond them.
+  EXPECT_EQ(done.influence_faces, 40u);
+  EXPECT_EQ(done.edit.removed_faces.size(), 40u);
+  for (const auto& [v, p] : moved) {
+    const int i = v % (nx + 1), j = v / (nx + 1);
+    ASSERT_TRUE(j == 3 || j == 5) << v;
+    ASSERT_TRUE(i >= 2 && i <= 10) << v;
+    // Out across the directrix, half way from the section's end (1.6 off the
+    // directrix) to row 2 or 6 (2 off it), on the plane: the surface before.
+    EXPECT_EQ(p[2], 0.0);
+    EXPECT_EQ(p[0], static_cast<double>(i));
+    EXPECT_NEAR(std::fabs(p[1] - 4.0), 1.8, 1e-12);
+  }
+  // The section ends stay on the plane, 1.6 off the directrix.
+  for (std::size_t c = 0; c < 9; ++c) {
+    for (std::size_t r : {std::size_t{0}, std::size_t{3}}) {
+      const Vec3& end = mesh.position(done.edit.added_vertices[4 * c + r]);
+      EXPECT_EQ(end[2], 0.0);
+      EXPECT_NEAR(std::fabs(end[1] - 4.0), 1.6, 1e-12);
+    }
+  }
+  // Every other vertex keeps its bits and its mapped index; those outside the 2-ring all do.
+  const std::set<int32_t> directrix(rib.directrix.vertices.begin(), rib.directrix.vertices.end());
+  std::size_t outside = 0;
+  for (int32_t v = 0; v < static_cast<int32_t>(before.vertex_count()); ++v) {
+    if (directrix.count(v) || moved.count(v)) {
+      EXPECT_TRUE(two_ring.count(v)) << v;
+      continue;
+    }
+    if (!two_ring.count(v)) ++outside;
+    const Vec3& p = mesh.position(after_edit(done.edit, v));
+    EXPECT_EQ(0, std::memcmp(p.data(), &before.positions[3 * static_cast<std::size_t>(v)], sizeof(p))) << v;
+  }
+  EXPECT_GT(outside, 40u);
+
+  // After refinement the cross-section at mid-directrix is the section's B-spline.
+  const CuttingPlane across{{6, 4, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, 3.5};
+  const std::vector<Point2> control = control_polygon(mesh, across);
+  ASSERT_EQ(control.size(), 4u + 6);  // rows 2, 1.8 off and 0 each side, the 4 section points
+  expect_the_sections_bspline(surface, across, 3.2);
+  // What the tent promises, as for a narrow one: 46/48 of its height.
+  EXPECT_NEAR(measure(cross_section(surface, across)).height, 0.8 * 46.0 / 48.0, 0.02 * 0.8);
+}
+
+TEST(SweepWideSection, ARibWiderThanThe1RingOfACylinderGoesIntoIts2Ring) {
+  subdiv::Surface surface(cylinder(), {});
+  const subdiv::Surface plain = surface;
+  const double half = 1.6 * cylinder_ring_half_width();
+  const FeatureParams rib = cylinder_rib(half);
+  const mesh::MeshData before = surface.control_mesh().to_mesh_data();
+  const std::set<int32_t> two_ring = two_ring_vertices(surface.control_mesh(), rib.directrix.vertices);
+  const InsertionResult done = inserted(surface, rib);
+  EXPECT_EQ(done.influence_rings, 2);
+  const mesh::ControlMesh& mesh = surface.control_mesh();
+  expect_sound(mesh, 0, [](const Vec3& p) { return Vec3{p[0], p[1], 0}; });
+  EXPECT_EQ(mesh.summary(mesh::Scheme::catmull_clark).boundary_loops, 2u);
+
+  // The moved vertices lie on the cylinder's faces before: on the chord
+  // between their own generator and the next one out, beyond the section's end.
+  const std::map<int32_t, Vec3> moved = moved_ring_vertices(surface, done, 4 * 9);
+  ASSERT_EQ(moved.size(), 18u);
+  const double pi = std::acos(-1.0);
+  for (const auto& [v, p] : moved) {
+    const int s = v % around, r = v / around;
+    ASSERT_TRUE(s == 1 || s == around - 1) << v;
+    EXPECT_EQ(p[2], static_cast<double>(r));
+    const int out = s == 1 ? 2 : around - 2;
+    const Vec3 a = mesh::Point3{radius * std::cos(2 * pi * s / around), radius * std::sin(2 * pi * s / around), p[2]};
+    const Vec3 b = mesh::Point3{radius * std::cos(2 * pi * out / around), radius * std::sin(2 * pi * out / around), p[2]};
+    const double t = curves::distance(p, a) / curves::distance(b, a);
+    EXPECT_NEAR(curves::distance(curves::lerp(a, b, t), p), 0.0, 1e-12) << v;
+    EXPECT_GT(t, 0.05);
+    EXPECT_LT(t, 0.95);
+  }
+  std::size_t outside = 0;
+  const std::set<int32_t> directrix(rib.directrix.vertices.begin(), rib.directrix.vertices.end());
+  for (int32_t v = 0; v < static_cast<int32_t>(before.vertex_count()); ++v) {
+    if (directrix.count(v) || moved.count(v)) continue;
+    if (!two_ring.count(v)) ++outside;
+    const Vec3& p = mesh.position(after_edit(done.edit, v));
+    EXPECT_EQ(0, std::memcmp(p.data(), &before.positions[3 * static_cast<std::size_t>(v)], sizeof(p))) << v;
+  }
+  EXPECT_GT(outside, 100u);
+
+  // The cross-section in the plane z = 6 against the cylinder's own.
+  const CuttingPlane across{{radius, 0, 6}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}, 2.2};
+  expect_the_sections_bspline(surface, across, 2 * half, cross_section(plain, across));
+}
+
+TEST(SweepWideSection, ASectionWiderThanThe2RingIsRefusedAndNothingChanges) {
+  for (double half : {2.4, 3.0}) {
+    subdiv::Surface surface = plane();
+    const mesh::MeshData before = surface.control_mesh().to_mesh_data();
+    const InsertionResult refused = insert_feature(surface, wide_rib(half));
+    ASSERT_EQ(refused.diagnostics.size(), 1u);
+    EXPECT_EQ(refused.diagnostics[0].code, DiagnosticCode::section_wider_than_ring);
+    EXPECT_EQ(refused.diagnostics[0].parameter, "section");
+    EXPECT_NE(refused.diagnostics[0].message.find("wider than the directrix's 2-ring"), std::string::npos)
+        << refused.diagnostics[0].message;
+    const mesh::MeshData after = surface.control_mesh().to_mesh_data();
+    EXPECT_EQ(after.positions, before.positions);
+    EXPECT_EQ(after.face_sizes, before.face_sizes);
+    EXPECT_EQ(after.face_vertices, before.face_vertices);
+  }
+}
+
+TEST(SweepWideSection, ACoarserLevelStillComesFirst) {
+  // At level 1 the section (0.8 each side) passes the 1-ring (half a unit)
+  // and fits its 2-ring (a unit), yet level 0's 1-ring holds it: the
+  // smaller change wins.
+  subdiv::Surface surface = plane();
+  surface.refine(1);
+  FeatureParams rib = wide_rib(0.8);
+  rib.insertion_level = 1;
+  rib.directrix.vertices = surface.level_path(1, rib.directrix.vertices, false);
+  const InsertionResult done = inserted(surface, rib);
+  EXPECT_EQ(done.insertion_level, 0);
+  EXPECT_EQ(done.influence_rings, 1);
+  // When the path does not run along level 0's edges, level 1's 2-ring takes it.
+  subdiv::Surface between = plane();
+  between.refine(1);
+  const mesh::MeshData level_one = between.level_mesh_data(1);
+  FeatureParams off = wide_rib(0.8);
+  off.insertion_level = 1;
+  off.directrix.vertices.clear();
+  for (double x = 2.0; x <= 10.0; x += 0.5)
+    for (std::size_t v = 0; v < level_one.vertex_count(); ++v)
+      if (level_one.positions[3 * v] == x && level_one.positions[3 * v + 1] == 4.5)
+        off.directrix.vertices.push_back(static_cast<int32_t>(v));
+  ASSERT_EQ(off.directrix.vertices.size(), 17u);
+  const InsertionResult wide = inserted(between, off);
+  EXPECT_EQ(wide.insertion_level, 1);
+  EXPECT_EQ(wide.influence_rings, 2);
+  expect_sound(between.control_mesh(), 1, [](const Vec3&) { return Vec3{0, 0, 1}; });
+}
+
+TEST(SweepWideSection, AFeatureModelRegeneratesItBitForBit) {
+  // A narrow rib on row 1, then the wide one: editing the first replays the second.
+  FeatureParams narrow;
+  narrow.section.points = tent(0.3, 0.2);
+  for (int i = 2; i <= 10; ++i) narrow.directrix.vertices.push_back(grid_vertex(i, 1));
+  FeatureParams wide = wide_rib(1.5);
+  wide.directrix.vertices.clear();
+  for (int i = 2; i <= 10; ++i) wide.directrix.vertices.push_back(grid_vertex(i, 5));
+  subdiv::Surface surface = plane();
+  model::FeatureModel features;
+  ASSERT_TRUE(features.insert_sweep(surface, narrow).diagnostics.empty());
+  const InsertionResult first = features.insert_sweep(surface, wide);
+  ASSERT_TRUE(first.diagnostics.empty()) << to_string(first.diagnostics.front());
+  EXPECT_EQ(first.influence_rings, 2);
+
+  auto bits = [](const subdiv::Surface& s) { return s.control_mesh().to_mesh_data(); };
+  auto expect_identical = [](const mesh::MeshData& a, const mesh::MeshData& b) {
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(double)));
+    EXPECT_EQ(a.face_sizes, b.face_sizes);
+    EXPECT_EQ(a.face_vertices, b.face_vertices);
+  };
+  auto scratch = [&](const FeatureParams& one, const FeatureParams& two) {
+    subdiv::Surface s = plane();
+    EXPECT_TRUE(insert_feature(s, one).diagnostics.empty());
+    EXPECT_TRUE(insert_feature(s, two).diagnostics.empty());
+    return bits(s);
+  };
+  expect_identical(bits(surface), scratch(narrow, wide));
+  const mesh::MeshData inserted_bits = bits(surface);
+
+  FeatureParams taller = narrow;
+  taller.section.points = {{-0.3, 0, 0}, {-0.15, 0, 0.25}, {0, 0, 0.3}, {0.15, 0, 0.25}, {0.3, 0, 0}};
+  ASSERT_TRUE(features.set_params(surface, 0, taller).empty());
+  expect_identical(bits(surface), scratch(taller, wide));
+  // An edit of the wide rib itself: still the 2-ring, still the same bits as from scratch.
+  FeatureParams wider = wide;
+  wider.scaling.k = 1.1;
+  ASSERT_TRUE(features.set_params(surface, 1, wider).empty());
+  expect_identical(bits(surface), scratch(taller, wider));
+  features.undo(surface);
+  features.undo(surface);
+  expect_identical(bits(surface), inserted_bits);
+}
+
+}  // namespace
+}  // namespace linea::sweep
