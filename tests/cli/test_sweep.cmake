@@ -19,26 +19,7 @@ linea_check(insert ARGS sweep --input grid.obj --output rib.obj --class rib
 
 if(NOT EXISTS "${WORK_DIR}/rib.json" OR NOT EXISTS "${WORK_DIR}/rib.obj")
   linea_check_fail(files "rib.json or rib.obj was not written")
-  # A slanted curve from (1, 1) to (7, 3) follows no edge path of the control
-# mesh, nor of level 1: the control mesh is cut along it, which the report
-# says, and only the path's own vertices (1, 1), (4, 2) and (7, 3) are removed.
-linea_check(curve_cut ARGS sweep -i grid.obj -o cut.obj --class rib
-  --directrix-curve "1,1,0;7,3,0" --snap-tolerance 0.2 --section "-0.1,0,0;-0.05,0,0.1;0.05,0,0.1;0.1,0,0"
-  --report cut.json STDOUT "replaced at level 0 " "directrix: level 0 cut along the curve" "wrote cut\\.obj")
-file(READ "${WORK_DIR}/cut.json" cut_report)
-string(JSON cut_embedding GET "${cut_report}" directrix_embedding)
-string(JSON cut_level GET "${cut_report}" insertion_level)
-string(JSON cut_removed GET "${cut_report}" removed_vertices)
-string(REGEX REPLACE "[][ \n]" "" cut_removed "${cut_removed}")
-if(NOT cut_embedding STREQUAL "cut" OR NOT cut_level EQUAL 0 OR NOT cut_removed STREQUAL "12,26,40")
-  linea_check_fail(curve_cut_report "embedding ${cut_embedding} at level ${cut_level}, removed ${cut_removed}; expected cut at level 0, removed 12,26,40")
-endif()
-string(JSON finer_embedding GET "${finer_report}" directrix_embedding)
-if(NOT finer_embedding STREQUAL "refined")
-  linea_check_fail(curve_finer_embedding "directrix_embedding ${finer_embedding}, expected refined")
-endif()
-
-linea_check_finish()
+  linea_check_finish()
 endif()
 file(READ "${WORK_DIR}/rib.json" report)
 string(JSON status ERROR_VARIABLE json_error GET "${report}" status)
@@ -157,6 +138,22 @@ endif()
 string(JSON finer_embedding GET "${finer_report}" directrix_embedding)
 if(NOT finer_embedding STREQUAL "refined")
   linea_check_fail(curve_finer_embedding "directrix_embedding ${finer_embedding}, expected refined")
+endif()
+
+# A rib 1.6 each side, wider than row 3's 1-ring (a unit each side): it goes
+# into the 2-ring. Rows 2 and 4 move out of its way along columns 2 to 8, so
+# 7 + 14 vertices go, 7 sections of 4 and the 14 moved come, and the faces
+# replaced are the 1-ring's 16 and the 16 beyond them.
+linea_check(wide ARGS sweep -i grid.obj -o wide.obj --class rib --directrix "${directrix}"
+  --section "-1.6,0,0;-0.8,0,0.6;0.8,0,0.6;1.6,0,0" --report wide.json
+  STDOUT "rib: 21 vertices removed, 42 added, 32 influence faces replaced at level 0" "wrote wide\\.obj")
+file(READ "${WORK_DIR}/wide.json" wide_report)
+string(JSON wide_status GET "${wide_report}" status)
+string(JSON wide_faces GET "${wide_report}" influence_faces)
+string(JSON wide_after GET "${wide_report}" vertices_after)
+string(JSON wide_diagnostics LENGTH "${wide_report}" diagnostics)
+if(NOT wide_status STREQUAL "ok" OR NOT wide_faces EQUAL 32 OR NOT wide_after EQUAL 98 OR NOT wide_diagnostics EQUAL 0)
+  linea_check_fail(wide_report "status ${wide_status}, ${wide_faces} influence faces, ${wide_after} vertices after, ${wide_diagnostics} diagnostics; expected ok, 32, 98, 0")
 endif()
 
 linea_check_finish()
