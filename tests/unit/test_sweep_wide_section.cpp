@@ -368,6 +368,29 @@ TEST(SweepWideSection, ARibWiderThanThe1RingOfACylinderGoesIntoIts2Ring) {
   expect_the_sections_bspline(surface, across, 2 * half, cross_section(plain, across));
 }
 
+TEST(SweepWideSection, CreasesOnTheMovedVerticesEdgesMoveWithThem) {
+  mesh::MeshData data = to_mesh_data(test::flat_grid(nx, ny));
+  data.creases.push_back({grid_vertex(5, 3), grid_vertex(6, 3), 2.0});  // between two moved vertices
+  data.creases.push_back({grid_vertex(5, 3), grid_vertex(5, 2), 3.0});  // out to the 2-ring's outer row
+  subdiv::Surface surface(data, {});
+  inserted(surface, wide_rib());
+  std::vector<mesh::CreaseEdge> creases;
+  surface.control_mesh().copy_creases(creases);
+  ASSERT_EQ(creases.size(), 2u);
+  std::set<std::pair<std::array<double, 3>, std::array<double, 3>>> ends;
+  for (const auto& c : creases) {
+    const auto &a = surface.control_mesh().position(c.v0), &b = surface.control_mesh().position(c.v1);
+    ends.insert({std::min(a, b), std::max(a, b)});
+    EXPECT_EQ(c.sharpness, a[1] == b[1] ? 2.0 : 3.0);
+  }
+  const double moved_row = 4.0 - 1.8;
+  EXPECT_EQ(ends.size(), 2u);
+  for (const auto& [a, b] : ends) {
+    EXPECT_EQ(a[0], 5.0);
+    EXPECT_NEAR(b[1] == 2.0 ? a[1] : b[1], moved_row, 1e-12);
+  }
+}
+
 TEST(SweepWideSection, ASectionWiderThanThe2RingIsRefusedAndNothingChanges) {
   for (double half : {2.4, 3.0}) {
     subdiv::Surface surface = plane();

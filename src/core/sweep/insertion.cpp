@@ -254,9 +254,9 @@ CurveLevels curve_levels(const subdiv::Surface& surface, int32_t asked) {
 // the tolerance goes into the first finer level whose edges do (the whole
 // surface refined uniformly: level k+j replaces the control mesh, as any
 // level-k insertion does), refined back to the density the caller works at.
-// The curve's level wins over the section's: a section too wide for the ring
-// at that level is refused there, since the coarser levels hold no edge path
-// along the curve. A mixed behaviour's portions start at positions of level
+// The curve's level wins over the section's: a section too wide for the
+// 1-ring at that level goes into its 2-ring, or is refused there, since the
+// coarser levels hold no edge path along the curve. A mixed behaviour's portions start at positions of level
 // k's path, which finer paths do not share: it is not refined. `refused` is
 // level k's answer, completed with the levels tried when no level takes the curve.
 PreparedInsertion prepare_at_finer_level(const subdiv::Surface& surface, const FeatureParams& given,

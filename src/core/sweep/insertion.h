@@ -66,7 +66,10 @@ inline constexpr std::size_t max_curve_refinement_faces = std::size_t{1} << 20;
 // coarser level whose ring holds it (the directrix curve snapped there, or
 // the vertex path carried down when it runs along the children of that
 // level's edges), refined back to the same density; result.insertion_level
-// says which. A section too wide for every level is refused.
+// says which. When no level's 1-ring holds it (level 0 included), the
+// coarsest level tried widens the feature's area to its 2-ring
+// (ring_widening.h; result.influence_rings says so); a section too wide for
+// that 2-ring too is refused.
 // A boss or pocket's closed section is snapped onto an edge loop and the
 // region inside it swept along the directrix curve (region_sweep.h).
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
@@ -78,9 +81,9 @@ inline constexpr std::size_t max_curve_refinement_faces = std::size_t{1} << 20;
 // finer level whose edges do (the whole surface refined uniformly, within the
 // limits above), refined back to the density the surface was refined to;
 // result.insertion_level says which. The curve's level wins over the
-// section's: a section too wide for that level's ring is refused (the
-// coarser levels hold no path along the curve), and a mixed behaviour is not
-// refined. A curve that snaps at no level tried is refused naming
+// section's: a section too wide for that level's 1-ring goes into its
+// 2-ring, or is refused (the coarser levels hold no path along the curve),
+// and a mixed behaviour is not refined. A curve that snaps at no level tried is refused naming
 // directrix_curve, with the finest level tried and why the cut was refused.
 // A section too wide for the ring of the cut at level k >= 1 goes, like a
 // section too wide for a snapped path's ring, into the finest coarser level
