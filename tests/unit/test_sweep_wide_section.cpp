@@ -10,6 +10,7 @@
 #include "core/subdiv/surface.h"
 #include "core/subdiv/vec3.h"
 #include "core/sweep/insertion.h"
+#include "core/sweep/pattern.h"
 #include "support/core_meshes.h"
 
 namespace linea::sweep {
@@ -481,6 +482,53 @@ TEST(SweepWideSection, AFeatureModelRegeneratesItBitForBit) {
   features.undo(surface);
   features.undo(surface);
   expect_identical(bits(surface), inserted_bits);
+}
+
+// The wide rib of wide_rib() along row `row` of a plane of nx x 16 quads.
+DirectrixParams wide_rib_row(int row) {
+  DirectrixParams d;
+  for (int i = 2; i <= 10; ++i) d.vertices.push_back(grid_vertex(i, row));
+  return d;
+}
+
+TEST(SweepWideSection, APatternOfWideRibsEqualsInsertingThemInTurn) {
+  const subdiv::Surface before(to_mesh_data(test::flat_grid(nx, 16)), {});
+  subdiv::Surface pattern(before);
+  const PatternResult done = insert_pattern(pattern, wide_rib(), {wide_rib_row(4), wide_rib_row(11)});
+  ASSERT_TRUE(done.diagnostics.empty()) << to_string(done.diagnostics.front());
+  ASSERT_EQ(done.insertions.size(), 2u);
+  subdiv::Surface in_turn(before);
+  for (int row : {4, 11}) {
+    FeatureParams member = wide_rib();
+    member.directrix = wide_rib_row(row);
+    const InsertionResult one = inserted(in_turn, member);
+    EXPECT_EQ(one.influence_faces, 40u);  // widened into the 2-ring, as alone
+  }
+  const mesh::ControlMesh& a = pattern.control_mesh();
+  const mesh::ControlMesh& b = in_turn.control_mesh();
+  ASSERT_EQ(a.vertex_count(), b.vertex_count());
+  ASSERT_EQ(a.face_count(), b.face_count());
+  for (int32_t v = 0; v < static_cast<int32_t>(a.vertex_count()); ++v)
+    EXPECT_EQ(std::memcmp(a.position(v).data(), b.position(v).data(), sizeof(Vec3)), 0) << "vertex " << v;
+  for (int32_t f = 0; f < static_cast<int32_t>(a.face_count()); ++f) EXPECT_EQ(a.face(f), b.face(f)) << "face " << f;
+  for (const InsertionResult& member : done.insertions) EXPECT_EQ(member.influence_faces, 40u);
+}
+
+TEST(SweepWideSection, WideMembersWhose2RingsMeetRefuseThePattern) {
+  // Rows 4 and 8: their 1-rings (rows 3 to 5, 7 to 9) stand apart, but each
+  // widened ring (rows 2 to 6, 6 to 10) replaces faces the other reads.
+  subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, 16)), {});
+  const mesh::MeshData before = surface.control_mesh().to_mesh_data();
+  const PatternResult close = insert_pattern(surface, wide_rib(), {wide_rib_row(4), wide_rib_row(8)});
+  ASSERT_EQ(close.diagnostics.size(), 2u);  // each member names the other
+  EXPECT_EQ(close.diagnostics[0].parameter, "selections[0].directrix");
+  EXPECT_NE(close.diagnostics[0].message.find("too close to selection 1"), std::string::npos)
+      << close.diagnostics[0].message;
+  EXPECT_EQ(close.diagnostics[1].parameter, "selections[1].directrix");
+  EXPECT_TRUE(close.insertions.empty());
+  const mesh::MeshData after = surface.control_mesh().to_mesh_data();
+  EXPECT_EQ(after.positions, before.positions);
+  EXPECT_EQ(after.face_vertices, before.face_vertices);
 }
 
 }  // namespace

@@ -15,23 +15,29 @@
 namespace linea::sweep {
 namespace {
 
-// The faces an insertion along `path` replaces (its 1-ring), and those it
-// reads (the faces around the corners of those: its limit normals' patch).
+// The faces an insertion replaces (its 1-ring, or the 2-ring faces a wide
+// section widens it to), and those it reads (the faces around the corners
+// of those: its limit normals' patch and the faces its ends snap onto).
 struct Neighbourhood {
   std::vector<int32_t> replaced, read;
 };
 
-Neighbourhood neighbourhood(const mesh::ControlMesh& mesh, const std::vector<int32_t>& path) {
+Neighbourhood neighbourhood(const mesh::ControlMesh& mesh, std::vector<int32_t> replaced) {
   Neighbourhood n;
-  for (int32_t v : path) {
-    if (v < 0 || static_cast<std::size_t>(v) >= mesh.vertex_count()) continue;
-    for (int32_t f : mesh.vertex_faces(v)) {
-      n.replaced.push_back(f);
-      for (int32_t corner : mesh.face(f))
-        for (int32_t g : mesh.vertex_faces(corner)) n.read.push_back(g);
-    }
-  }
+  for (int32_t f : replaced)
+    for (int32_t corner : mesh.face(f))
+      for (int32_t g : mesh.vertex_faces(corner)) n.read.push_back(g);
+  n.replaced = std::move(replaced);
   return n;
+}
+
+// The 1-ring of `path`: what a member that could not be built would have replaced.
+std::vector<int32_t> one_ring(const mesh::ControlMesh& mesh, const std::vector<int32_t>& path) {
+  std::vector<int32_t> faces;
+  for (int32_t v : path)
+    if (v >= 0 && static_cast<std::size_t>(v) < mesh.vertex_count())
+      for (int32_t f : mesh.vertex_faces(v)) faces.push_back(f);
+  return faces;
 }
 
 // One member built on the surface as it was before the pattern.
@@ -183,44 +189,51 @@ PreparedPattern prepare_pattern_insertion(const subdiv::Surface& surface, const 
   }
   if (params.insertion_level > 0) return prepare_pattern_at_level(surface, params, selections);
   const mesh::ControlMesh& mesh = surface.control_mesh();
-  // Members interact when one replaces a face another reads.
-  std::vector<Neighbourhood> around;
-  std::unordered_map<int32_t, std::vector<std::size_t>> readers;
-  for (std::size_t k = 0; k < selections.size(); ++k) {
-    around.push_back(neighbourhood(mesh, normalise_directrix(selections[k]).vertices));
-    for (int32_t f : around.back().read) {
-      auto& list = readers[f];
-      if (list.empty() || list.back() != k) list.push_back(k);
-    }
-  }
+  // Each member is built on the mesh before the pattern; a section wider
+  // than its 1-ring widens it to the 2-ring, as a single insertion does.
   std::vector<Built> built(selections.size());
+  std::vector<std::vector<Diagnostic>> found(selections.size());
+  std::vector<Neighbourhood> around;
   for (std::size_t k = 0; k < selections.size(); ++k) {
     FeatureParams member = params;
     member.directrix = selections[k];
-    std::vector<Diagnostic> found = check_feature(member, mesh);
-    if (found.empty()) {
+    found[k] = check_feature(member, mesh);
+    bool made = false;
+    if (found[k].empty()) {
       const auto start = std::chrono::steady_clock::now();
       try {
         Built& b = built[k];
         b.path = normalise_directrix(member.directrix).vertices;
-        b.feature = build_feature_edit(mesh, member, surface.vertex_limit_normals(b.path));
+        b.feature = build_feature_edit(mesh, member, surface.vertex_limit_normals(b.path), RingReach::two_ring);
         b.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        made = true;
       } catch (const FeatureBuildError& error) {
-        found.push_back(error.diagnostic());
+        found[k].push_back(error.diagnostic());
       }
     }
+    around.push_back(neighbourhood(mesh, made ? built[k].feature.edit.remove_faces
+                                              : one_ring(mesh, normalise_directrix(selections[k]).vertices)));
+  }
+  // Members interact when one replaces a face another reads.
+  std::unordered_map<int32_t, std::vector<std::size_t>> readers;
+  for (std::size_t k = 0; k < selections.size(); ++k)
+    for (int32_t f : around[k].read) {
+      auto& list = readers[f];
+      if (list.empty() || list.back() != k) list.push_back(k);
+    }
+  for (std::size_t k = 0; k < selections.size(); ++k) {
     bool reported = false;
     for (int32_t f : around[k].replaced) {
       for (std::size_t other : readers[f]) {
         if (other == k || reported) continue;
-        found.push_back({DiagnosticCode::feature_not_buildable, "directrix",
-                         "this member comes too close to selection " + std::to_string(other) +
-                             " (inserting it changes face " + std::to_string(f) +
-                             ", which the other one stands on); insert them one after the other instead"});
+        found[k].push_back({DiagnosticCode::feature_not_buildable, "directrix",
+                            "this member comes too close to selection " + std::to_string(other) +
+                                " (inserting it changes face " + std::to_string(f) +
+                                ", which the other one stands on); insert them one after the other instead"});
         reported = true;
       }
     }
-    add_prefixed(result.diagnostics, k, std::move(found));
+    add_prefixed(result.diagnostics, k, std::move(found[k]));
   }
   if (!result.diagnostics.empty()) return prepared;
   if (!sweeps_region(params.feature_class) && plan_at_once(mesh, built, prepared))
