@@ -8,6 +8,7 @@
 
 #include "capi/handles.h"
 #include "capi/sweep_params.h"
+#include "core/error_text.h"
 #include "core/sweep/checks.h"
 #include "core/sweep/insertion.h"
 #include "core/sweep/generated_pattern.h"
@@ -117,17 +118,11 @@ LINEA_API linea_status linea_surface_check_sweep(linea_surface surface,
     const auto& s = surface_of(surface).surface;
     require(diagnostics, "diagnostics");
     const sweep::FeatureParams feature = linea::capi::to_feature_params(params);
-    if (feature.insertion_level > 0 || sweep::snaps_a_curve(feature)) {
-      // A level-k directrix refers to level k, which exists only once built,
-      // and a directrix curve becomes a path only once snapped (perhaps at a
-      // finer level): a trial insertion on a copy checks either (level-k
-      // insertion replaces the whole control mesh anyway, so the copy costs
-      // no more than the insertion).
-      linea::subdiv::Surface trial(s);
-      publish_diagnostics(sweep::insert_feature(trial, feature).diagnostics, diagnostics);
-      return;
-    }
-    publish_diagnostics(sweep::check_feature(feature, s.control_mesh()), diagnostics);
+    // The insertion's own preparation, which changes nothing: beyond the
+    // parameter checks it snaps or cuts a directrix curve, builds level k,
+    // and finds whether the section fits the 1-ring, the 2-ring or neither,
+    // so the check refuses exactly what the insertion would.
+    publish_diagnostics(std::move(sweep::prepare_insertion(s, feature).result.diagnostics), diagnostics);
   });
 }
 
@@ -225,9 +220,8 @@ LINEA_API linea_status linea_surface_insert_sweep_generated_pattern(
       selections = sweep::generate_pattern_selections(s.control_mesh(), feature.directrix, count, t);
     } catch (const Error& error) {
       const std::string text = error.what();
-      const auto colon = text.find(": ");
-      std::vector<sweep::Diagnostic> found{{sweep::DiagnosticCode::feature_not_buildable, text.substr(0, colon),
-                                            colon == std::string::npos ? text : text.substr(colon + 2)}};
+      std::vector<sweep::Diagnostic> found{{sweep::DiagnosticCode::feature_not_buildable,
+                                            linea::message_parameter(text, "pattern"), linea::message_sentence(text)}};
       const std::string message = failure_message(found);
       if (diagnostics) publish_diagnostics(std::move(found), diagnostics);
       throw Error(Status::invalid_argument, message);

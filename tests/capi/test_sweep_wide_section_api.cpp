@@ -109,6 +109,16 @@ TEST(SweepWideSectionApi, ASectionWiderThanThe2RingIsRefusedNamingTheSection) {
   EXPECT_NE(std::string(message).find("wider than the directrix's 2-ring"), std::string::npos) << message;
   linea_diagnostics_release(found);
   EXPECT_EQ(linea::test::surface_hash(g.s), before);
+
+  // The check says so before any insertion is tried, on the same parameter.
+  linea_diagnostics checked = nullptr;
+  ASSERT_EQ(linea_surface_check_sweep(g.s, &rib.params, &checked), LINEA_OK) << linea_last_error_message();
+  ASSERT_EQ(diagnostic_count(checked), 1u);
+  ASSERT_EQ(linea_diagnostics_get(checked, 0, &code, &parameter, &message), LINEA_OK);
+  EXPECT_STREQ(linea_diagnostic_code_name(code), "section_wider_than_ring");
+  EXPECT_STREQ(parameter, "section");
+  linea_diagnostics_release(checked);
+  EXPECT_EQ(linea::test::surface_hash(g.s), before);
 }
 
 }  // namespace
