@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/error_text.h"
 
 namespace linea::bspline_model {
 namespace {
@@ -74,8 +75,7 @@ CharlineParams read_charline_fields(const JsonFields& r, const Json& e, const st
   } catch (const Error& error) {
     // check_params names the field as the file does ("relaxation", "targets[1].points").
     const std::string text = error.what();
-    const std::size_t colon = text.find(": ");
-    r.fail(path + "." + text.substr(0, colon), text.substr(colon + 2));
+    r.fail(path + "." + message_parameter(text), message_sentence(text));
   }
   return p;
 }

@@ -8,6 +8,7 @@
 
 #include "core/charline/sliding.h"
 #include "core/error.h"
+#include "core/error_text.h"
 
 namespace linea::bspline_model {
 namespace {
@@ -47,14 +48,12 @@ Applied apply_move(bspline::BSplineSurface& surface, const Entry& entry) {
   return applied;
 }
 
-// "parameter: message" split at the first ": ".
+// The error's message as a diagnostic of the entry.
 sweep::Diagnostic diagnostic_of(const Error& error, const Entry& entry) {
   const std::string text = error.what();
-  const std::size_t colon = text.find(": ");
   sweep::Diagnostic d{entry.kind == EntryKind::control_point_move ? sweep::DiagnosticCode::directrix_vertex_out_of_range
                                                                   : sweep::DiagnosticCode::feature_not_buildable,
-                      colon == std::string::npos ? std::string() : text.substr(0, colon),
-                      colon == std::string::npos ? text : text.substr(colon + 2)};
+                      message_parameter(text), message_sentence(text)};
   return d;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/error_text.h"
 #include "core/model/charline_entry.h"
 #include "core/model/charline_record.h"
 #include "core/model/vertex_move.h"
@@ -43,9 +44,7 @@ std::vector<int32_t> resolve(const Entry& entry, const VertexIds& ids, std::vect
 // A core error as a diagnostic: "parameter: sentence" split at the first colon.
 sweep::Diagnostic as_diagnostic(const Error& error) {
   const std::string text = error.what();
-  const auto colon = text.find(": ");
-  if (colon == std::string::npos) return {sweep::DiagnosticCode::feature_not_buildable, "entry", text};
-  return {sweep::DiagnosticCode::feature_not_buildable, text.substr(0, colon), text.substr(colon + 2)};
+  return {sweep::DiagnosticCode::feature_not_buildable, message_parameter(text, "entry"), message_sentence(text)};
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/error_text.h"
 #include "core/sweep/checks.h"
 #include "core/sweep/curve_cut.h"
 #include "core/sweep/directrix_path.h"
@@ -35,9 +36,7 @@ std::vector<int32_t> faces_around(const mesh::ControlMesh& mesh, const std::vect
 }
 
 Diagnostic cut_refusal(const std::string& error_text) {
-  const auto colon = error_text.find(": ");
-  return {DiagnosticCode::feature_not_buildable, "directrix_curve",
-          colon == std::string::npos ? error_text : error_text.substr(colon + 2)};
+  return {DiagnosticCode::feature_not_buildable, "directrix_curve", message_sentence(error_text)};
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/error_text.h"
 #include "core/subdiv/vec3.h"
 #include "core/sweep/directrix_path.h"
 #include "core/sweep/directrix_split.h"
@@ -96,9 +97,8 @@ FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParam
     split = split_directrix(mesh, path, start_collapses, end_collapses);
   } catch (const Error& error) {
     const std::string text = error.what();
-    const auto colon = text.find(": ");
-    throw FeatureBuildError(DiagnosticCode::feature_not_buildable, text.substr(0, colon),
-                            colon == std::string::npos ? text : text.substr(colon + 2));
+    throw FeatureBuildError(DiagnosticCode::feature_not_buildable, message_parameter(text, "directrix"),
+                            message_sentence(text));
   }
 
   FeatureEdit result;

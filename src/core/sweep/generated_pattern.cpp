@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/error_text.h"
 #include "core/mesh/closest_point.h"
 #include "core/subdiv/vec3.h"
 #include "core/sweep/curve_snapping.h"
@@ -80,9 +81,8 @@ std::vector<DirectrixParams> generate_pattern_selections(const mesh::ControlMesh
       const SnappedPath snapped = snap_curve_to_edges(mesh, copy, 0.5 * step);
       members.push_back({snapped.vertices, snapped.closed, {}, {}, 0.0});
     } catch (const Error& error) {
-      const std::string text = error.what();
-      throw Error(Status::invalid_argument, "pattern.member[" + std::to_string(k) + "]: " +
-                                                text.substr(text.find(": ") + 2));
+      throw Error(Status::invalid_argument,
+                  "pattern.member[" + std::to_string(k) + "]: " + message_sentence(error.what()));
     }
   }
   return members;

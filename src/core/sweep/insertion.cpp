@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/error_text.h"
 #include "core/sweep/checks.h"
 #include "core/sweep/curve_snapping.h"
 #include "core/sweep/cut_insertion.h"
@@ -94,9 +95,8 @@ PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const 
       params.directrix.closed = snapped.closed;
       result.embedding = DirectrixEmbedding::snapped;
     } catch (const Error& error) {
-      const std::string text = error.what();
       result.diagnostics.push_back({DiagnosticCode::feature_not_buildable, "directrix_curve",
-                                    text.substr(text.find(": ") + 2)});
+                                    message_sentence(error.what())});
       const bool malformed = !curve_snapping_problem(curve, params.directrix.snap_tolerance).empty();
       if (may_cut && !malformed && prepare_cut(surface, params, reach, prepared)) prepared.prepare_ms = elapsed_ms(start);
       return prepared;

@@ -10,6 +10,7 @@
 
 #include "core/curves/polyline.h"
 #include "core/error.h"
+#include "core/error_text.h"
 #include "core/subdiv/vec3.h"
 #include "core/sweep/curve_snapping.h"
 #include "core/sweep/directrix_path.h"
@@ -80,9 +81,8 @@ SectionRegion section_region(const mesh::ControlMesh& mesh, const SectionParams&
   try {
     snapped = snap_curve_to_edges(mesh, outline, tolerance);
   } catch (const Error& error) {
-    const std::string text = error.what();
     refuse("section", "the closed section does not lie on the surface along its edges: " +
-                          text.substr(text.find(": ") + 2) + " (the section's points may be " +
+                          message_sentence(error.what()) + " (the section's points may be " +
                           std::to_string(tolerance) + " away from the edge loop)");
   }
   if (snapped.vertices.size() < 3) refuse("section", "the closed section snaps onto fewer than 3 mesh vertices");
