@@ -101,6 +101,7 @@ LINEA_API linea_status linea_bspline_create(int32_t degree_u, int32_t degree_v, 
     }
     auto object = std::make_unique<linea_bspline_t>(linea_bspline_t{bspline::BSplineSurface(
         degree_u, degree_v, std::move(ku), std::move(kv), std::move(points), std::move(w))});
+    object->surface.keep_scratch();
     linea::capi::publish(std::move(object), linea::capi::HandleKind::bspline, out);
   });
 }
@@ -111,6 +112,7 @@ LINEA_API linea_status linea_bspline_create_from_file(const char* path, linea_bs
     require(out, "out");
     auto object = std::make_unique<linea_bspline_t>(
         linea_bspline_t{bspline::read_bspline_file(path)});
+    object->surface.keep_scratch();
     linea::capi::publish(std::move(object), linea::capi::HandleKind::bspline, out);
   });
 }
@@ -146,6 +148,7 @@ LINEA_API linea_status linea_bspline_clone(linea_bspline surface, linea_bspline*
     const auto& source = bspline_of(surface);
     require(out, "out");
     auto object = std::make_unique<linea_bspline_t>(linea_bspline_t{source.surface, source.model, {}});
+    object->surface.keep_scratch();  // its own, not the original's
     linea::capi::publish(std::move(object), linea::capi::HandleKind::bspline, out);
   });
 }

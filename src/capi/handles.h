@@ -46,6 +46,9 @@ struct linea_surface_t {
 
 // `model` is the history that made `surface` (empty until the first
 // character line or control-point move); calls that change it go through it.
+// `surface` has a scratch slot (BSplineSurface::keep_scratch) where the
+// character-line solver keeps its large buffers between calls: safe because
+// a handle is used by one thread at a time (docs/c-api.md).
 struct linea_bspline_t {
   linea::bspline::BSplineSurface surface;
   linea::bspline_model::BSplineModel model{};

@@ -362,7 +362,10 @@ void BM_charline(benchmark::State& state) {
   const int refinements = mode > 0 ? 2 : 0;
   charline::AdaptiveOptions options;
   if (mode < 0) options.max_steps = 0;
-  const BSplineSurface surface = flat_patch(n);
+  // With a scratch slot, as the surface of a C API handle has: the calls
+  // after the first reuse the solver's buffers.
+  BSplineSurface surface = flat_patch(n);
+  surface.keep_scratch();
   const charline::CharacterLineFeature f = feature();
   std::optional<charline::CharacterLineResult> last;
   timed(state, name, n,

@@ -149,7 +149,13 @@ BSplineSurface BSplineSurface::uniform(int degree_u, int degree_v, int count_u, 
 }
 
 BSplineSurface BSplineSurface::with_control_points(std::vector<Vec3> control_points) const {
-  return BSplineSurface(knots_u_, knots_v_, std::move(control_points), weights_);
+  BSplineSurface result(knots_u_, knots_v_, std::move(control_points), weights_);
+  result.scratch_ = scratch_;
+  return result;
+}
+
+void BSplineSurface::keep_scratch() {
+  scratch_ = std::make_shared<ScratchSlot>();
 }
 
 Vec3 BSplineSurface::point(double u, double v) const {

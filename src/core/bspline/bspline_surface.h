@@ -3,11 +3,13 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/bspline/knot_vector.h"
+#include "core/bspline/scratch_slot.h"
 #include "core/subdiv/vec3.h"
 
 namespace linea::bspline {
@@ -97,8 +99,19 @@ class BSplineSurface {
   double v_end() const { return knots_v_.end(); }
 
   // The same knots and weights with a new (validated) control net, e.g. the
-  // result of a Force Density Method solve.
+  // result of a Force Density Method solve. It shares this surface's
+  // scratch slot.
   BSplineSurface with_control_points(std::vector<Vec3> control_points) const;
+
+  // Scratch memory for the solvers that deform this surface (the character
+  // line's large buffers), kept between calls so that a repeated call
+  // touches no fresh pages. keep_scratch() gives the surface a new empty
+  // slot (a C API handle's surface has one); copies and with_control_points
+  // share it, share_scratch_of() takes another surface's. No result depends
+  // on the slot or its content. scratch_slot() is null without one.
+  void keep_scratch();
+  void share_scratch_of(const BSplineSurface& other) { scratch_ = other.scratch_; }
+  ScratchSlot* scratch_slot() const { return scratch_.get(); }
 
   // Every evaluation checks (u, v): finite (else Error(invalid_argument)) and
   // inside the domain (else Error(out_of_range)), messages "u: ..."/"v: ...".
@@ -184,6 +197,7 @@ class BSplineSurface {
   KnotVector knots_v_;
   std::vector<Vec3> points_;
   std::vector<double> weights_;
+  std::shared_ptr<ScratchSlot> scratch_;
 };
 
 }  // namespace linea::bspline

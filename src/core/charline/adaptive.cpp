@@ -181,25 +181,25 @@ double largest(const std::vector<LineDeviation>& deviations) {
   return d;
 }
 
-// The surface bases at the foot points of the last measurement, per line:
-// every deformed surface of the loop has the knots of the original.
-using LineBases = std::vector<std::vector<PointBases>>;
-
 // `previous` is the last measurement (empty before the first): each line
-// starts from its foot points, with their bases `bases`, which then become
-// those of this measurement.
+// starts from its foot points, with their bases in `workspace.bases` (every
+// deformed surface of the loop has the knots of the original), which then
+// become those of this measurement. The two sets of bases swap places, so
+// their memory serves every measurement.
 std::vector<LineDeviation> measure_all(const bspline::BSplineSurface& deformed,
-                                       const FeaturePlan& plan, int samples, LineBases& bases,
+                                       const FeaturePlan& plan, int samples, Workspace& workspace,
                                        const std::vector<LineDeviation>& previous = {}) {
   std::vector<LineDeviation> result;
-  LineBases next(plan.lines.size());
+  const LineBases& bases = workspace.bases;
+  LineBases& next = workspace.next_bases;
+  next.resize(plan.lines.size());  // each filled afresh by measure_deviation
   for (std::size_t i = 0; i < plan.lines.size(); ++i) {
     const bool warm = i < previous.size();
     result.push_back(measure_deviation(deformed, plan.lines[i], samples,
                                        warm ? &previous[i] : nullptr,
                                        warm && i < bases.size() ? &bases[i] : nullptr, &next[i]));
   }
-  bases = std::move(next);
+  workspace.bases.swap(next);
   return result;
 }
 
@@ -274,7 +274,7 @@ std::string wild_message(double amplification, const AdaptiveOptions& options) {
 
 AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
                               const bspline::BSplineSurface& original, FeaturePlan& plan,
-                              const AdaptiveOptions& options) {
+                              const AdaptiveOptions& options, Workspace* kept_workspace) {
   if (!(std::isfinite(options.epsilon_max) && options.epsilon_max > 0.0)) {
     throw Error(Status::invalid_argument, "options: epsilon_max must be finite and > 0");
   }
@@ -293,14 +293,16 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
   AdaptiveResult result;
   result.diagonal = curves::bounding_box_diagonal(original.control_points());
   result.epsilon = options.epsilon_max * result.diagonal;
+  Workspace own_workspace;
+  Workspace& workspace = kept_workspace != nullptr ? *kept_workspace : own_workspace;
   // Every solve keeps the points of the previous one: their Dl⁻¹ solves are reused.
-  fdm::Responses responses;
+  fdm::Responses responses(&workspace.fdm);
 
-  result.solve = fdm::solve(equilibrium, original, build_constraints(plan), options.solve, &responses);
+  result.solve = fdm::solve(equilibrium, original, build_constraints(plan), options.solve,
+                            &responses, &workspace.fdm);
   result.total_iterations = result.solve.iterations;
-  LineBases bases;
   result.deviations = measure_all(original.with_control_points(result.solve.control_points), plan,
-                                  options.samples_per_interval, bases);
+                                  options.samples_per_interval, workspace);
   double demand = largest_demand(original, plan);
   result.amplification = amplification(result.solve, demand);
   if (too_wild(result.amplification, options)) {
@@ -362,7 +364,8 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
     }
     fdm::SolveResult next;
     try {
-      next = fdm::solve(equilibrium, original, build_constraints(plan), options.solve, &responses);
+      next = fdm::solve(equilibrium, original, build_constraints(plan), options.solve, &responses,
+                        &workspace.fdm);
     } catch (const Error& error) {
       best.reason = StopReason::no_progress;
       // The solver's sentence lists every dependent constraint; the start
@@ -392,7 +395,7 @@ AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
     }
     result.amplification = next_amplification;
     result.deviations = measure_all(original.with_control_points(next.control_points), plan,
-                                    options.samples_per_interval, bases, result.deviations);
+                                    options.samples_per_interval, workspace, result.deviations);
     result.solve = std::move(next);
     result.steps = steps;
     result.constraints_added = added_total;

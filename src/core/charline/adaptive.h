@@ -7,6 +7,7 @@
 #include "core/bspline/bspline_surface.h"
 #include "core/charline/character_line.h"
 #include "core/charline/projection.h"
+#include "core/charline/workspace.h"
 #include "core/fdm/equilibrium.h"
 #include "core/fdm/solver.h"
 
@@ -121,9 +122,12 @@ struct AdaptiveResult {
 // worst samples are already constraint points, the solver refuses the
 // added rows as over-constrained, or does not converge). `plan` ends up
 // with the points of the returned state. Errors: those of the
-// first solve, and Error(invalid_argument) "options: ...".
+// first solve, and Error(invalid_argument) "options: ...". `workspace`,
+// when given, holds the loop's large scratch buffers (kept by the caller
+// between calls); the result does not depend on it.
 AdaptiveResult solve_adaptive(const fdm::Equilibrium& equilibrium,
                               const bspline::BSplineSurface& original, FeaturePlan& plan,
-                              const AdaptiveOptions& options = {});
+                              const AdaptiveOptions& options = {},
+                              Workspace* workspace = nullptr);
 
 }  // namespace linea::charline

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/bspline/knot_insertion.h"
+#include "core/charline/workspace.h"
 #include "core/error.h"
 #include "core/fdm/equilibrium.h"
 
@@ -76,6 +77,11 @@ CharacterLineResult apply_character_line(const bspline::BSplineSurface& surface,
     throw Error(Status::invalid_argument, "max_refinements: must be >= 0");
   }
   const auto start = std::chrono::steady_clock::now();
+  // The buffers kept with the surface; without a slot (or when another
+  // thread holds it, see ScratchSlot) this call's own.
+  bspline::ScratchSlot::Lease lease(surface.scratch_slot());
+  Workspace own_workspace;
+  Workspace& workspace = lease.held() ? lease.content<Workspace>() : own_workspace;
   std::optional<CharacterLineResult> best;
   bspline::BSplineSurface current = surface;
   int knots_added = 0;
@@ -84,7 +90,7 @@ CharacterLineResult apply_character_line(const bspline::BSplineSurface& surface,
     const fdm::Equilibrium equilibrium(build_network(current, feature, plan));
     AdaptiveResult adaptive;
     try {
-      adaptive = solve_adaptive(equilibrium, current, plan, options);
+      adaptive = solve_adaptive(equilibrium, current, plan, options, &workspace);
     } catch (const Error& error) {
       // The first solve refused as over-constrained or rank deficient: the
       // area has too few free control points for the constraints, which is
@@ -124,6 +130,7 @@ CharacterLineResult apply_character_line(const bspline::BSplineSurface& surface,
   }
   best->report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  best->surface.share_scratch_of(surface);  // also after knot insertion
   return std::move(*best);
 }
 

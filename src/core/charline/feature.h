@@ -33,6 +33,9 @@ bspline::BSplineSurface refine_area(const bspline::BSplineSurface& surface, doub
 // `max_refinements` times; report.knots_added counts the knots. The best
 // attempt (lowest largest deviation) is returned. `surface` is not changed;
 // errors are those of the steps, thrown before anything is returned.
+// The call's large scratch buffers (a Workspace) are kept in the surface's
+// scratch slot when it has one (BSplineSurface::keep_scratch), so that a
+// repeated call reuses them; the result's surface shares that slot.
 CharacterLineResult apply_character_line(const bspline::BSplineSurface& surface,
                                          const CharacterLineFeature& feature,
                                          const AdaptiveOptions& options = {},

@@ -121,6 +121,20 @@ Eigen::MatrixXd Equilibrium::apply_inverse(const Eigen::MatrixXd& rhs) const {
   return solve_in_sweeps(factor_, rhs);
 }
 
+void Equilibrium::apply_inverse(const Eigen::Ref<const Eigen::MatrixXd>& rhs,
+                                Eigen::Ref<Eigen::MatrixXd> out,
+                                std::vector<double>& scratch) const {
+  if (rhs.rows() != free_count() || out.rows() != rhs.rows() || out.cols() != rhs.cols()) {
+    throw Error(Status::invalid_argument, "rhs: " + std::to_string(rhs.rows()) + " x " +
+                                              std::to_string(rhs.cols()) + " given into " +
+                                              std::to_string(out.rows()) + " x " +
+                                              std::to_string(out.cols()) + ", Dl has " +
+                                              std::to_string(free_count()) + " rows");
+  }
+  if (free_nodes_.empty()) return;
+  solve_in_sweeps(factor_, rhs, out, scratch);
+}
+
 Eigen::MatrixXd Equilibrium::free_positions(const Eigen::MatrixXd& forces,
                                             const Eigen::MatrixXd& fixed_positions) const {
   check_rows("forces", forces, free_count(), 3);

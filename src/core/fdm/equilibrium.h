@@ -55,6 +55,10 @@ class Equilibrium {
 
   // Dl⁻¹ rhs for an nl x k right-hand side, through the kept factor.
   Eigen::MatrixXd apply_inverse(const Eigen::MatrixXd& rhs) const;
+  // The same into `out` (nl x k), with `scratch` for the solve's work
+  // (solve_in_sweeps): no allocation once both are large enough.
+  void apply_inverse(const Eigen::Ref<const Eigen::MatrixXd>& rhs, Eigen::Ref<Eigen::MatrixXd> out,
+                     std::vector<double>& scratch) const;
   // xl = Dl⁻¹ (forces − Df xf): forces nl x 3, fixed_positions nf x 3.
   Eigen::MatrixXd free_positions(const Eigen::MatrixXd& forces,
                                  const Eigen::MatrixXd& fixed_positions) const;

@@ -33,8 +33,8 @@ struct LowerColumns {
 // scratch block x holds row i of the permuted system at x[i * W .. i * W + W).
 template <int W>
 void solve_block(const LowerColumns& l, const std::vector<double>& inverse_d, const int* perm,
-                 const int* perm_inverse, const Eigen::MatrixXd& rhs, Index first, Index width,
-                 std::vector<double>& x, Eigen::MatrixXd& out) {
+                 const int* perm_inverse, const Eigen::Ref<const Eigen::MatrixXd>& rhs,
+                 Index first, Index width, std::vector<double>& x, Eigen::Ref<Eigen::MatrixXd>& out) {
   const Index n = rhs.rows();
   x.assign(static_cast<std::size_t>(n * W), 0.0);  // unused lanes stay zero
   // dest = P b: row perm[i] of dest is row i of b.
@@ -86,9 +86,16 @@ void solve_block(const LowerColumns& l, const std::vector<double>& inverse_d, co
 }  // namespace
 
 Eigen::MatrixXd solve_in_sweeps(const LdltFactor& factor, const Eigen::MatrixXd& rhs) {
+  Eigen::MatrixXd out(rhs.rows(), rhs.cols());
+  std::vector<double> scratch;
+  solve_in_sweeps(factor, rhs, out, scratch);
+  return out;
+}
+
+void solve_in_sweeps(const LdltFactor& factor, const Eigen::Ref<const Eigen::MatrixXd>& rhs,
+                     Eigen::Ref<Eigen::MatrixXd> out, std::vector<double>& scratch) {
   const Index n = rhs.rows();
-  Eigen::MatrixXd out(n, rhs.cols());
-  if (n == 0 || rhs.cols() == 0) return out;
+  if (n == 0 || rhs.cols() == 0) return;
   const auto& lower = factor.matrixL().nestedExpression();
   const LowerColumns l{lower.outerIndexPtr(), lower.innerNonZeroPtr(), lower.innerIndexPtr(),
                        lower.valuePtr()};
@@ -99,7 +106,6 @@ Eigen::MatrixXd solve_in_sweeps(const LdltFactor& factor, const Eigen::MatrixXd&
   const int* perm = permuted ? factor.permutationP().indices().data() : nullptr;
   const int* perm_inverse = permuted ? factor.permutationPinv().indices().data() : nullptr;
 
-  std::vector<double> scratch;
   for (Index first = 0; first < rhs.cols();) {
     // Eight lanes for five or more columns (the unused lanes cost less than
     // another sweep), else the narrowest block that holds them.
@@ -119,7 +125,6 @@ Eigen::MatrixXd solve_in_sweeps(const LdltFactor& factor, const Eigen::MatrixXd&
       first += 1;
     }
   }
-  return out;
 }
 
 }  // namespace linea::fdm

@@ -1,6 +1,8 @@
 // solve_in_sweeps(): a kept sparse LDLᵀ factor applied to many right-hand sides per sweep, bit for bit its own solve.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -21,5 +23,10 @@ using LdltFactor = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
 //
 // The factor must have been computed successfully; rhs.rows() is its size.
 Eigen::MatrixXd solve_in_sweeps(const LdltFactor& factor, const Eigen::MatrixXd& rhs);
+// The same into `out` (rhs's size, not overlapping it), with `scratch` for
+// the sweeps' block (grown as needed): nothing is allocated when both are
+// large enough already.
+void solve_in_sweeps(const LdltFactor& factor, const Eigen::Ref<const Eigen::MatrixXd>& rhs,
+                     Eigen::Ref<Eigen::MatrixXd> out, std::vector<double>& scratch);
 
 }  // namespace linea::fdm

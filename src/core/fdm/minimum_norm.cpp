@@ -96,7 +96,7 @@ struct Dependency {
 
 // The connected groups of rows of a symmetric matrix (rows r, s joined
 // when entry (r, s) is not zero), each in ascending order.
-std::vector<std::vector<Eigen::Index>> coupled_blocks(const Eigen::MatrixXd& gram) {
+std::vector<std::vector<Eigen::Index>> coupled_blocks(const Eigen::Ref<const Eigen::MatrixXd>& gram) {
   const Eigen::Index n = gram.rows();
   std::vector<Eigen::Index> group(static_cast<std::size_t>(n), -1);
   std::vector<std::vector<Eigen::Index>> blocks;
@@ -174,7 +174,7 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
 }
 
 std::optional<Eigen::VectorXd> well_conditioned_multipliers(
-    const Eigen::MatrixXd& gram, const Eigen::VectorXd& g,
+    const Eigen::Ref<const Eigen::MatrixXd>& gram, const Eigen::VectorXd& g,
     const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram,
     double residual_target) {
   const Eigen::Index n_g = g.size();

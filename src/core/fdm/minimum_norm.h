@@ -60,7 +60,7 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
 // with the rank-revealing QR (and its messages).
 inline constexpr double gram_rcond_floor = 1e-10;
 std::optional<Eigen::VectorXd> well_conditioned_multipliers(
-    const Eigen::MatrixXd& gram, const Eigen::VectorXd& g,
+    const Eigen::Ref<const Eigen::MatrixXd>& gram, const Eigen::VectorXd& g,
     const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram,
     double residual_target = 0.0);
 

@@ -2,6 +2,7 @@
 #include "core/fdm/responses.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <Eigen/Core>
@@ -66,14 +67,41 @@ void dots_with(const double* a, Index stride, Index count, const double* b, Inde
 
 }  // namespace
 
+void Responses::reserve(Eigen::Index capacity) {
+  if (capacity <= capacity_) return;
+  Workspace& w = *workspace_;
+  const auto n = static_cast<std::size_t>(nl_);
+  const auto cap = static_cast<std::size_t>(capacity);
+  const auto count = static_cast<std::size_t>(count_);
+  const auto old_cap = static_cast<std::size_t>(capacity_);
+  // The Gram matrix first: if its buffer must grow, the columns go to their
+  // places in a new block (a failure leaves everything as it was) ...
+  if (w.responses_gram.size() < cap * cap) {
+    Workspace::Buffer gram;
+    double* g = gram.at_least(cap * cap);
+    for (std::size_t j = 0; j < count; ++j)
+      std::copy_n(w.responses_gram.data() + j * old_cap, count, g + j * cap);
+    w.responses.grow(n * cap, n * count);
+    std::swap(w.responses_gram, gram);
+  } else {
+    w.responses.grow(n * cap, n * count);
+    // ... else they move to the wider stride in place, the last first (a
+    // column's new place never overlaps the old places of those before it).
+    double* g = w.responses_gram.data();
+    for (std::size_t j = count; j-- > 0;)
+      std::copy_backward(g + j * old_cap, g + j * old_cap + count, g + j * cap + count);
+  }
+  capacity_ = capacity;
+}
+
 std::vector<int> Responses::columns_for(const Equilibrium& equilibrium,
                                         const Eigen::SparseMatrix<double>& weights) {
   const Eigen::Index nl = equilibrium.free_count();
-  if (equilibrium_ != &equilibrium || y_.rows() != nl) {
+  if (equilibrium_ != &equilibrium || nl_ != nl) {
     equilibrium_ = &equilibrium;
     index_.clear();
-    y_.resize(nl, 0);
-    gram_.resize(0, 0);
+    nl_ = nl;
+    capacity_ = 0;
     count_ = 0;
   }
   const Eigen::Index m = weights.cols();
@@ -100,26 +128,40 @@ std::vector<int> Responses::columns_for(const Equilibrium& equilibrium,
   if (fresh.empty()) return result;
 
   const Eigen::Index added = static_cast<Eigen::Index>(fresh.size());
-  Eigen::MatrixXd wl = Eigen::MatrixXd::Zero(nl, added);
-  for (Eigen::Index k = 0; k < added; ++k) {
-    for (const auto& [slot, value] : fresh[static_cast<std::size_t>(k)]) wl(slot, k) += value;
-  }
-  const Eigen::MatrixXd y_new = equilibrium.apply_inverse(wl);
   const Eigen::Index total = count_ + added;
-  if (total > y_.cols()) {
-    // Room for growth: the adaptive loop adds a few dozen columns per step.
-    const Eigen::Index capacity = std::max<Eigen::Index>(total, 2 * y_.cols());
-    y_.conservativeResize(nl, capacity);
-    gram_.conservativeResize(capacity, capacity);
+  if (total > capacity_) {
+    // Room for growth: the adaptive loop adds a few dozen columns per step;
+    // a workspace kept from earlier calls may have room for all of them.
+    Eigen::Index capacity = std::max<Eigen::Index>(total, 2 * capacity_);
+    if (nl > 0) {
+      const Workspace& w = *workspace_;
+      const auto fits_y = static_cast<Eigen::Index>(w.responses.size()) / nl;
+      auto fits_gram = static_cast<Eigen::Index>(std::sqrt(double(w.responses_gram.size())));
+      while (fits_gram * fits_gram > static_cast<Eigen::Index>(w.responses_gram.size())) --fits_gram;
+      capacity = std::max(capacity, std::min(fits_y, fits_gram));
+    }
+    reserve(capacity);
   }
-  y_.middleCols(count_, added) = y_new;
+  Workspace& w = *workspace_;
+  // The batch's right-hand sides: the free entries of the new columns.
+  const auto rhs_size = static_cast<std::size_t>(nl * added);
+  double* rhs = w.right_sides.at_least(rhs_size);
+  std::fill(rhs, rhs + rhs_size, 0.0);
+  for (Eigen::Index k = 0; k < added; ++k) {
+    for (const auto& [slot, value] : fresh[static_cast<std::size_t>(k)]) rhs[k * nl + slot] += value;
+  }
+  double* y = w.responses.data();
+  equilibrium.apply_inverse(Eigen::Map<const Eigen::MatrixXd>(rhs, nl, added),
+                            Eigen::Map<Eigen::MatrixXd>(y + count_ * nl, nl, added), w.sweep);
   // The new rows (and, by symmetry, columns) of Yᵀ Y, one dot product of
   // two contiguous columns each (four at a time, summed as Eigen's dot
   // sums), so the matrix is exactly symmetric.
+  double* gram = w.responses_gram.data();
   std::vector<double> row(static_cast<std::size_t>(total));
   for (Eigen::Index k = count_; k < total; ++k) {
-    dots_with(y_.data(), y_.rows(), k + 1, y_.col(k).data(), nl, row.data());
-    for (Eigen::Index j = 0; j <= k; ++j) gram_(j, k) = gram_(k, j) = row[static_cast<std::size_t>(j)];
+    dots_with(y, nl, k + 1, y + k * nl, nl, row.data());
+    for (Eigen::Index j = 0; j <= k; ++j)
+      gram[j + k * capacity_] = gram[k + j * capacity_] = row[static_cast<std::size_t>(j)];
   }
   for (Eigen::Index k = 0; k < added; ++k) {
     index_.emplace(std::move(fresh[static_cast<std::size_t>(k)]), static_cast<int>(count_ + k));
@@ -134,9 +176,9 @@ std::vector<int> Responses::columns_for(const Equilibrium& equilibrium,
 // blocks of four packets with all three columns in registers, and nothing
 // is copied into a panel format first as Eigen does for every product.
 Eigen::MatrixXd Responses::times(const Eigen::MatrixX3d& lambda) const {
-  const double* y = y_.data();
-  const Eigen::Index stride = y_.rows();
-  const Eigen::Index n = y_.rows();
+  const double* y = workspace_->responses.data();
+  const Eigen::Index stride = nl_;
+  const Eigen::Index n = nl_;
   const Eigen::Index m = count_;
   if (lambda.rows() != m) {
     throw Error(Status::invalid_argument, "lambda: " + std::to_string(lambda.rows()) +

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/fdm/messages.h"
 #include "core/fdm/minimum_norm.h"
+#include "core/fdm/transposed_product.h"
 
 namespace linea::fdm {
 
@@ -101,7 +102,7 @@ Eigen::MatrixXd expand_step(const CompressedJacobian& jac, const Eigen::VectorXd
 // ΔF = −Y Λ where Λ(w, c) = Σ over the rows r with w_r = w of d_r[c] μ_r.
 // Empty when well_conditioned_multipliers declines.
 Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Responses& responses,
-                          double residual_target) {
+                          double residual_target, Workspace& workspace) {
   const std::vector<int> columns = responses.columns_for(eq, lin.weights);
   const Eigen::Index n_g = lin.residuals.size();
   std::vector<int> kept(static_cast<std::size_t>(n_g));
@@ -109,7 +110,8 @@ Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Respo
     kept[static_cast<std::size_t>(r)] =
         columns[static_cast<std::size_t>(lin.weight_of_row[static_cast<std::size_t>(r)])];
   }
-  Eigen::MatrixXd gram(n_g, n_g);
+  Eigen::Map<Eigen::MatrixXd> gram(
+      workspace.gram.at_least(static_cast<std::size_t>(n_g * n_g)), n_g, n_g);
   for (Eigen::Index s = 0; s < n_g; ++s) {
     for (Eigen::Index r = s; r < n_g; ++r) {
       gram(r, s) = lin.directions.row(r).dot(lin.directions.row(s)) *
@@ -141,7 +143,7 @@ Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Respo
     last_mu = mu;
     last_forces = forces_of(mu);
     const Eigen::MatrixXd& f = last_forces;
-    const Eigen::MatrixX3d projected = y.transpose() * f;
+    const Eigen::MatrixX3d projected = transposed_product(y, f, workspace);
     Eigen::VectorXd out(n_g);
     for (Eigen::Index r = 0; r < n_g; ++r)
       out(r) = lin.directions.row(r).dot(projected.row(kept[static_cast<std::size_t>(r)]));
@@ -164,9 +166,11 @@ double max_abs(const Eigen::VectorXd& g) {
 
 SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface& surface,
                   const ConstraintSet& constraints, const SolveOptions& options,
-                  Responses* kept_responses) {
+                  Responses* kept_responses, Workspace* kept_workspace) {
   check_options(options);
-  Responses own_responses;
+  Workspace own_workspace;
+  Workspace& workspace = kept_workspace ? *kept_workspace : own_workspace;
+  Responses own_responses(&workspace);
   Responses& responses = kept_responses ? *kept_responses : own_responses;
   const BarNetwork& network = equilibrium.network();
   if (surface.count_u() != network.count_u() || surface.count_v() != network.count_v()) {
@@ -195,7 +199,7 @@ SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface&
     check_not_over_constrained(lin.residuals.size(), unknowns, constraints);
     // The step's own linearised residual need not be smaller than a
     // hundredth of the tolerance the solve stops at.
-    Eigen::MatrixXd df = gram_step(equilibrium, lin, responses, 1e-2 * result.tolerance);
+    Eigen::MatrixXd df = gram_step(equilibrium, lin, responses, 1e-2 * result.tolerance, workspace);
     if (df.size() == 0) {
       // Not clearly well conditioned: the rank-revealing route, which also
       // names dependent or unreachable constraints.
@@ -206,7 +210,9 @@ SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface&
     }
     // x is linear in F: x(F + ΔF) = x(F) + Dl⁻¹ ΔF, which keeps the
     // unconstrained directions exactly where they were.
-    const Eigen::MatrixXd trial_xl = xl + equilibrium.apply_inverse(df);
+    Eigen::MatrixXd moved(xl.rows(), 3);
+    equilibrium.apply_inverse(df, moved, workspace.sweep);
+    const Eigen::MatrixXd trial_xl = xl + moved;
     bspline::BSplineSurface trial =
         surface.with_control_points(equilibrium.scatter_free(original, trial_xl));
     Linearisation trial_lin = constraints.linearise_factored(trial);

@@ -9,6 +9,7 @@
 #include "core/fdm/constraints.h"
 #include "core/fdm/equilibrium.h"
 #include "core/fdm/responses.h"
+#include "core/fdm/workspace.h"
 
 namespace linea::fdm {
 
@@ -52,6 +53,9 @@ struct SolveResult {
 // `responses`, when given, keeps the Dl⁻¹ solves of the constraints' basis
 // columns for later solves on the same Equilibrium (an adaptive loop that
 // adds constraint points); without it they are kept for this call only.
+// `workspace`, when given, holds the solve's large scratch buffers (the
+// Gram matrix, the product's panels, the sweeps' block) so that repeated
+// solves allocate none of them again; the result does not depend on it.
 //
 // Stops when converged, after max_iterations, or when a step no longer
 // reduces max |G|; `converged` tells which. Errors: Error(invalid_argument)
@@ -59,6 +63,6 @@ struct SolveResult {
 // ConstraintSet::linearise and minimum_norm_step.
 SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface& surface,
                   const ConstraintSet& constraints, const SolveOptions& options = {},
-                  Responses* responses = nullptr);
+                  Responses* responses = nullptr, Workspace* workspace = nullptr);
 
 }  // namespace linea::fdm
