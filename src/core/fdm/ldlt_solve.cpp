@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "core/fdm/avx_dispatch.h"
+
 namespace linea::fdm {
 
 namespace {
@@ -32,7 +34,7 @@ struct LowerColumns {
 // Columns first .. first + width of rhs (width <= W) through one sweep; the
 // scratch block x holds row i of the permuted system at x[i * W .. i * W + W).
 template <int W>
-void solve_block(const LowerColumns& l, const std::vector<double>& inverse_d, const int* perm,
+inline __attribute__((always_inline)) void solve_block(const LowerColumns& l, const std::vector<double>& inverse_d, const int* perm,
                  const int* perm_inverse, const Eigen::Ref<const Eigen::MatrixXd>& rhs,
                  Index first, Index width, std::vector<double>& x, Eigen::Ref<Eigen::MatrixXd>& out) {
   const Index n = rhs.rows();
@@ -83,6 +85,34 @@ void solve_block(const LowerColumns& l, const std::vector<double>& inverse_d, co
   }
 }
 
+#if LINEA_FDM_AVX
+template <int W>
+LINEA_FDM_TARGET_AVX void sweep_avx(const LowerColumns& l, const std::vector<double>& inverse_d,
+                                    const int* perm, const int* perm_inverse,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& rhs, Index first,
+                                    Index width, std::vector<double>& x,
+                                    Eigen::Ref<Eigen::MatrixXd>& out) {
+  solve_block<W>(l, inverse_d, perm, perm_inverse, rhs, first, width, x, out);
+}
+#endif
+
+// solve_block compiled for the baseline and, where built, for AVX: the
+// lanes' loops then take four lanes per instruction, each lane's
+// operations unchanged (see avx_dispatch.h).
+template <int W>
+void sweep(const LowerColumns& l, const std::vector<double>& inverse_d, const int* perm,
+           const int* perm_inverse, const Eigen::Ref<const Eigen::MatrixXd>& rhs, Index first,
+           Index width, std::vector<double>& x, Eigen::Ref<Eigen::MatrixXd>& out, bool avx) {
+#if LINEA_FDM_AVX
+  if (avx) {
+    sweep_avx<W>(l, inverse_d, perm, perm_inverse, rhs, first, width, x, out);
+    return;
+  }
+#endif
+  (void)avx;
+  solve_block<W>(l, inverse_d, perm, perm_inverse, rhs, first, width, x, out);
+}
+
 }  // namespace
 
 Eigen::MatrixXd solve_in_sweeps(const LdltFactor& factor, const Eigen::MatrixXd& rhs) {
@@ -106,22 +136,23 @@ void solve_in_sweeps(const LdltFactor& factor, const Eigen::Ref<const Eigen::Mat
   const int* perm = permuted ? factor.permutationP().indices().data() : nullptr;
   const int* perm_inverse = permuted ? factor.permutationPinv().indices().data() : nullptr;
 
+  const bool avx = avx_available();
   for (Index first = 0; first < rhs.cols();) {
     // Eight lanes for five or more columns (the unused lanes cost less than
     // another sweep), else the narrowest block that holds them.
     const Index left = rhs.cols() - first;
     if (left >= 5) {
       const Index width = left < 8 ? left : 8;
-      solve_block<8>(l, inverse_d, perm, perm_inverse, rhs, first, width, scratch, out);
+      sweep<8>(l, inverse_d, perm, perm_inverse, rhs, first, width, scratch, out, avx);
       first += width;
     } else if (left >= 3) {
-      solve_block<4>(l, inverse_d, perm, perm_inverse, rhs, first, left, scratch, out);
+      sweep<4>(l, inverse_d, perm, perm_inverse, rhs, first, left, scratch, out, avx);
       first += left;
     } else if (left == 2) {
-      solve_block<2>(l, inverse_d, perm, perm_inverse, rhs, first, 2, scratch, out);
+      sweep<2>(l, inverse_d, perm, perm_inverse, rhs, first, 2, scratch, out, avx);
       first += 2;
     } else {
-      solve_block<1>(l, inverse_d, perm, perm_inverse, rhs, first, 1, scratch, out);
+      sweep<1>(l, inverse_d, perm, perm_inverse, rhs, first, 1, scratch, out, avx);
       first += 1;
     }
   }

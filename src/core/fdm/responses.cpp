@@ -8,6 +8,11 @@
 #include <Eigen/Core>
 
 #include "core/error.h"
+#include "core/fdm/avx_dispatch.h"
+
+#if LINEA_FDM_AVX
+#include <immintrin.h>
+#endif
 
 namespace linea::fdm {
 
@@ -21,6 +26,44 @@ using Index = Eigen::Index;
 // more packet, the lanes, then the odd last entries), with Eigen's own
 // packet operations; reading b once for four columns keeps the same sums
 // at a fraction of the loads.
+#if LINEA_FDM_AVX
+// dots_with on AVX (SSE2's two-double packets are the reference, n >= 4):
+// one four-lane accumulator holds both of Eigen's packet accumulators (the
+// even packets in its low half, the odd ones in its high half), so each
+// lane adds the same products in the same order; the halves are then
+// joined as Eigen joins its two.
+LINEA_FDM_TARGET_AVX void dots_with_avx(const double* a, Index stride, Index count,
+                                        const double* b, Index n, double* out) {
+  const Index end2 = (n / 4) * 4;
+  const Index end1 = (n / 2) * 2;
+  constexpr int kBlock = 4;
+  for (Index first = 0; first < count; first += kBlock) {
+    const int width = static_cast<int>(std::min<Index>(kBlock, count - first));
+    const double* col[kBlock];
+    for (int q = 0; q < kBlock; ++q) col[q] = a + (first + std::min(q, width - 1)) * stride;
+    __m256d r[kBlock];
+    {
+      const __m256d b0 = _mm256_loadu_pd(b);
+      for (int q = 0; q < kBlock; ++q) r[q] = _mm256_mul_pd(_mm256_loadu_pd(col[q]), b0);
+    }
+    for (Index i = 4; i < end2; i += 4) {
+      const __m256d bi = _mm256_loadu_pd(b + i);
+      for (int q = 0; q < kBlock; ++q)
+        r[q] = _mm256_add_pd(r[q], _mm256_mul_pd(_mm256_loadu_pd(col[q] + i), bi));
+    }
+    for (int q = 0; q < width; ++q) {
+      __m128d joined =
+          _mm_add_pd(_mm256_castpd256_pd128(r[q]), _mm256_extractf128_pd(r[q], 1));
+      if (end1 > end2)
+        joined = _mm_add_pd(joined, _mm_mul_pd(_mm_loadu_pd(col[q] + end2), _mm_loadu_pd(b + end2)));
+      double sum = _mm_cvtsd_f64(_mm_add_sd(joined, _mm_unpackhi_pd(joined, joined)));
+      for (Index i = end1; i < n; ++i) sum = sum + col[q][i] * b[i];
+      out[first + q] = sum;
+    }
+  }
+}
+#endif
+
 void dots_with(const double* a, Index stride, Index count, const double* b, Index n,
                double* out) {
   namespace ei = Eigen::internal;
@@ -32,6 +75,12 @@ void dots_with(const double* a, Index stride, Index count, const double* b, Inde
       out[q] = Eigen::Map<const Eigen::VectorXd>(a + q * stride, n).dot(bv);
     return;
   }
+#if LINEA_FDM_AVX
+  if (avx_available()) {
+    dots_with_avx(a, stride, count, b, n, out);
+    return;
+  }
+#endif
   const Index end2 = (n / (2 * P)) * (2 * P);
   const Index end1 = (n / P) * P;
   constexpr int kBlock = 4;
@@ -170,6 +219,40 @@ std::vector<int> Responses::columns_for(const Equilibrium& equilibrium,
   return result;
 }
 
+#if LINEA_FDM_AVX
+namespace {
+
+// The blocks of eight rows of Responses::times on AVX: two four-lane
+// accumulators per column hold what its four two-lane ones hold, each lane
+// summing the same products in the same order. Returns the first row left.
+LINEA_FDM_TARGET_AVX Index times_avx(const double* y, Index stride, Index n, Index m,
+                                     const Eigen::MatrixX3d& lambda, Eigen::MatrixXd& out) {
+  Index i = 0;
+  for (; i + 8 <= n; i += 8) {
+    __m256d acc[2][3];
+    for (auto& row : acc)
+      for (__m256d& a : row) a = _mm256_setzero_pd();
+    for (Index k = 0; k < m; ++k) {
+      const double* yk = y + k * stride + i;
+      const __m256d l0 = _mm256_set1_pd(lambda(k, 0));
+      const __m256d l1 = _mm256_set1_pd(lambda(k, 1));
+      const __m256d l2 = _mm256_set1_pd(lambda(k, 2));
+      for (int r = 0; r < 2; ++r) {
+        const __m256d a = _mm256_loadu_pd(yk + 4 * r);
+        acc[r][0] = _mm256_add_pd(_mm256_mul_pd(a, l0), acc[r][0]);
+        acc[r][1] = _mm256_add_pd(_mm256_mul_pd(a, l1), acc[r][1]);
+        acc[r][2] = _mm256_add_pd(_mm256_mul_pd(a, l2), acc[r][2]);
+      }
+    }
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 3; ++c) _mm256_storeu_pd(out.col(c).data() + i + 4 * r, acc[r][c]);
+  }
+  return i;
+}
+
+}  // namespace
+#endif
+
 // The kept responses times lambda: each entry is summed over k in order
 // from zero, as Eigen's matrix product kernel sums it when the kept count
 // fits in one of its depth blocks (some hundreds); here the rows go in
@@ -191,7 +274,10 @@ Eigen::MatrixXd Responses::times(const Eigen::MatrixX3d& lambda) const {
   constexpr int kRows = 4;  // packets of rows per block
   Eigen::MatrixXd out(n, 3);
   Eigen::Index i = 0;
-  if (ei::packet_traits<double>::Vectorizable) {
+#if LINEA_FDM_AVX
+  if (avx_available()) i = times_avx(y, stride, n, m, lambda, out);
+#endif
+  if (ei::packet_traits<double>::Vectorizable && i == 0) {
     for (; i + kRows * P <= n; i += kRows * P) {
       Packet acc[kRows][3];
       for (auto& row : acc)
