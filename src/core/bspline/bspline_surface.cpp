@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/bspline/avx_dispatch.h"
 #include "core/bspline/evaluation_kernels.h"
 #include "core/bspline/messages.h"
 #include "core/error.h"
@@ -226,35 +227,78 @@ namespace {
 // The kernels of evaluation_kernels.h for the degrees (p, q) of one
 // surface: fixed (unrolled) for degrees 1 to 5, variable above. The same
 // values either way.
-template <int Order>
-void polynomial_sums(const Vec3* net, int count_v, int p, int q,
-                     const KnotVector::LowOrderBasis& nu, const KnotVector::LowOrderBasis& nv,
-                     Vec3* skl) {
+template <int Order, bool Plain>
+inline __attribute__((always_inline)) void polynomial_sums_of(
+    const Vec3* net, int count_v, int p, int q, const KnotVector::LowOrderBasis& nu,
+    const KnotVector::LowOrderBasis& nv, Vec3* skl) {
   detail::with_degree(p, [&](auto fixed_p) {
     detail::with_degree(q, [&](auto fixed_q) {
       constexpr int P = decltype(fixed_p)::value, Q = decltype(fixed_q)::value;
       // A fixed degree in one direction only falls back to both variable.
       if constexpr ((P == 0) == (Q == 0)) {
-        detail::polynomial_sums<Order, P, Q>(net, count_v, p, q, nu, nv, skl);
+        detail::polynomial_sums<Order, P, Q, Plain>(net, count_v, p, q, nu, nv, skl);
       } else {
-        detail::polynomial_sums<Order, 0, 0>(net, count_v, p, q, nu, nv, skl);
+        detail::polynomial_sums<Order, 0, 0, Plain>(net, count_v, p, q, nu, nv, skl);
       }
     });
   });
 }
 
-void u_sums_2(const Vec3* net, int count_v, int p, int q, const KnotVector::LowOrderBasis& nu,
-              detail::RowTable& row) {
+#if LINEA_AVX
+// The sums compiled for AVX (the plain loops widen to four lanes).
+template <int Order>
+LINEA_TARGET_AVX void polynomial_sums_avx(const Vec3* net, int count_v, int p, int q,
+                                          const KnotVector::LowOrderBasis& nu,
+                                          const KnotVector::LowOrderBasis& nv, Vec3* skl) {
+  polynomial_sums_of<Order, true>(net, count_v, p, q, nu, nv, skl);
+}
+#endif
+
+template <int Order>
+void polynomial_sums(const Vec3* net, int count_v, int p, int q,
+                     const KnotVector::LowOrderBasis& nu, const KnotVector::LowOrderBasis& nv,
+                     Vec3* skl) {
+#if LINEA_AVX
+  if (avx_available()) {
+    polynomial_sums_avx<Order>(net, count_v, p, q, nu, nv, skl);
+    return;
+  }
+#endif
+  polynomial_sums_of<Order, false>(net, count_v, p, q, nu, nv, skl);
+}
+
+template <bool Plain>
+inline __attribute__((always_inline)) void u_sums_2_of(const Vec3* net, int count_v, int p, int q,
+                                                       const KnotVector::LowOrderBasis& nu,
+                                                       detail::RowTable& row) {
   detail::with_degree(p, [&](auto fixed_p) {
     detail::with_degree(q, [&](auto fixed_q) {
       constexpr int P = decltype(fixed_p)::value, Q = decltype(fixed_q)::value;
       if constexpr ((P == 0) == (Q == 0)) {
-        detail::u_sums<2, P, Q>(net, count_v, p, q, nu, row);
+        detail::u_sums<2, P, Q, Plain>(net, count_v, p, q, nu, row);
       } else {
-        detail::u_sums<2, 0, 0>(net, count_v, p, q, nu, row);
+        detail::u_sums<2, 0, 0, Plain>(net, count_v, p, q, nu, row);
       }
     });
   });
+}
+
+#if LINEA_AVX
+LINEA_TARGET_AVX void u_sums_2_avx(const Vec3* net, int count_v, int p, int q,
+                                   const KnotVector::LowOrderBasis& nu, detail::RowTable& row) {
+  u_sums_2_of<true>(net, count_v, p, q, nu, row);
+}
+#endif
+
+void u_sums_2(const Vec3* net, int count_v, int p, int q, const KnotVector::LowOrderBasis& nu,
+              detail::RowTable& row) {
+#if LINEA_AVX
+  if (avx_available()) {
+    u_sums_2_avx(net, count_v, p, q, nu, row);
+    return;
+  }
+#endif
+  u_sums_2_of<false>(net, count_v, p, q, nu, row);
 }
 
 void v_sums_2(const detail::RowTable& row, int q, const KnotVector::LowOrderBasis& nv, Vec3* skl) {

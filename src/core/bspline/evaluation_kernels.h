@@ -147,13 +147,30 @@ using RowTable = double[3][max_degree + 1][3];
 // points of a row are one contiguous block of 3 (q + 1) coordinates, summed
 // as one fixed-size Eigen array: the same products and additions per
 // coordinate, two at a time.
-template <int Order, int P, int Q>
+//
+// Plain (for the AVX build of the kernels, see avx_dispatch.h): the same
+// sums as plain loops over the block, which the compiler widens to the
+// target's vectors (Eigen's fixed arrays keep the two-double packets of
+// the baseline); each coordinate's operations are the same either way.
+template <int Order, int P, int Q, bool Plain = false>
 inline void u_sums(const subdiv::Vec3* net, int count_v, int p_runtime, int q_runtime,
                    const KnotVector::LowOrderBasis& nu, RowTable& row) {
   static_assert(sizeof(subdiv::Vec3) == 3 * sizeof(double), "Vec3 holds three packed doubles");
   const int p = degree_of<P>(p_runtime);
   const int q = degree_of<Q>(q_runtime);
-  if constexpr (Q > 0) {
+  if constexpr (Q > 0 && Plain) {
+    constexpr int width = 3 * (Q + 1);
+    for (int k = 0; k <= Order; ++k) {
+      double acc[width] = {};
+      for (int r = 0; r <= p; ++r) {
+        const double* line = net[static_cast<std::ptrdiff_t>(r) * count_v].data();
+        const double b = nu[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
+        for (int i = 0; i < width; ++i) acc[i] += b * line[i];
+      }
+      double* out = &row[k][0][0];
+      for (int i = 0; i < width; ++i) out[i] = acc[i];
+    }
+  } else if constexpr (Q > 0) {
     using Block = Eigen::Array<double, 3 * (Q + 1), 1>;
     // One order at a time, so that its sums stay in registers.
     for (int k = 0; k <= Order; ++k) {
@@ -241,12 +258,12 @@ inline void v_sums(const RowTable& row, int q_runtime, const KnotVector::LowOrde
   }
 }
 
-template <int Order, int P, int Q>
+template <int Order, int P, int Q, bool Plain = false>
 inline void polynomial_sums(const subdiv::Vec3* net, int count_v, int p, int q,
                             const KnotVector::LowOrderBasis& nu,
                             const KnotVector::LowOrderBasis& nv, subdiv::Vec3* skl) {
   RowTable row;
-  u_sums<Order, P, Q>(net, count_v, p, q, nu, row);
+  u_sums<Order, P, Q, Plain>(net, count_v, p, q, nu, row);
   v_sums<Order, Q>(row, q, nv, skl);
 }
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "core/fdm/avx_dispatch.h"
+#include "core/bspline/avx_dispatch.h"
 
 namespace linea::fdm {
 
@@ -85,9 +85,9 @@ inline __attribute__((always_inline)) void solve_block(const LowerColumns& l, co
   }
 }
 
-#if LINEA_FDM_AVX
+#if LINEA_AVX
 template <int W>
-LINEA_FDM_TARGET_AVX void sweep_avx(const LowerColumns& l, const std::vector<double>& inverse_d,
+LINEA_TARGET_AVX void sweep_avx(const LowerColumns& l, const std::vector<double>& inverse_d,
                                     const int* perm, const int* perm_inverse,
                                     const Eigen::Ref<const Eigen::MatrixXd>& rhs, Index first,
                                     Index width, std::vector<double>& x,
@@ -103,7 +103,7 @@ template <int W>
 void sweep(const LowerColumns& l, const std::vector<double>& inverse_d, const int* perm,
            const int* perm_inverse, const Eigen::Ref<const Eigen::MatrixXd>& rhs, Index first,
            Index width, std::vector<double>& x, Eigen::Ref<Eigen::MatrixXd>& out, bool avx) {
-#if LINEA_FDM_AVX
+#if LINEA_AVX
   if (avx) {
     sweep_avx<W>(l, inverse_d, perm, perm_inverse, rhs, first, width, x, out);
     return;
@@ -136,7 +136,7 @@ void solve_in_sweeps(const LdltFactor& factor, const Eigen::Ref<const Eigen::Mat
   const int* perm = permuted ? factor.permutationP().indices().data() : nullptr;
   const int* perm_inverse = permuted ? factor.permutationPinv().indices().data() : nullptr;
 
-  const bool avx = avx_available();
+  const bool avx = bspline::avx_available();
   for (Index first = 0; first < rhs.cols();) {
     // Eight lanes for five or more columns (the unused lanes cost less than
     // another sweep), else the narrowest block that holds them.

@@ -8,9 +8,9 @@
 #include <Eigen/Core>
 
 #include "core/error.h"
-#include "core/fdm/avx_dispatch.h"
+#include "core/bspline/avx_dispatch.h"
 
-#if LINEA_FDM_AVX
+#if LINEA_AVX
 #include <immintrin.h>
 #endif
 
@@ -26,13 +26,13 @@ using Index = Eigen::Index;
 // more packet, the lanes, then the odd last entries), with Eigen's own
 // packet operations; reading b once for four columns keeps the same sums
 // at a fraction of the loads.
-#if LINEA_FDM_AVX
+#if LINEA_AVX
 // dots_with on AVX (SSE2's two-double packets are the reference, n >= 4):
 // one four-lane accumulator holds both of Eigen's packet accumulators (the
 // even packets in its low half, the odd ones in its high half), so each
 // lane adds the same products in the same order; the halves are then
 // joined as Eigen joins its two.
-LINEA_FDM_TARGET_AVX void dots_with_avx(const double* a, Index stride, Index count,
+LINEA_TARGET_AVX void dots_with_avx(const double* a, Index stride, Index count,
                                         const double* b, Index n, double* out) {
   const Index end2 = (n / 4) * 4;
   const Index end1 = (n / 2) * 2;
@@ -75,8 +75,8 @@ void dots_with(const double* a, Index stride, Index count, const double* b, Inde
       out[q] = Eigen::Map<const Eigen::VectorXd>(a + q * stride, n).dot(bv);
     return;
   }
-#if LINEA_FDM_AVX
-  if (avx_available()) {
+#if LINEA_AVX
+  if (bspline::avx_available()) {
     dots_with_avx(a, stride, count, b, n, out);
     return;
   }
@@ -219,13 +219,13 @@ std::vector<int> Responses::columns_for(const Equilibrium& equilibrium,
   return result;
 }
 
-#if LINEA_FDM_AVX
+#if LINEA_AVX
 namespace {
 
 // The blocks of eight rows of Responses::times on AVX: two four-lane
 // accumulators per column hold what its four two-lane ones hold, each lane
 // summing the same products in the same order. Returns the first row left.
-LINEA_FDM_TARGET_AVX Index times_avx(const double* y, Index stride, Index n, Index m,
+LINEA_TARGET_AVX Index times_avx(const double* y, Index stride, Index n, Index m,
                                      const Eigen::MatrixX3d& lambda, Eigen::MatrixXd& out) {
   Index i = 0;
   for (; i + 8 <= n; i += 8) {
@@ -274,8 +274,8 @@ Eigen::MatrixXd Responses::times(const Eigen::MatrixX3d& lambda) const {
   constexpr int kRows = 4;  // packets of rows per block
   Eigen::MatrixXd out(n, 3);
   Eigen::Index i = 0;
-#if LINEA_FDM_AVX
-  if (avx_available()) i = times_avx(y, stride, n, m, lambda, out);
+#if LINEA_AVX
+  if (bspline::avx_available()) i = times_avx(y, stride, n, m, lambda, out);
 #endif
   if (ei::packet_traits<double>::Vectorizable && i == 0) {
     for (; i + kRows * P <= n; i += kRows * P) {
