@@ -1,13 +1,16 @@
 // Unit tests of kept surface bases in projections and measurements: the same results bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "core/bspline/bspline_surface.h"
 #include "core/charline/adaptive.h"
 #include "core/charline/projection.h"
+#include "core/curves/polyline.h"
 #include "core/curves/vec3_ops.h"
 #include "support/charline_patches.h"
 
@@ -149,6 +152,73 @@ TEST(CharlineProjectionBases, MeasurementWithKeptBasesIsTheSame) {
   expect_same(b, linea::charline::measure_deviation(second, line, 16, &a));
   EXPECT_EQ(next.size(), b.feet.size());
   EXPECT_GT(b.max_distance, 0.0);
+}
+
+// Every sample's foot point projected on its own, from the start the
+// measurement documents: between the two constraint points, or (with
+// `previous`, whose samples have the same fractions) at the previous
+// sample's foot point.
+std::vector<SurfaceProjection> projected_one_by_one(const BSplineSurface& s, const PlannedLine& line,
+                                                    int samples, const LineDeviation* previous) {
+  std::vector<SurfaceProjection> result;
+  const double length = linea::curves::cumulative_lengths(line.geometry).back();
+  for (std::size_t a = 0; a + 1 < line.points.size(); ++a) {
+    const auto& p = line.points[a];
+    const auto& q = line.points[a + 1];
+    for (int k = 0; k <= samples; ++k) {
+      const double t = static_cast<double>(k) / samples;
+      const double fraction = p.fraction + t * (q.fraction - p.fraction);
+      double u0 = p.u + t * (q.u - p.u), v0 = p.v + t * (q.v - p.v);
+      if (previous != nullptr) {
+        const auto at = std::find_if(previous->feet.begin(), previous->feet.end(),
+                                     [fraction](const auto& f) { return f.fraction == fraction; });
+        EXPECT_NE(at, previous->feet.end());
+        if (at == previous->feet.end()) return result;
+        u0 = at->u;
+        v0 = at->v;
+      }
+      const Vec3 query = linea::curves::point_at_length(line.geometry, fraction * length);
+      result.push_back(project_point_from(s, query, u0, v0, 1e-12));
+      EXPECT_TRUE(result.back().converged);
+    }
+  }
+  return result;
+}
+
+// The last sample of an interval and the first of the next are the same
+// point: the measurement takes its projection once, with the same foot
+// points as projections of every sample on their own.
+TEST(CharlineProjectionBases, SharedSamplesOfNeighbourIntervalsAreProjectedAlike) {
+  const BSplineSurface first = linea::test::flat_patch(20, 5, 0.1);
+  const BSplineSurface second = moved(first, 5);
+  const PlannedLine line = straight_line();
+  std::vector<PointBases> bases;
+  const LineDeviation a =
+      linea::charline::measure_deviation(first, line, 16, nullptr, nullptr, &bases);
+  std::vector<PointBases> next;
+  const LineDeviation b = linea::charline::measure_deviation(second, line, 16, &a, &bases, &next);
+  int shared = 0;
+  for (const auto& [measured, s, previous] :
+       {std::tuple{&a, &first, static_cast<const LineDeviation*>(nullptr)},
+        std::tuple{&b, &second, &a}}) {
+    const std::vector<SurfaceProjection> alone = projected_one_by_one(*s, line, 16, previous);
+    ASSERT_EQ(alone.size(), measured->feet.size());
+    for (std::size_t i = 0; i < alone.size(); ++i) {
+      EXPECT_EQ(measured->feet[i].u, alone[i].u) << i;
+      EXPECT_EQ(measured->feet[i].v, alone[i].v) << i;
+      if (i > 0 && measured->feet[i].fraction == measured->feet[i - 1].fraction) ++shared;
+    }
+  }
+  EXPECT_EQ(shared, 4);  // two shared samples in each of the two measurements
+  // The kept bases of a shared sample are those of its foot point.
+  ASSERT_EQ(next.size(), b.feet.size());
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    const BSplineSurface::Basis u = second.basis_u(b.feet[i].u);
+    const BSplineSurface::Basis v = second.basis_v(b.feet[i].v);
+    if (std::isnan(next[i].u.parameter)) continue;  // its last evaluation was elsewhere
+    expect_same(next[i].u, u, 5);
+    expect_same(next[i].v, v, 5);
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -102,6 +103,13 @@ bool previous_foot(const std::vector<FootPoint>& feet, bool closed, double fract
   return false;
 }
 
+// Bit for bit (0.0 and -0.0 differ), as the inputs of a repeated
+// projection must be.
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
 bool on_boundary(const bspline::BSplineSurface& surface, const SurfaceProjection& p) {
   return p.u <= surface.u_start() || p.u >= surface.u_end() || p.v <= surface.v_start() ||
          p.v >= surface.v_end();
@@ -127,6 +135,20 @@ LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const P
   if (bases != nullptr) bases->reserve(result.feet.capacity());
   const bool reuse = previous != nullptr && previous_bases != nullptr &&
                      previous_bases->size() == previous->feet.size();
+  // The inputs of the projection of an interval's last sample: that sample
+  // is usually the next interval's first (fa + (fb - fa) rounds to fb), and
+  // a projection of the same inputs gives the same foot point, so the first
+  // sample takes it again instead of evaluating it again (it read the same,
+  // already noted, cells).
+  struct LastProjection {
+    bool valid = false;
+    Vec3 query{};
+    double u0 = 0.0, v0 = 0.0, cold_u = 0.0, cold_v = 0.0;
+    bool warm = false;
+    bool cold_tried = false;  // the cold start's result was compared too
+    const PointBases* start = nullptr;
+    SurfaceProjection projection;
+  } last;
   for (std::size_t a = 0; a < intervals; ++a) {
     const PlannedPoint& p = line.points[a];
     const PlannedPoint& q = line.points[(a + 1) % n];
@@ -145,17 +167,31 @@ LineDeviation measure_deviation(const bspline::BSplineSurface& deformed, const P
       const PointBases* start = warm && reuse && exact >= 0
                                     ? &(*previous_bases)[static_cast<std::size_t>(exact)]
                                     : nullptr;
-      PointBases* end = bases != nullptr ? &bases->emplace_back() : nullptr;
-      SurfaceProjection projection =
-          project_point_from(deformed, sample.point, u0, v0, kSettled, start, end);
-      if (warm && (!projection.converged || on_boundary(deformed, projection))) {
-        PointBases cold_end;
-        const SurfaceProjection cold =
-            project_point_from(deformed, sample.point, cold_u, cold_v, kSettled, nullptr,
-                               end != nullptr ? &cold_end : nullptr);
-        if (cold.distance < projection.distance) {
-          projection = cold;
-          if (end != nullptr) *end = cold_end;
+      const bool same_as_last =
+          s == 0 && last.valid && same_bits(last.query, sample.point) && same_bits(last.u0, u0) &&
+          same_bits(last.v0, v0) && last.warm == warm && last.start == start &&
+          (!last.cold_tried || (same_bits(last.cold_u, cold_u) && same_bits(last.cold_v, cold_v)));
+      SurfaceProjection projection;
+      if (same_as_last) {
+        projection = last.projection;
+        // The last entry's bases are those of this foot point.
+        if (bases != nullptr) bases->push_back(bases->back());
+      } else {
+        PointBases* end = bases != nullptr ? &bases->emplace_back() : nullptr;
+        projection = project_point_from(deformed, sample.point, u0, v0, kSettled, start, end);
+        const bool cold_tried = warm && (!projection.converged || on_boundary(deformed, projection));
+        if (cold_tried) {
+          PointBases cold_end;
+          const SurfaceProjection cold =
+              project_point_from(deformed, sample.point, cold_u, cold_v, kSettled, nullptr,
+                                 end != nullptr ? &cold_end : nullptr);
+          if (cold.distance < projection.distance) {
+            projection = cold;
+            if (end != nullptr) *end = cold_end;
+          }
+        }
+        if (s == samples_per_interval) {
+          last = {true, sample.point, u0, v0, cold_u, cold_v, warm, cold_tried, start, projection};
         }
       }
       result.feet.push_back({fraction, projection.u, projection.v});
