@@ -258,13 +258,68 @@ inline void v_sums(const RowTable& row, int q_runtime, const KnotVector::LowOrde
   }
 }
 
+// u_sums and v_sums of the Plain kernels with Q fixed, the rows kept by s
+// ([s][k][coordinate]) instead of by k: the v sums of one basis value
+// nv[l][s] then take one contiguous block of 3 (Order + 1 - l) values, which
+// the compiler widens like the u sums. Every value is the same sum as in
+// u_sums and v_sums (from 0, in r then s order, no fused operation), so the
+// same bit for bit.
+// The v sums of polynomial_sums_by_column for the derivative order L along
+// v and up (one fixed-size block of 3 (Order + 1 - L) values each).
+template <int Order, int Q, int L>
+inline void column_v_sums(const double (&row)[Q + 1][3 * (Order + 1)],
+                          const KnotVector::LowOrderBasis& nv, subdiv::Vec3* skl) {
+  if constexpr (L <= Order) {
+    constexpr int count = 3 * (Order + 1 - L);  // the orders k with k + L <= Order
+    constexpr std::size_t size = Order + 1;
+    double acc[count] = {};
+    for (int s = 0; s <= Q; ++s) {
+      const double b = nv[static_cast<std::size_t>(L)][static_cast<std::size_t>(s)];
+      for (int i = 0; i < count; ++i) acc[i] += b * row[s][i];
+    }
+    for (int k = 0; k + L <= Order; ++k) {
+      skl[static_cast<std::size_t>(k) * size + static_cast<std::size_t>(L)] = {
+          acc[3 * k], acc[3 * k + 1], acc[3 * k + 2]};
+    }
+    column_v_sums<Order, Q, L + 1>(row, nv, skl);
+  }
+}
+
+template <int Order, int P, int Q>
+inline void polynomial_sums_by_column(const subdiv::Vec3* net, int count_v, int p_runtime,
+                                      const KnotVector::LowOrderBasis& nu,
+                                      const KnotVector::LowOrderBasis& nv, subdiv::Vec3* skl) {
+  static_assert(Q > 0, "a fixed degree along v");
+  static_assert(sizeof(subdiv::Vec3) == 3 * sizeof(double), "Vec3 holds three packed doubles");
+  const int p = degree_of<P>(p_runtime);
+  constexpr int width = 3 * (Q + 1);
+  constexpr int block = 3 * (Order + 1);
+  double row[Q + 1][block];
+  for (int k = 0; k <= Order; ++k) {
+    double acc[width] = {};
+    for (int r = 0; r <= p; ++r) {
+      const double* line = net[static_cast<std::ptrdiff_t>(r) * count_v].data();
+      const double b = nu[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
+      for (int i = 0; i < width; ++i) acc[i] += b * line[i];
+    }
+    for (int s = 0; s <= Q; ++s) {
+      for (int c = 0; c < 3; ++c) row[s][3 * k + c] = acc[3 * s + c];
+    }
+  }
+  column_v_sums<Order, Q, 0>(row, nv, skl);
+}
+
 template <int Order, int P, int Q, bool Plain = false>
 inline void polynomial_sums(const subdiv::Vec3* net, int count_v, int p, int q,
                             const KnotVector::LowOrderBasis& nu,
                             const KnotVector::LowOrderBasis& nv, subdiv::Vec3* skl) {
-  RowTable row;
-  u_sums<Order, P, Q, Plain>(net, count_v, p, q, nu, row);
-  v_sums<Order, Q>(row, q, nv, skl);
+  if constexpr (Q > 0 && Plain) {
+    polynomial_sums_by_column<Order, P, Q>(net, count_v, p, nu, nv, skl);
+  } else {
+    RowTable row;
+    u_sums<Order, P, Q, Plain>(net, count_v, p, q, nu, row);
+    v_sums<Order, Q>(row, q, nv, skl);
+  }
 }
 
 }  // namespace linea::bspline::detail
