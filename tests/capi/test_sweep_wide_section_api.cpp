@@ -1,4 +1,4 @@
-// C API tests of a section wider than the directrix 1-ring: checked, inserted into the 2-ring, undone and redone.
+// C API tests of a section wider than the directrix 1-ring: checked, inserted into wider rings, undone and redone.
 #include <linea/linea.h>
 
 #include <gtest/gtest.h>
@@ -91,10 +91,37 @@ TEST(SweepWideSectionApi, TheCheckAcceptsItAndTheInsertionUndoesAndRedoesBitForB
   EXPECT_EQ(linea::test::surface_hash(again.s), inserted);
 }
 
-TEST(SweepWideSectionApi, ASectionWiderThanThe2RingIsRefusedNamingTheSection) {
+TEST(SweepWideSectionApi, ASectionWiderThanThe2RingGoesIntoTheRingsItNeedsAndUndoes) {
   SurfaceGuard g{linea::test::create(linea::test::flat_grid(nx, ny))};
   const uint64_t before = linea::test::surface_hash(g.s);
-  WideRib rib(2.4);
+  WideRib rib(2.4);  // past rows 3 and 2 (5 and 6): they move, rows 1 and 7 stay
+  linea_diagnostics checked = nullptr;
+  ASSERT_EQ(linea_surface_check_sweep(g.s, &rib.params, &checked), LINEA_OK) << linea_last_error_message();
+  EXPECT_EQ(diagnostic_count(checked), 0u);
+  linea_diagnostics_release(checked);
+  linea_edit edit = nullptr;
+  ASSERT_EQ(linea_surface_insert_sweep(g.s, &rib.params, &edit, nullptr), LINEA_OK) << linea_last_error_message();
+  linea_edit_summary summary{};
+  summary.struct_size = sizeof(summary);
+  ASSERT_EQ(linea_edit_get_summary(edit, &summary), LINEA_OK);
+  // The 9 directrix vertices and the 4 x 9 in rows 2, 3, 5 and 6 go; 9 sections of 4 and the 36 moved out come.
+  EXPECT_EQ(summary.removed_vertex_count, 45u);
+  EXPECT_EQ(summary.added_vertex_count, 72u);
+  EXPECT_EQ(summary.influence_face_count, 60u);  // the faces between rows 1 and 7, columns 1 to 11
+  EXPECT_EQ(summary.insertion_level, 0);
+  linea_edit_release(edit);
+  const uint64_t inserted = linea::test::surface_hash(g.s);
+  EXPECT_NE(inserted, before);
+  ASSERT_EQ(linea_surface_undo(g.s), LINEA_OK);
+  EXPECT_EQ(linea::test::surface_hash(g.s), before);
+  ASSERT_EQ(linea_surface_redo(g.s), LINEA_OK);
+  EXPECT_EQ(linea::test::surface_hash(g.s), inserted);
+}
+
+TEST(SweepWideSectionApi, ASectionReachingTheBoundaryIsRefusedNamingTheSection) {
+  SurfaceGuard g{linea::test::create(linea::test::flat_grid(nx, ny))};
+  const uint64_t before = linea::test::surface_hash(g.s);
+  WideRib rib(3.5);  // rows 1 to 7 would have to move, row 0 or 8 to stay: the boundary
   linea_diagnostics found = nullptr;
   linea_edit edit = nullptr;
   EXPECT_EQ(linea_surface_insert_sweep(g.s, &rib.params, &edit, &found), LINEA_ERROR_INVALID_ARGUMENT);
@@ -106,7 +133,8 @@ TEST(SweepWideSectionApi, ASectionWiderThanThe2RingIsRefusedNamingTheSection) {
   ASSERT_EQ(linea_diagnostics_get(found, 0, &code, &parameter, &message), LINEA_OK);
   EXPECT_STREQ(linea_diagnostic_code_name(code), "section_wider_than_ring");
   EXPECT_STREQ(parameter, "section");
-  EXPECT_NE(std::string(message).find("wider than the directrix's 2-ring"), std::string::npos) << message;
+  EXPECT_NE(std::string(message).find("wider than any ring of the directrix holds"), std::string::npos) << message;
+  EXPECT_NE(std::string(message).find("the surface's boundary"), std::string::npos) << message;
   linea_diagnostics_release(found);
   EXPECT_EQ(linea::test::surface_hash(g.s), before);
 

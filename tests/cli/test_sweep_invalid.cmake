@@ -60,9 +60,10 @@ if(NOT old STREQUAL "# not to be overwritten\n")
   linea_check_fail(old_untouched "old.obj was changed by a refused feature")
 endif()
 
-# A section wider than the 2-ring is found while building: still a diagnostic.
+# A section reaching the boundary (rows 0 and 6, three units off row 3) is
+# found while building: still a diagnostic.
 linea_check(too_wide EXIT 1 ARGS sweep -i grid.obj -o wide.obj --class rib
-  --directrix 35,36,37 --section "-3,0,0;0,0,1;3,0,0" STDERR "2-ring.*\\[section_wider_than_ring\\]")
+  --directrix 35,36,37 --section "-3,0,0;0,0,1;3,0,0" STDERR "boundary.*\\[section_wider_than_ring\\]")
 # Along the boundary, and a bump on a closed path (round one quad).
 linea_check(boundary EXIT 1 ARGS sweep -i grid.obj -o b.obj --class rib
   --directrix 0,1,2 --section "${tent}" STDERR "\\[directrix_on_boundary\\]")

@@ -1,4 +1,4 @@
-// Unit tests of sections wider than the directrix 1-ring: the influence area widened to the 2-ring.
+// Unit tests of sections wider than the directrix 1-ring: the influence area widened ring by ring.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -392,21 +392,163 @@ TEST(SweepWideSection, CreasesOnTheMovedVerticesEdgesMoveWithThem) {
   }
 }
 
-TEST(SweepWideSection, ASectionWiderThanThe2RingIsRefusedAndNothingChanges) {
-  for (double half : {2.4, 3.0}) {
+TEST(SweepWideSection, ASectionReachingTheBoundaryIsRefusedAndNothingChanges) {
+  // Row 4 is three units from the boundary rows 0 and 8: rows 1 to 3 would
+  // move, and row 0 would have to stay, on the boundary.
+  for (double half : {3.0, 3.5}) {
     subdiv::Surface surface = plane();
     const mesh::MeshData before = surface.control_mesh().to_mesh_data();
     const InsertionResult refused = insert_feature(surface, wide_rib(half));
     ASSERT_EQ(refused.diagnostics.size(), 1u);
     EXPECT_EQ(refused.diagnostics[0].code, DiagnosticCode::section_wider_than_ring);
     EXPECT_EQ(refused.diagnostics[0].parameter, "section");
-    EXPECT_NE(refused.diagnostics[0].message.find("wider than the directrix's 2-ring"), std::string::npos)
+    EXPECT_NE(refused.diagnostics[0].message.find("wider than any ring of the directrix holds"), std::string::npos)
+        << refused.diagnostics[0].message;
+    EXPECT_NE(refused.diagnostics[0].message.find("the surface's boundary"), std::string::npos)
         << refused.diagnostics[0].message;
     const mesh::MeshData after = surface.control_mesh().to_mesh_data();
     EXPECT_EQ(after.positions, before.positions);
     EXPECT_EQ(after.face_sizes, before.face_sizes);
     EXPECT_EQ(after.face_vertices, before.face_vertices);
   }
+}
+
+// A plane twice as deep, its directrix along row 7 (seven units from either boundary row).
+constexpr int deep_ny = 14, deep_row = 7;
+
+TEST(SweepWideSection, ASectionWiderThanThe2RingGoesAsManyRingsOutAsItNeeds) {
+  // A unit each side is the 1-ring; 2.4 needs the 3-ring, 3.5 the 4-ring.
+  for (const auto& [half, rings] : {std::pair{2.4, 3}, std::pair{3.5, 4}}) {
+    SCOPED_TRACE(half);
+    subdiv::Surface surface(to_mesh_data(test::flat_grid(nx, deep_ny)), {});
+    const mesh::MeshData before = surface.control_mesh().to_mesh_data();
+    FeatureParams rib = wide_rib(half);
+    rib.directrix.vertices.clear();
+    for (int i = 2; i <= 10; ++i) rib.directrix.vertices.push_back(grid_vertex(i, deep_row));
+    const InsertionResult done = inserted(surface, rib);
+    EXPECT_EQ(done.influence_rings, rings);
+    EXPECT_EQ(done.insertion_level, 0);
+    const mesh::ControlMesh& mesh = surface.control_mesh();
+    expect_sound(mesh, 1, [](const Vec3&) { return Vec3{0, 0, 1}; });
+
+    // The rows between the directrix and the first row beyond the end with
+    // room to spare move, on the plane along their own column, and keep
+    // their order outward: evenly between the end and that row.
+    const std::map<int32_t, Vec3> moved = moved_ring_vertices(surface, done, 4 * 9);
+    const int per_side = rings - 1;
+    ASSERT_EQ(moved.size(), static_cast<std::size_t>(2 * 9 * per_side));
+    for (const auto& [v, p] : moved) {
+      const int i = v % (nx + 1), j = v / (nx + 1), k = std::abs(j - deep_row);  // k-th row out
+      ASSERT_TRUE(k >= 1 && k <= per_side) << v;
+      ASSERT_TRUE(i >= 2 && i <= 10) << v;
+      EXPECT_EQ(p[2], 0.0);
+      EXPECT_EQ(p[0], static_cast<double>(i));
+      EXPECT_EQ(p[1] > deep_row, j > deep_row) << v;  // still on its own side
+      const double kept = rings;  // the row kept, `rings` units off
+      EXPECT_NEAR(std::fabs(p[1] - deep_row), half + k * (kept - half) / rings, 1e-12) << v;
+      if (k > 1) {  // no fold: beyond the one inside it
+        const Vec3& inside = moved.at(grid_vertex(i, j > deep_row ? j - 1 : j + 1));
+        EXPECT_GT(std::fabs(p[1] - deep_row), std::fabs(inside[1] - deep_row)) << v;
+      }
+    }
+    // The section ends stay on the plane, `half` off the directrix.
+    for (std::size_t c = 0; c < 9; ++c) {
+      for (std::size_t r : {std::size_t{0}, std::size_t{3}}) {
+        const Vec3& end = mesh.position(done.edit.added_vertices[4 * c + r]);
+        EXPECT_EQ(end[2], 0.0);
+        EXPECT_NEAR(std::fabs(end[1] - deep_row), half, 1e-12);
+      }
+    }
+    // Every vertex outside the replaced faces keeps its bits and its mapped index.
+    const mesh::ControlMesh old(before);
+    std::set<int32_t> replaced;
+    for (int32_t f : done.edit.removed_faces)
+      for (int32_t v : old.face(f)) replaced.insert(v);
+    const std::set<int32_t> directrix(rib.directrix.vertices.begin(), rib.directrix.vertices.end());
+    std::size_t outside = 0;
+    for (int32_t v = 0; v < static_cast<int32_t>(before.vertex_count()); ++v) {
+      if (directrix.count(v) || moved.count(v)) {
+        EXPECT_TRUE(replaced.count(v)) << v;
+        continue;
+      }
+      if (!replaced.count(v)) ++outside;
+      const Vec3& p = mesh.position(after_edit(done.edit, v));
+      EXPECT_EQ(0, std::memcmp(p.data(), &before.positions[3 * static_cast<std::size_t>(v)], sizeof(p))) << v;
+    }
+    EXPECT_GT(outside, 40u);
+
+    // After refinement the cross-section at mid-directrix is the section's B-spline.
+    const CuttingPlane across{{6, deep_row, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, half + 2.5};
+    expect_the_sections_bspline(surface, across, 2 * half);
+  }
+}
+
+TEST(SweepWideSection, ARibTwoAndAHalfTimesTheRingOfACylinderGoesIntoItsOuterRings) {
+  subdiv::Surface surface(cylinder(), {});
+  const subdiv::Surface plain = surface;
+  const double half = 2.5 * cylinder_ring_half_width();
+  const FeatureParams rib = cylinder_rib(half);
+  const mesh::MeshData before = surface.control_mesh().to_mesh_data();
+  const InsertionResult done = inserted(surface, rib);
+  EXPECT_GT(done.influence_rings, 2);
+  const mesh::ControlMesh& mesh = surface.control_mesh();
+  expect_sound(mesh, 0, [](const Vec3& p) { return Vec3{p[0], p[1], 0}; });
+  EXPECT_EQ(mesh.summary(mesh::Scheme::catmull_clark).boundary_loops, 2u);
+
+  // The moved vertices lie on the cylinder's faces before: on a chord
+  // between two neighbouring generators, in the same order round as before.
+  const std::map<int32_t, Vec3> moved = moved_ring_vertices(surface, done, 4 * 9);
+  ASSERT_GT(moved.size(), 18u);
+  const double pi = std::acos(-1.0);
+  auto generator = [&](int s, double z) {
+    return Vec3{radius * std::cos(2 * pi * s / around), radius * std::sin(2 * pi * s / around), z};
+  };
+  for (const auto& [v, p] : moved) {
+    const int s = v % around, r = v / around;
+    const int k = s < around / 2 ? s : around - s;  // generators out from the directrix's
+    ASSERT_TRUE(k >= 1 && k < around / 2) << v;
+    EXPECT_EQ(p[2], static_cast<double>(r));
+    const double angle = std::fabs(std::atan2(p[1], p[0]));
+    EXPECT_GT(angle, 2 * pi * k / around) << v;  // outward from where it was
+    const int from = static_cast<int>(std::floor(angle / (2 * pi / around)));
+    const Vec3 a = generator(s < around / 2 ? from : around - from, p[2]);
+    const Vec3 b = generator(s < around / 2 ? from + 1 : around - from - 1, p[2]);
+    const double t = curves::distance(p, a) / curves::distance(b, a);
+    EXPECT_NEAR(curves::distance(curves::lerp(a, b, t), p), 0.0, 1e-12) << v;
+    if (k > 1) {  // no fold: beyond the one inside it
+      const auto inside = moved.find(r * around + (s < around / 2 ? s - 1 : (s + 1) % around));
+      ASSERT_NE(inside, moved.end()) << v;
+      EXPECT_GT(angle, std::fabs(std::atan2(inside->second[1], inside->second[0]))) << v;
+    }
+  }
+  const std::set<int32_t> directrix(rib.directrix.vertices.begin(), rib.directrix.vertices.end());
+  for (int32_t v = 0; v < static_cast<int32_t>(before.vertex_count()); ++v) {
+    if (directrix.count(v) || moved.count(v)) continue;
+    const Vec3& p = mesh.position(after_edit(done.edit, v));
+    EXPECT_EQ(0, std::memcmp(p.data(), &before.positions[3 * static_cast<std::size_t>(v)], sizeof(p))) << v;
+  }
+
+  // The cross-section in the plane z = 6, measured round the cylinder (arc
+  // length across, rise over the radius up): so wide a rib wraps too far
+  // round for heights measured along one direction.
+  const CuttingPlane across{{radius, 0, 6}, {0, 0, 1}, {0, 1, 0}, {1, 0, 0}, 3.0};
+  auto round_the_cylinder = [](std::vector<Point2> section) {
+    for (auto& q : section) {
+      const double x = radius + q[1], y = q[0];
+      q = {radius * std::atan2(y, x), std::hypot(x, y) - radius};
+    }
+    std::sort(section.begin(), section.end());
+    return section;
+  };
+  const std::vector<Point2> limit = round_the_cylinder(cross_section(surface, across));
+  const std::vector<Point2> expected =
+      round_the_cylinder(uniform_cubic_bspline(control_polygon(surface.control_mesh(), across)));
+  ASSERT_GT(limit.size(), 20u);
+  ASSERT_GT(expected.size(), 20u);
+  const Measure got = measure(limit), want = measure(expected);
+  EXPECT_GT(got.height, 0.1 * 2 * half);
+  EXPECT_NEAR(got.height, want.height, 0.02 * 2 * half);
+  EXPECT_NEAR(got.width, want.width, 0.02 * 2 * half);
 }
 
 TEST(SweepWideSection, ACoarserLevelStillComesFirst) {

@@ -159,8 +159,8 @@ FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParam
                                 "smaller scale, or insert at a coarser level)");
   }
   if (turned >= 0) {
-    // The ends go onto the 2-ring's faces of their side, and the 1-ring
-    // vertices they pass move out of their way (ring_widening.h).
+    // The ends go onto the faces of their side out to the farthest ring, and
+    // the ring vertices they pass move out of their way (ring_widening.h).
     std::vector<ColumnEnds> ends(n);
     for (std::size_t i = 0; i < n; ++i) {
       const SplitVertex& column = split.columns[i];
@@ -168,22 +168,22 @@ FeatureEdit build_feature_edit(const mesh::ControlMesh& mesh, const FeatureParam
       ends[i] = {ids[i].front(), ids[i].back()};
       const auto& copy = copies[i];
       edit.new_vertices[static_cast<std::size_t>(ids[i].front() - base)] = snap_end_onto_faces(
-          mesh, side_two_ring(mesh, split, column.left_faces), copy[1], copy.front(), frames[i].normal);
+          mesh, side_rings(mesh, split, column.left_faces, max_influence_rings), copy[1], copy.front(), frames[i].normal);
       edit.new_vertices[static_cast<std::size_t>(ids[i].back() - base)] = snap_end_onto_faces(
-          mesh, side_two_ring(mesh, split, column.right_faces), copy[m - 2], copy.back(), frames[i].normal);
+          mesh, side_rings(mesh, split, column.right_faces, max_influence_rings), copy[m - 2], copy.back(), frames[i].normal);
     }
-    WidenedRing wide = widen_to_two_ring(mesh, split, ends, ring, edit.new_vertices);
+    WidenedRing wide = widen_rings(mesh, split, ends, ring, edit.new_vertices);
     for (std::size_t k = 0; k < wide.moved.size(); ++k) {
       moved.emplace(wide.moved[k], base + static_cast<int32_t>(edit.new_vertices.size()));
       edit.new_vertices.push_back(wide.positions[k]);
       edit.remove_vertices.push_back(wide.moved[k]);
     }
     ring = std::move(wide.faces);
-    result.influence_rings = 2;
+    result.influence_rings = wide.rings;
   }
   for (const auto& [f, loop] : ring) {
     edit.remove_faces.push_back(f);
-    const bool hole = result.influence_rings == 2 && mesh.is_hole(f);
+    const bool hole = result.influence_rings >= 2 && mesh.is_hole(f);
     for (auto& piece : split_if_concave(loop, at)) {
       if (hole) edit.new_holes.push_back(static_cast<int32_t>(edit.new_faces.size()));
       edit.new_faces.push_back(std::move(piece));

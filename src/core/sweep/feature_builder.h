@@ -17,7 +17,7 @@ namespace linea::sweep {
 struct FeatureEdit {
   mesh::RegionEdit edit;
   std::size_t influence_faces = 0;     // faces of the influence area that are replaced
-  int32_t influence_rings = 1;         // 1: the directrix 1-ring; 2: widened to the 2-ring
+  int32_t influence_rings = 1;         // 1: the directrix 1-ring; k: widened to the k-ring
   std::size_t section_points = 0;      // m: rows of Mf
   std::size_t directrix_vertices = 0;  // n: columns of Mf
 };
@@ -43,9 +43,9 @@ class FeatureBuildError : public Error {
 // triangles to the anchor Pa, vanishing ends collapse onto the endpoint, and
 // a 1-ring quad made concave is split in two triangles. When the section
 // is wider than the 1-ring (a face of the ring would turn over) and `reach`
-// is two_ring, the influence area widens to the 2-ring (ring_widening.h):
-// the ends land on the 2-ring's faces and the 1-ring vertices they pass
-// move outward, with the same topology. Throws FeatureBuildError when the
+// is two_ring, the influence area widens ring by ring (ring_widening.h):
+// the ends land on the faces beyond the 1-ring and the ring vertices they
+// pass move outward, with the same topology. Throws FeatureBuildError when the
 // section is wider than the ring allowed (section_wider_than_ring, naming
 // `section`) or the cut cannot be made (an end on the boundary, no anchor),
 // naming the directrix vertex.
