@@ -437,7 +437,7 @@ typedef struct linea_edit_summary {
   size_t added_face_vertex_count; /**< Length of the added faces' loops together. */
   size_t moved_vertex_count;      /**< Kept vertices whose index changed. */
   size_t moved_face_count;        /**< Kept faces whose index changed. */
-  size_t influence_face_count;    /**< Faces replaced: the directrix 1-ring, widened into the 2-ring where the section is wider than the 1-ring. */
+  size_t influence_face_count;    /**< Faces replaced: the directrix 1-ring, widened ring by ring where the section is wider than the 1-ring. */
   double insert_ms;               /**< Time of the insertion alone, in milliseconds. */
   int32_t insertion_level;        /**< The level the feature went into: the one asked for, a coarser one whose 1-ring holds a section too wide for it, or a finer one where a directrix curve found an edge path. */
   int32_t directrix_embedding;    /**< How the directrix came to run along edges at that level: one of LINEA_DIRECTRIX_* (0 for an edit that is no sweep insertion). Filled when struct_size covers it. */
@@ -452,7 +452,7 @@ typedef struct linea_edit_summary {
 /** Checks a feature against a surface without changing it: the diagnostics
  * are those linea_surface_insert_sweep() would refuse it with (the directrix
  * curve snapped or cut, level k built, the section's fit in the 1-ring or
- * the 2-ring tried), at the cost of preparing the insertion.
+ * its outer rings tried), at the cost of preparing the insertion.
  * @param surface the surface.
  * @param params the feature.
  * @param diagnostics receives a new list (empty when everything is valid). */

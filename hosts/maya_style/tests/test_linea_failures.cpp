@@ -30,7 +30,7 @@ bool has_line(const std::vector<std::string>& lines, const std::string& start, c
 }
 
 TEST_F(LineaRefuses, ASectionWiderThanTheRingShowsItsDiagnostic) {
-  maya.addCurve("wide", tent_curve(5.0, 0.4));  // wider than the 2-ring of row 3 (two units each side)
+  maya.addCurve("wide", tent_curve(5.0, 0.4));  // wider than any ring of row 3 holds: its ends pass the boundary
   const auto lines = refused("lineaSweep -type rib", "wide");
   ASSERT_EQ(lines.size(), 2u) << error_text();
   EXPECT_EQ(lines[0], "lineaSweep: the rib was not inserted (1 problem):");

@@ -16,8 +16,9 @@ namespace {
 
 // Rings of faces around the crossed ones the local copy holds: the feature's
 // 1-ring lies in the first, the surface normals at its directrix vertices
-// (and a widened feature's 2-ring) see the second, and the third keeps every
-// vertex of those with all its faces.
+// (and a feature widened to its 2-ring) see the second, and the third keeps
+// every vertex of those with all its faces. A widening that needs more rings
+// meets the copy's boundary and is refused (the finer levels are tried).
 constexpr int patch_rings = 3;
 
 std::vector<int32_t> faces_around(const mesh::ControlMesh& mesh, const std::vector<int32_t>& crossed) {

@@ -30,7 +30,7 @@ struct CutFeature {
 // and three rings of faces around them, cut: everything the feature's 1-ring
 // and the surface normals at the directrix see, so the cost follows the
 // curve, not the mesh (the 2-ring, when `reach` lets a wide section widen
-// the area to it, lies in the second). Changes nothing.
+// the area to it, lies in the second; a wider widening is refused). Changes nothing.
 CutFeature build_cut_feature(const subdiv::Surface& surface, const FeatureParams& params,
                              RingReach reach = RingReach::one_ring);
 

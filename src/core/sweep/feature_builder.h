@@ -43,7 +43,7 @@ class FeatureBuildError : public Error {
 // triangles to the anchor Pa, vanishing ends collapse onto the endpoint, and
 // a 1-ring quad made concave is split in two triangles. When the section
 // is wider than the 1-ring (a face of the ring would turn over) and `reach`
-// is two_ring, the influence area widens ring by ring (ring_widening.h):
+// is widened, the influence area widens ring by ring (ring_widening.h):
 // the ends land on the faces beyond the 1-ring and the ring vertices they
 // pass move outward, with the same topology. Throws FeatureBuildError when the
 // section is wider than the ring allowed (section_wider_than_ring, naming

@@ -80,7 +80,7 @@ bool prepare_cut(const subdiv::Surface& surface, const FeatureParams& params, Ri
 // Level 0: the directrix curve snapped onto the control mesh's edges (or,
 // when it snaps onto none and `may_cut`, the mesh cut along it), the checks,
 // and the feature built as a local edit of the control mesh, in the 1-ring
-// or, when `reach` allows and the 1-ring is too narrow, the 2-ring.
+// or, when `reach` allows and the 1-ring is too narrow, the outer rings.
 PreparedInsertion prepare_in_control_mesh(const subdiv::Surface& surface, const FeatureParams& given,
                                           bool may_cut, RingReach reach) {
   const auto start = std::chrono::steady_clock::now();
@@ -171,8 +171,8 @@ PreparedInsertion prepare_at_level(const subdiv::Surface& surface, const Feature
 // path does not have: it stays at level k. A curve that did not snap at
 // level k and was not cut there only because the cut's ring was too narrow
 // goes the same way, snapped or cut at the coarser levels. When no level's
-// 1-ring holds the section, the coarsest level tried widens its area to the
-// 2-ring (ring_widening.h); when that is too narrow too, its refusal is the
+// 1-ring holds the section, the coarsest level tried widens its area ring by
+// ring (ring_widening.h); when no ring holds it, its refusal is the
 // answer (level k's, when the curve was not cut there for its width: the
 // finer levels are the caller's to try).
 PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const FeatureParams& given) {
@@ -203,7 +203,7 @@ PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const
     if (!only_too_wide(attempt.result.diagnostics) && !attempt.cut_too_narrow) break;
     coarsest = params;
   }
-  PreparedInsertion widened = prepare_at_level(surface, coarsest, true, RingReach::two_ring);
+  PreparedInsertion widened = prepare_at_level(surface, coarsest, true, RingReach::widened);
   if (widened.result.diagnostics.empty()) return widened;
   if (only_too_wide(widened.result.diagnostics) && !asked.cut_too_narrow) return widened;
   return asked;
@@ -255,7 +255,7 @@ CurveLevels curve_levels(const subdiv::Surface& surface, int32_t asked) {
 // surface refined uniformly: level k+j replaces the control mesh, as any
 // level-k insertion does), refined back to the density the caller works at.
 // The curve's level wins over the section's: a section too wide for the
-// 1-ring at that level goes into its 2-ring, or is refused there, since the
+// 1-ring at that level widens into its outer rings, or is refused there, since the
 // coarser levels hold no edge path along the curve. A mixed behaviour's portions start at positions of level
 // k's path, which finer paths do not share: it is not refined. `refused` is
 // level k's answer, completed with the levels tried when no level takes the curve.
@@ -277,7 +277,7 @@ PreparedInsertion prepare_at_finer_level(const subdiv::Surface& surface, const F
   FeatureParams params = given;
   for (int32_t level = asked + 1; level <= levels.finest; ++level) {
     params.insertion_level = level;
-    PreparedInsertion attempt = prepare_at_level(surface, params, false, RingReach::two_ring);
+    PreparedInsertion attempt = prepare_at_level(surface, params, false, RingReach::widened);
     if (attempt.result.diagnostics.empty()) {
       attempt.result.embedding = DirectrixEmbedding::refined;
       return attempt;
@@ -335,7 +335,7 @@ mesh::TopologyEdit plan_replacement(const subdiv::Surface& surface, const mesh::
 PreparedInsertion prepare_insertion(const subdiv::Surface& surface, const FeatureParams& given) {
   const auto start = std::chrono::steady_clock::now();
   PreparedInsertion prepared = given.insertion_level > 0 ? prepare_at_fitting_level(surface, given)
-                                                          : prepare_in_control_mesh(surface, given, true, RingReach::two_ring);
+                                                          : prepare_in_control_mesh(surface, given, true, RingReach::widened);
   if (!curve_did_not_snap(given, prepared.result.diagnostics)) return prepared;
   prepared = prepare_at_finer_level(surface, given, std::move(prepared));
   prepared.prepare_ms = elapsed_ms(start);  // the levels where the curve did not snap included

@@ -28,8 +28,8 @@ struct InsertionResult {
   std::vector<Diagnostic> diagnostics;  // empty when the feature was inserted
   mesh::TopologyEdit edit;              // what changed in the control mesh
   std::size_t influence_faces = 0;      // faces of the influence area replaced
-  // 1: the directrix 1-ring; 2: a section wider than every 1-ring tried,
-  // its area widened to the 2-ring of the level it went into (ring_widening.h).
+  // 1: the directrix 1-ring; more: a section wider than every 1-ring tried,
+  // its area widened ring by ring at the level it went into (ring_widening.h).
   int32_t influence_rings = 1;
   double insert_ms = 0.0;               // the construction and the edit, nothing else
   // The vertex path the feature was inserted along. After a cut: in the
@@ -67,9 +67,9 @@ inline constexpr std::size_t max_curve_refinement_faces = std::size_t{1} << 20;
 // the vertex path carried down when it runs along the children of that
 // level's edges), refined back to the same density; result.insertion_level
 // says which. When no level's 1-ring holds it (level 0 included), the
-// coarsest level tried widens the feature's area to its 2-ring
-// (ring_widening.h; result.influence_rings says so); a section too wide for
-// that 2-ring too is refused.
+// coarsest level tried widens the feature's area ring by ring, as far as
+// the section needs (ring_widening.h; result.influence_rings says how far);
+// a section that no ring up to max_influence_rings holds is refused.
 // A boss or pocket's closed section is snapped onto an edge loop and the
 // region inside it swept along the directrix curve (region_sweep.h).
 // A directrix given as a curve (DirectrixParams::snap_curve) is snapped onto
@@ -81,8 +81,8 @@ inline constexpr std::size_t max_curve_refinement_faces = std::size_t{1} << 20;
 // finer level whose edges do (the whole surface refined uniformly, within the
 // limits above), refined back to the density the surface was refined to;
 // result.insertion_level says which. The curve's level wins over the
-// section's: a section too wide for that level's 1-ring goes into its
-// 2-ring, or is refused (the coarser levels hold no path along the curve),
+// section's: a section too wide for that level's 1-ring widens into its
+// outer rings, or is refused (the coarser levels hold no path along the curve),
 // and a mixed behaviour is not refined. A curve that snaps at no level tried is refused naming
 // directrix_curve, with the finest level tried and why the cut was refused.
 // A section too wide for the ring of the cut at level k >= 1 goes, like a

@@ -15,8 +15,8 @@
 namespace linea::sweep {
 namespace {
 
-// The faces an insertion replaces (its 1-ring, or the 2-ring faces a wide
-// section widens it to), and those it reads (the faces around the corners
+// The faces an insertion replaces (its 1-ring, or the outer rings' faces a
+// wide section widens it to), and those it reads (the faces around the corners
 // of those: its limit normals' patch and the faces its ends snap onto).
 struct Neighbourhood {
   std::vector<int32_t> replaced, read;
@@ -190,7 +190,7 @@ PreparedPattern prepare_pattern_insertion(const subdiv::Surface& surface, const 
   if (params.insertion_level > 0) return prepare_pattern_at_level(surface, params, selections);
   const mesh::ControlMesh& mesh = surface.control_mesh();
   // Each member is built on the mesh before the pattern; a section wider
-  // than its 1-ring widens it to the 2-ring, as a single insertion does.
+  // than its 1-ring widens it ring by ring, as a single insertion does.
   std::vector<Built> built(selections.size());
   std::vector<std::vector<Diagnostic>> found(selections.size());
   std::vector<Neighbourhood> around;
@@ -204,7 +204,7 @@ PreparedPattern prepare_pattern_insertion(const subdiv::Surface& surface, const 
       try {
         Built& b = built[k];
         b.path = normalise_directrix(member.directrix).vertices;
-        b.feature = build_feature_edit(mesh, member, surface.vertex_limit_normals(b.path), RingReach::two_ring);
+        b.feature = build_feature_edit(mesh, member, surface.vertex_limit_normals(b.path), RingReach::widened);
         b.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         made = true;
       } catch (const FeatureBuildError& error) {

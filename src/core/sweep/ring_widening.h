@@ -17,7 +17,7 @@ using curves::Vec3;
 // How far the feature's influence area reaches from the directrix.
 enum class RingReach {
   one_ring,  // the 1-ring only: a section that does not fit is refused
-  two_ring,  // the 1-ring, widened ring by ring (up to max_influence_rings) when the section's ends pass it
+  widened,   // the 1-ring, widened ring by ring (up to max_influence_rings) when the section's ends pass it
 };
 
 // The farthest ring a widened influence area reaches: a section wider than
