@@ -11,6 +11,7 @@
 #include "core/sweep/directrix_path.h"
 #include "core/sweep/directrix_split.h"
 #include "core/sweep/end_snapping.h"
+#include "core/sweep/newell_normal.h"
 #include "core/sweep/region_sweep.h"
 #include "core/sweep/ring_widening.h"
 #include "core/sweep/scaling.h"
@@ -39,15 +40,7 @@ class Positions {
 };
 
 Vec3 newell_normal(const std::vector<int32_t>& loop, const Positions& at) {
-  Vec3 n{0, 0, 0};
-  for (std::size_t k = 0; k < loop.size(); ++k) {
-    const Vec3& a = at(loop[k]);
-    const Vec3& b = at(loop[(k + 1) % loop.size()]);
-    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  return n;
+  return sweep::newell_normal(loop.size(), [&](std::size_t k) -> const Vec3& { return at(loop[k]); });
 }
 
 // Drops repeated consecutive vertices (a quad next to a collapsed column is a triangle).

@@ -14,6 +14,7 @@
 #include "core/subdiv/vec3.h"
 #include "core/sweep/curve_snapping.h"
 #include "core/sweep/directrix_path.h"
+#include "core/sweep/newell_normal.h"
 #include "core/sweep/scaling.h"
 
 namespace linea::sweep {
@@ -57,18 +58,6 @@ bool grow(const mesh::ControlMesh& mesh, const std::unordered_set<uint64_t>& loo
     if (side.faces.insert(next).second) side.queue.push_back(next);
   }
   return true;
-}
-
-Vec3 newell_normal(const std::vector<Vec3>& points) {
-  Vec3 n{0, 0, 0};
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Vec3& a = points[k];
-    const Vec3& b = points[(k + 1) % points.size()];
-    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  return n;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "core/sweep/feature_builder.h"
+#include "core/sweep/newell_normal.h"
 
 namespace linea::sweep {
 namespace {
@@ -23,18 +24,6 @@ std::unordered_set<int32_t> directrix_vertices(const DirectrixSplit& split) {
   for (int32_t anchor : {split.start_anchor, split.end_anchor})
     if (anchor >= 0) out.insert(anchor);
   return out;
-}
-
-Vec3 newell_normal(const std::vector<Vec3>& loop) {
-  Vec3 n{0, 0, 0};
-  for (std::size_t k = 0; k < loop.size(); ++k) {
-    const Vec3& a = loop[k];
-    const Vec3& b = loop[(k + 1) % loop.size()];
-    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  return n;
 }
 
 // A face turned over (its normal against the one it had), or a quad twisted
