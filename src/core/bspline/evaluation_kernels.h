@@ -143,6 +143,19 @@ inline void low_order_basis(const double* knots, int span, int p_runtime, double
 // are zero, so their sums are exactly 0.
 using RowTable = double[3][max_degree + 1][3];
 
+// One order's u pass as plain loops: adds to acc[i] (zero on entry), in r
+// order for r = 0..p, basis[r] times the i-th double of the block of
+// `Width` doubles that starts at row r of the net.
+template <int Width, typename Basis>
+inline __attribute__((always_inline)) void plain_u_pass(const subdiv::Vec3* net, int count_v, int p,
+                                                        const Basis& basis, double (&acc)[Width]) {
+  for (int r = 0; r <= p; ++r) {
+    const double* line = net[static_cast<std::ptrdiff_t>(r) * count_v].data();
+    const double b = basis[static_cast<std::size_t>(r)];
+    for (int i = 0; i < Width; ++i) acc[i] += b * line[i];
+  }
+}
+
 // With Q fixed the q + 1
 // points of a row are one contiguous block of 3 (q + 1) coordinates, summed
 // as one fixed-size Eigen array: the same products and additions per
@@ -162,11 +175,7 @@ inline void u_sums(const subdiv::Vec3* net, int count_v, int p_runtime, int q_ru
     constexpr int width = 3 * (Q + 1);
     for (int k = 0; k <= Order; ++k) {
       double acc[width] = {};
-      for (int r = 0; r <= p; ++r) {
-        const double* line = net[static_cast<std::ptrdiff_t>(r) * count_v].data();
-        const double b = nu[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
-        for (int i = 0; i < width; ++i) acc[i] += b * line[i];
-      }
+      plain_u_pass<width>(net, count_v, p, nu[static_cast<std::size_t>(k)], acc);
       double* out = &row[k][0][0];
       for (int i = 0; i < width; ++i) out[i] = acc[i];
     }
@@ -297,11 +306,7 @@ inline void polynomial_sums_by_column(const subdiv::Vec3* net, int count_v, int 
   double row[Q + 1][block];
   for (int k = 0; k <= Order; ++k) {
     double acc[width] = {};
-    for (int r = 0; r <= p; ++r) {
-      const double* line = net[static_cast<std::ptrdiff_t>(r) * count_v].data();
-      const double b = nu[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)];
-      for (int i = 0; i < width; ++i) acc[i] += b * line[i];
-    }
+    plain_u_pass<width>(net, count_v, p, nu[static_cast<std::size_t>(k)], acc);
     for (int s = 0; s <= Q; ++s) {
       for (int c = 0; c < 3; ++c) row[s][3 * k + c] = acc[3 * s + c];
     }
