@@ -12,12 +12,13 @@
 #include "core/sweep/insertion.h"
 #include "core/sweep/pattern.h"
 #include "support/core_meshes.h"
+#include "support/limit_cross_section.h"
 
 namespace linea::sweep {
 namespace {
 
 using test::to_mesh_data;
-using Point2 = std::array<double, 2>;  // (across, up) in a cutting plane
+using namespace test;  // the cross-section measures (support/limit_cross_section.h)
 
 constexpr int nx = 12, ny = 8;  // the plane: row 4 is the directrix, rows 3 and 5 its 1-ring's outer vertices
 constexpr int refinement_level = 4;
@@ -146,107 +147,9 @@ std::map<int32_t, Vec3> moved_ring_vertices(const subdiv::Surface& surface, cons
   return out;
 }
 
-// --- The limit cross-section, measured as test_sweep_limit_cross_section.cpp does.
-
-struct CuttingPlane {
-  Vec3 origin, normal, across, up;
-  double radius;  // only the part of the surface this close to the origin counts
-};
-
-Point2 in_plane(const CuttingPlane& plane, const Vec3& p) {
-  const Vec3 d = curves::sub(p, plane.origin);
-  return {subdiv::dot(d, plane.across), subdiv::dot(d, plane.up)};
-}
-
-// Where the edges of the refined surface's limit points cross the plane, sorted across.
+// The limit cross-section of the surface at refinement_level (support/limit_cross_section.h).
 std::vector<Point2> cross_section(subdiv::Surface surface, const CuttingPlane& plane) {
-  surface.refine(refinement_level);
-  std::vector<double> flat(3 * surface.level_vertex_count(refinement_level));
-  surface.limit_points(refinement_level, flat.data(), nullptr);
-  std::vector<int32_t> sizes(surface.level_face_count(refinement_level)),
-      loops(surface.level_face_vertex_count(refinement_level));
-  surface.level_faces(refinement_level, sizes.data(), loops.data());
-  auto point = [&](int32_t v) { return Vec3{flat[3 * v], flat[3 * v + 1], flat[3 * v + 2]}; };
-  std::vector<Point2> out;
-  std::set<std::pair<int32_t, int32_t>> seen;
-  std::size_t at = 0;
-  for (int32_t size : sizes) {
-    for (int32_t k = 0; k < size; ++k) {
-      const int32_t a = loops[at + k], b = loops[at + (k + 1) % size];
-      if (!seen.insert({std::min(a, b), std::max(a, b)}).second) continue;
-      const Vec3 p = point(a), q = point(b);
-      const double dp = subdiv::dot(curves::sub(p, plane.origin), plane.normal);
-      const double dq = subdiv::dot(curves::sub(q, plane.origin), plane.normal);
-      if ((dp > 0) == (dq > 0) || dp == dq) continue;
-      const Vec3 x = curves::lerp(p, q, dp / (dp - dq));
-      if (curves::distance(x, plane.origin) <= plane.radius) out.push_back(in_plane(plane, x));
-    }
-    at += static_cast<std::size_t>(size);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-// The control vertices in the plane, sorted across: the polygon Catmull-Clark refines into the cross-section.
-std::vector<Point2> control_polygon(const mesh::ControlMesh& mesh, const CuttingPlane& plane) {
-  std::vector<Point2> out;
-  for (int32_t v = 0; v < static_cast<int32_t>(mesh.vertex_count()); ++v) {
-    const Vec3& p = mesh.position(v);
-    if (std::fabs(subdiv::dot(curves::sub(p, plane.origin), plane.normal)) > 1e-9) continue;
-    if (curves::distance(p, plane.origin) <= plane.radius) out.push_back(in_plane(plane, p));
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::vector<Point2> uniform_cubic_bspline(const std::vector<Point2>& control) {
-  std::vector<Point2> out;
-  for (std::size_t i = 0; i + 3 < control.size(); ++i) {
-    for (int s = 0; s <= 200; ++s) {
-      const double t = s / 200.0, u = 1 - t;
-      const double b[4] = {u * u * u / 6, (3 * t * t * t - 6 * t * t + 4) / 6,
-                           (-3 * t * t * t + 3 * t * t + 3 * t + 1) / 6, t * t * t / 6};
-      Point2 p{0, 0};
-      for (int k = 0; k < 4; ++k)
-        for (int c = 0; c < 2; ++c) p[c] += b[k] * control[i + k][c];
-      out.push_back(p);
-    }
-  }
-  return out;
-}
-
-// Up coordinate of a sorted cross-section at `across`, linearly between its points (0 when empty).
-double up_at(const std::vector<Point2>& section, double across) {
-  if (section.empty()) return 0.0;
-  const auto it = std::lower_bound(section.begin(), section.end(), Point2{across, -INFINITY});
-  if (it == section.begin()) return it->at(1);
-  if (it == section.end()) return section.back()[1];
-  const Point2 &a = *(it - 1), &b = *it;
-  return b[0] == a[0] ? a[1] : a[1] + (across - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
-}
-
-// Height: the largest rise over `base` (the plane's cut before the insertion);
-// width: how far across the rise stays at half the height or more.
-struct Measure {
-  double height = 0.0, width = 0.0;
-};
-
-Measure measure(const std::vector<Point2>& section, const std::vector<Point2>& base = {}) {
-  std::vector<Point2> rise;
-  for (const auto& p : section) rise.push_back({p[0], p[1] - up_at(base, p[0])});
-  double extreme = 0.0;
-  for (const auto& p : rise)
-    if (std::fabs(p[1]) > std::fabs(extreme)) extreme = p[1];
-  const double half = extreme / 2;
-  double left = INFINITY, right = -INFINITY;
-  for (std::size_t i = 0; i + 1 < rise.size(); ++i) {
-    const Point2 &a = rise[i], &b = rise[i + 1];
-    if ((a[1] - half) * (b[1] - half) > 0 || a[1] == b[1]) continue;
-    const double x = a[0] + (half - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-    left = std::min(left, x);
-    right = std::max(right, x);
-  }
-  return {std::fabs(extreme), right - left};
+  return test::cross_section(limit_mesh(surface, refinement_level), plane);
 }
 
 // The limit cross-section is the B-spline of the control polygon in the plane, in height and width.
