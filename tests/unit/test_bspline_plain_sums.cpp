@@ -1,4 +1,4 @@
-// Unit tests of the plain-loop row sums (the AVX build's form): bit for bit the Eigen-array sums, all fixed degrees.
+// Unit tests of the plain-loop evaluation sums (the AVX build's forms): bit for bit their references, all fixed degrees.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -22,6 +22,16 @@ std::uint64_t bits(double x) {
   return b;
 }
 
+// Coordinates of two result tables that differ in any bit.
+template <std::size_t N>
+int differing_bits(const std::array<Vec3, N>& a, const std::array<Vec3, N>& b) {
+  int count = 0;
+  for (std::size_t e = 0; e < N; ++e)
+    for (std::size_t c = 0; c < 3; ++c)
+      if (bits(a[e][c]) != bits(b[e][c])) ++count;
+  return count;
+}
+
 // Clamped knots of `spans` spans of uneven widths on [0, 1].
 std::vector<double> knots(int degree, int spans, std::mt19937& rng) {
   std::uniform_real_distribution<double> gap(0.3, 1.7);
@@ -35,10 +45,41 @@ std::vector<double> knots(int degree, int spans, std::mt19937& rng) {
   return k;
 }
 
-// The plain and the Eigen-array forms of the sums of every order on a net
-// of mixed magnitudes (so that any change of order shows in the last bits);
-// returns how many coordinates differ.
-template <int Order, int P, int Q>
+// The plain and the Eigen-array forms of polynomial_sums and of u_sums.
+struct PlainAgainstEigen {
+  template <int Order, int P, int Q>
+  static int differing_at(const Vec3* corner, int count_v, const KnotVector::LowOrderBasis& nu,
+                          const KnotVector::LowOrderBasis& nv) {
+    std::array<Vec3, (Order + 1) * (Order + 1)> plain{}, eigen{};
+    detail::polynomial_sums<Order, P, Q, true>(corner, count_v, P, Q, nu, nv, plain.data());
+    detail::polynomial_sums<Order, P, Q, false>(corner, count_v, P, Q, nu, nv, eigen.data());
+    int count = differing_bits(plain, eigen);
+    detail::RowTable row_plain{}, row_eigen{};
+    detail::u_sums<Order, P, Q, true>(corner, count_v, P, Q, nu, row_plain);
+    detail::u_sums<Order, P, Q, false>(corner, count_v, P, Q, nu, row_eigen);
+    if (std::memcmp(&row_plain, &row_eigen, sizeof row_plain) != 0) ++count;
+    return count;
+  }
+};
+
+// polynomial_sums_by_column against the two passes it replaces (the plain u_sums, then v_sums).
+struct ByColumnAgainstTwoPasses {
+  template <int Order, int P, int Q>
+  static int differing_at(const Vec3* corner, int count_v, const KnotVector::LowOrderBasis& nu,
+                          const KnotVector::LowOrderBasis& nv) {
+    std::array<Vec3, (Order + 1) * (Order + 1)> by_column{}, two_passes{};
+    detail::polynomial_sums_by_column<Order, P, Q>(corner, count_v, P, nu, nv, by_column.data());
+    detail::RowTable row{};
+    detail::u_sums<Order, P, Q, true>(corner, count_v, P, Q, nu, row);
+    detail::v_sums<Order, Q>(row, Q, nv, two_passes.data());
+    return differing_bits(by_column, two_passes);
+  }
+};
+
+// Two forms of the sums of order `Order` compared by `Forms` at random
+// points of a net of mixed magnitudes (so that any change of order shows in
+// the last bits), span ends included; returns how many coordinates differ.
+template <typename Forms, int Order, int P, int Q>
 int differing(std::mt19937& rng) {
   const KnotVector ku(P, knots(P, P + 3, rng)), kv(Q, knots(Q, Q + 4, rng));
   const int count_v = kv.control_count();
@@ -53,39 +94,37 @@ int differing(std::mt19937& rng) {
     ku.low_order_derivatives(su, u, Order, nu);
     kv.low_order_derivatives(sv, v, Order, nv);
     const Vec3* corner = net.data() + (su - P) * count_v + (sv - Q);
-    std::array<Vec3, (Order + 1) * (Order + 1)> plain{}, eigen{};
-    detail::polynomial_sums<Order, P, Q, true>(corner, count_v, P, Q, nu, nv, plain.data());
-    detail::polynomial_sums<Order, P, Q, false>(corner, count_v, P, Q, nu, nv, eigen.data());
-    for (std::size_t e = 0; e < plain.size(); ++e)
-      for (int a = 0; a < 3; ++a)
-        if (bits(plain[e][static_cast<std::size_t>(a)]) != bits(eigen[e][static_cast<std::size_t>(a)]))
-          ++count;
-    detail::RowTable row_plain{}, row_eigen{};
-    detail::u_sums<Order, P, Q, true>(corner, count_v, P, Q, nu, row_plain);
-    detail::u_sums<Order, P, Q, false>(corner, count_v, P, Q, nu, row_eigen);
-    if (std::memcmp(&row_plain, &row_eigen, sizeof row_plain) != 0) ++count;
+    count += Forms::template differing_at<Order, P, Q>(corner, count_v, nu, nv);
   }
   return count;
 }
 
-template <int Order, int P>
+template <typename Forms, int Order, int P>
 int differing_all_q(std::mt19937& rng) {
-  return differing<Order, P, 1>(rng) + differing<Order, P, 2>(rng) + differing<Order, P, 3>(rng) +
-         differing<Order, P, 4>(rng) + differing<Order, P, 5>(rng);
+  return differing<Forms, Order, P, 1>(rng) + differing<Forms, Order, P, 2>(rng) +
+         differing<Forms, Order, P, 3>(rng) + differing<Forms, Order, P, 4>(rng) +
+         differing<Forms, Order, P, 5>(rng);
 }
 
-template <int Order>
+template <typename Forms, int Order>
 int differing_all(std::mt19937& rng) {
-  return differing_all_q<Order, 1>(rng) + differing_all_q<Order, 2>(rng) +
-         differing_all_q<Order, 3>(rng) + differing_all_q<Order, 4>(rng) +
-         differing_all_q<Order, 5>(rng);
+  return differing_all_q<Forms, Order, 1>(rng) + differing_all_q<Forms, Order, 2>(rng) +
+         differing_all_q<Forms, Order, 3>(rng) + differing_all_q<Forms, Order, 4>(rng) +
+         differing_all_q<Forms, Order, 5>(rng);
 }
 
 TEST(PlainRowSums, EqualTheEigenArraySumsBitForBit) {
   std::mt19937 rng(71);
-  EXPECT_EQ(differing_all<0>(rng), 0);
-  EXPECT_EQ(differing_all<1>(rng), 0);
-  EXPECT_EQ(differing_all<2>(rng), 0);
+  EXPECT_EQ((differing_all<PlainAgainstEigen, 0>(rng)), 0);
+  EXPECT_EQ((differing_all<PlainAgainstEigen, 1>(rng)), 0);
+  EXPECT_EQ((differing_all<PlainAgainstEigen, 2>(rng)), 0);
+}
+
+TEST(ColumnSums, EqualTheTwoPassSumsBitForBit) {
+  std::mt19937 rng(73);
+  EXPECT_EQ((differing_all<ByColumnAgainstTwoPasses, 0>(rng)), 0);
+  EXPECT_EQ((differing_all<ByColumnAgainstTwoPasses, 1>(rng)), 0);
+  EXPECT_EQ((differing_all<ByColumnAgainstTwoPasses, 2>(rng)), 0);
 }
 
 }  // namespace
