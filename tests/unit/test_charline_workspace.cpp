@@ -93,15 +93,15 @@ TEST(CharlineWorkspace, AHeldSlotIsNotLentTwiceAndKeepsItsContent) {
     ScratchSlot::Lease first(surface.scratch_slot());
     ASSERT_TRUE(first.held());
     content = &first.content<charline::Workspace>();
-    content->fdm.gram.at_least(5)[4] = 1.0;
+    content->fdm.right_sides.at_least(5)[4] = 1.0;
     const ScratchSlot::Lease second(copy.scratch_slot());
     EXPECT_FALSE(second.held());  // a call meanwhile runs with buffers of its own
   }
   ScratchSlot::Lease again(copy.scratch_slot());
   ASSERT_TRUE(again.held());
   EXPECT_EQ(&again.content<charline::Workspace>(), content);
-  EXPECT_EQ(again.content<charline::Workspace>().fdm.gram.size(), 5u);
-  EXPECT_EQ(again.content<charline::Workspace>().fdm.gram.data()[4], 1.0);
+  EXPECT_EQ(again.content<charline::Workspace>().fdm.right_sides.size(), 5u);
+  EXPECT_EQ(again.content<charline::Workspace>().fdm.right_sides.data()[4], 1.0);
   // A call while the slot is held elsewhere still solves, with its own buffers.
   const charline::CharacterLineResult r = charline::apply_character_line(
       linea::test::flat_patch(16, 3), ridge(0.05));

@@ -56,7 +56,7 @@ Workspace dirty_workspace(std::size_t size) {
   Workspace w;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (Workspace::Buffer* b :
-       {&w.responses, &w.responses_gram, &w.right_sides, &w.gram, &w.pack_lhs, &w.pack_rhs})
+       {&w.responses, &w.responses_gram, &w.right_sides, &w.pack_lhs, &w.pack_rhs})
     std::fill_n(b->at_least(size), size, nan);
   w.sweep.assign(size, nan);
   return w;

@@ -94,24 +94,49 @@ struct Dependency {
   fail(text);
 }
 
-// The connected groups of rows of a symmetric matrix (rows r, s joined
-// when entry (r, s) is not zero), each in ascending order.
-std::vector<std::vector<Eigen::Index>> coupled_blocks(const Eigen::Ref<const Eigen::MatrixXd>& gram) {
-  const Eigen::Index n = gram.rows();
-  std::vector<Eigen::Index> group(static_cast<std::size_t>(n), -1);
+// Whether every Gram entry of the responses the rows use is finite: then
+// rows with orthogonal directions give an exact zero entry without reading it.
+bool finite_responses_gram(const RowGram& gram) {
+  std::vector<int> used(gram.column);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (const int j : used) {
+    for (const int i : used) {
+      if (!std::isfinite(gram.responses_gram[i + j * gram.stride])) return false;
+    }
+  }
+  return true;
+}
+
+// The connected groups of rows of the Gram matrix (rows r, s joined when
+// entry (r, s) is not zero), each in ascending order. Each row is compared
+// with the rows not yet grouped only.
+std::vector<std::vector<Eigen::Index>> coupled_blocks(const RowGram& gram) {
+  const Eigen::Index n = gram.size();
+  const bool finite = finite_responses_gram(gram);
+  std::vector<Eigen::Index> ungrouped(static_cast<std::size_t>(n));
+  for (Eigen::Index r = 0; r < n; ++r) ungrouped[static_cast<std::size_t>(r)] = r;
   std::vector<std::vector<Eigen::Index>> blocks;
-  for (Eigen::Index start = 0; start < n; ++start) {
-    if (group[static_cast<std::size_t>(start)] >= 0) continue;
-    const Eigen::Index id = static_cast<Eigen::Index>(blocks.size());
-    std::vector<Eigen::Index> rows{start};
-    group[static_cast<std::size_t>(start)] = id;
+  std::size_t first = 0;  // ungrouped[first..] are not grouped yet, in ascending order
+  while (first < ungrouped.size()) {
+    std::vector<Eigen::Index> rows{ungrouped[first++]};
     for (std::size_t next = 0; next < rows.size(); ++next) {
-      for (Eigen::Index s = 0; s < n; ++s) {
-        if (group[static_cast<std::size_t>(s)] < 0 && gram(rows[next], s) != 0.0) {
-          group[static_cast<std::size_t>(s)] = id;
+      const Eigen::Index r = rows[next];
+      // Keep the rows it does not reach, in their order.
+      std::size_t kept = first;
+      for (std::size_t i = first; i < ungrouped.size(); ++i) {
+        const Eigen::Index s = ungrouped[i];
+        // The entry's own direction product (the larger row first): zero,
+        // with a finite Gram entry, is a zero entry.
+        const double d = r > s ? gram.directions.row(r).dot(gram.directions.row(s))
+                               : gram.directions.row(s).dot(gram.directions.row(r));
+        if (!(d == 0.0 && finite) && gram(r, s) != 0.0) {
           rows.push_back(s);
+        } else {
+          ungrouped[kept++] = s;
         }
       }
+      ungrouped.resize(kept);
     }
     std::sort(rows.begin(), rows.end());
     blocks.push_back(std::move(rows));
@@ -174,14 +199,15 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
 }
 
 std::optional<Eigen::VectorXd> well_conditioned_multipliers(
-    const Eigen::Ref<const Eigen::MatrixXd>& gram, const Eigen::VectorXd& g,
+    const RowGram& gram, const Eigen::VectorXd& g,
     const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram,
     double residual_target) {
   const Eigen::Index n_g = g.size();
   if (n_g == 0) return Eigen::VectorXd(0);
   // The row norms of J are the square roots of the Gram diagonal; a zero
   // (or round-off) row is minimum_norm_step's to name.
-  const Eigen::VectorXd norms = gram.diagonal().cwiseMax(0.0).cwiseSqrt();
+  Eigen::VectorXd norms(n_g);
+  for (Eigen::Index r = 0; r < n_g; ++r) norms(r) = std::sqrt(std::max(gram(r, r), 0.0));
   const double max_norm = norms.maxCoeff();
   if (!(max_norm > 0.0) || !std::isfinite(max_norm)) return std::nullopt;
   for (Eigen::Index row = 0; row < n_g; ++row) {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/fdm/constraints.h"
+#include "core/fdm/row_gram.h"
 
 namespace linea::fdm {
 
@@ -41,7 +42,8 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
                                   const ConstraintSet& constraints, Eigen::Index unknowns,
                                   double rank_tolerance, double residual_tolerance);
 
-// The same step from the Gram matrix J Jᵀ (nG x nG) when that is safe: the
+// The same step from the Gram matrix J Jᵀ (nG x nG, formed by blocks from
+// `gram`'s entries) when that is safe: the
 // multipliers μ with ΔF = −Jᵀ μ, i.e. (J Jᵀ) μ = G. The Gram matrix is
 // scaled to a unit diagonal (the same row scaling as above), split into the
 // blocks of rows that couple (position rows x, y, z do not) and each block
@@ -60,7 +62,7 @@ Eigen::VectorXd minimum_norm_step(const Eigen::MatrixXd& jt, const Eigen::Vector
 // with the rank-revealing QR (and its messages).
 inline constexpr double gram_rcond_floor = 1e-10;
 std::optional<Eigen::VectorXd> well_conditioned_multipliers(
-    const Eigen::Ref<const Eigen::MatrixXd>& gram, const Eigen::VectorXd& g,
+    const RowGram& gram, const Eigen::VectorXd& g,
     const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& apply_gram,
     double residual_target = 0.0);
 

@@ -49,9 +49,10 @@ class Responses {
   Eigen::Map<const Eigen::MatrixXd> all() const {
     return {workspace_->responses.data(), nl_, count_};
   }
-  double gram(int i, int j) const {
-    return workspace_->responses_gram.data()[i + j * capacity_];
-  }
+  double gram(int i, int j) const { return gram_data()[i + j * gram_stride()]; }
+  // The Gram matrix's storage, column-major, with its leading dimension.
+  const double* gram_data() const { return workspace_->responses_gram.data(); }
+  Eigen::Index gram_stride() const { return capacity_; }
   // all() * lambda for a size() x 3 lambda (nl x 3): the same sums as
   // Eigen's product, without its packing of all() on every call.
   Eigen::MatrixXd times(const Eigen::MatrixX3d& lambda) const;

@@ -110,16 +110,7 @@ Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Respo
     kept[static_cast<std::size_t>(r)] =
         columns[static_cast<std::size_t>(lin.weight_of_row[static_cast<std::size_t>(r)])];
   }
-  Eigen::Map<Eigen::MatrixXd> gram(
-      workspace.gram.at_least(static_cast<std::size_t>(n_g * n_g)), n_g, n_g);
-  for (Eigen::Index s = 0; s < n_g; ++s) {
-    for (Eigen::Index r = s; r < n_g; ++r) {
-      gram(r, s) = lin.directions.row(r).dot(lin.directions.row(s)) *
-                   responses.gram(kept[static_cast<std::size_t>(r)],
-                                  kept[static_cast<std::size_t>(s)]);
-      gram(s, r) = gram(r, s);
-    }
-  }
+  const RowGram gram{lin.directions, kept, responses.gram_data(), responses.gram_stride()};
   // Jᵀ μ = Y Λ(μ), nl x 3, with Y all kept responses and Λ's row k the sum
   // of d_r μ_r over the rows r whose column is kept column k: one dense
   // product instead of one outer product per column (a column no row uses
