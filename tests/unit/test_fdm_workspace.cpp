@@ -56,7 +56,7 @@ Workspace dirty_workspace(std::size_t size) {
   Workspace w;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (Workspace::Buffer* b :
-       {&w.responses, &w.responses_gram, &w.right_sides, &w.pack_lhs, &w.pack_rhs})
+       {&w.responses, &w.responses_gram, &w.right_sides})
     std::fill_n(b->at_least(size), size, nan);
   w.sweep.assign(size, nan);
   return w;
@@ -77,26 +77,27 @@ Eigen::SparseMatrix<double> weights(int nodes, int columns, unsigned seed) {
   return w;
 }
 
-TEST(FdmWorkspace, TransposedProductIsEigensProductBitForBit) {
-  // Depths and widths around Eigen's blocking: below its coefficient-based
-  // threshold, one row, odd sizes, and the 50 x 50 net's 1196 x 97.
+TEST(FdmWorkspace, TransposedProductIsEigensColumnDotsBitForBit) {
+  // One row, odd sizes (the packets' remainders), and the 50 x 50 net's 1196 x 97.
   const std::vector<std::pair<int, int>> sizes = {{5, 3},   {1, 30}, {40, 1},   {17, 9},
                                                   {64, 40}, {301, 57}, {1196, 97}, {2000, 130}};
-  for (const std::size_t dirt : {std::size_t{0}, std::size_t{100}, std::size_t{400000}}) {
-    Workspace w = dirty_workspace(dirt);
-    for (const auto& [depth, width] : sizes) {
-      const Eigen::MatrixXd y = random_matrix(depth, width, 3u + unsigned(depth));
-      const Eigen::MatrixXd f = random_matrix(depth, 3, 5u + unsigned(width));
-      const Eigen::Map<const Eigen::MatrixXd> ym(y.data(), depth, width);
-      const Eigen::MatrixX3d want = y.transpose() * f;
-      EXPECT_EQ(differing(linea::fdm::transposed_product(ym, f, w), want), 0)
-          << depth << " x " << width << ", workspace of " << dirt;
-    }
+  for (const auto& [depth, width] : sizes) {
+    const Eigen::MatrixXd y = random_matrix(depth, width, 3u + unsigned(depth));
+    const Eigen::MatrixXd f = random_matrix(depth, 3, 5u + unsigned(width));
+    const Eigen::Map<const Eigen::MatrixXd> ym(y.data(), depth, width);
+    Eigen::MatrixX3d want(width, 3);
+    for (int j = 0; j < width; ++j)
+      for (int c = 0; c < 3; ++c) want(j, c) = y.col(j).dot(f.col(c));
+    const Eigen::MatrixX3d got = linea::fdm::transposed_product(ym, f);
+    EXPECT_EQ(differing(got, want), 0) << depth << " x " << width;
+    // And the product itself, to round-off.
+    EXPECT_LT((got - Eigen::MatrixX3d(y.transpose() * f)).cwiseAbs().maxCoeff(),
+              1e-13 * std::max(1, depth))
+        << depth << " x " << width;
   }
-  Workspace w;
   const Eigen::MatrixXd y = random_matrix(10, 4, 1);
   EXPECT_THROW(linea::fdm::transposed_product(Eigen::Map<const Eigen::MatrixXd>(y.data(), 10, 4),
-                                              random_matrix(9, 3, 2), w),
+                                              random_matrix(9, 3, 2)),
                linea::Error);
 }
 

@@ -102,7 +102,7 @@ Eigen::MatrixXd expand_step(const CompressedJacobian& jac, const Eigen::VectorXd
 // ΔF = −Y Λ where Λ(w, c) = Σ over the rows r with w_r = w of d_r[c] μ_r.
 // Empty when well_conditioned_multipliers declines.
 Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Responses& responses,
-                          double residual_target, Workspace& workspace) {
+                          double residual_target) {
   const std::vector<int> columns = responses.columns_for(eq, lin.weights);
   const Eigen::Index n_g = lin.residuals.size();
   std::vector<int> kept(static_cast<std::size_t>(n_g));
@@ -134,7 +134,7 @@ Eigen::MatrixXd gram_step(const Equilibrium& eq, const Linearisation& lin, Respo
     last_mu = mu;
     last_forces = forces_of(mu);
     const Eigen::MatrixXd& f = last_forces;
-    const Eigen::MatrixX3d projected = transposed_product(y, f, workspace);
+    const Eigen::MatrixX3d projected = transposed_product(y, f);
     Eigen::VectorXd out(n_g);
     for (Eigen::Index r = 0; r < n_g; ++r)
       out(r) = lin.directions.row(r).dot(projected.row(kept[static_cast<std::size_t>(r)]));
@@ -190,7 +190,7 @@ SolveResult solve(const Equilibrium& equilibrium, const bspline::BSplineSurface&
     check_not_over_constrained(lin.residuals.size(), unknowns, constraints);
     // The step's own linearised residual need not be smaller than a
     // hundredth of the tolerance the solve stops at.
-    Eigen::MatrixXd df = gram_step(equilibrium, lin, responses, 1e-2 * result.tolerance, workspace);
+    Eigen::MatrixXd df = gram_step(equilibrium, lin, responses, 1e-2 * result.tolerance);
     if (df.size() == 0) {
       // Not clearly well conditioned: the rank-revealing route, which also
       // names dependent or unreachable constraints.

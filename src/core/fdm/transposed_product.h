@@ -1,20 +1,16 @@
-// transposed_product(): Yᵀ F by Eigen's own matrix-product kernel, with its packing buffers kept in a Workspace.
+// transposed_product(): Yᵀ F for a tall Y and three columns F, read without packing Y.
 #pragma once
 
 #include <Eigen/Core>
 
-#include "core/fdm/workspace.h"
-
 namespace linea::fdm {
 
-// y.transpose() * f for y nl x m and f nl x 3, the same value bit for bit:
-// the very product Eigen evaluates (its blocking sizes, packing and kernel),
-// except that the two panels it packs the operands into, about m x nl
-// doubles, are `workspace`'s pack_lhs / pack_rhs buffers instead of memory
-// allocated and freed on every product. Products Eigen does not evaluate by
-// its blocked kernel (m = 1, or so small that it sums coefficient by
-// coefficient) are left to Eigen as they are.
+// y.transpose() * f for y nl x m and f nl x 3: entry (j, c) is the bits of
+// Eigen's y.col(j).dot(f.col(c)) (fdm/column_dots.h). Eigen's own product
+// would pack all of y, about m x nl doubles, into a panel first on every
+// call, which costs more than the sums themselves for three columns.
+// Errors: Error(invalid_argument) "f: ..." when f is not nl x 3.
 Eigen::MatrixX3d transposed_product(const Eigen::Map<const Eigen::MatrixXd>& y,
-                                    const Eigen::MatrixXd& f, Workspace& workspace);
+                                    const Eigen::MatrixXd& f);
 
 }  // namespace linea::fdm

@@ -57,8 +57,6 @@ class Workspace {
   Buffer responses;       // Responses: nl x capacity kept solves
   Buffer responses_gram;  // Responses: their capacity x capacity Gram matrix
   Buffer right_sides;     // Responses: the nl x k right-hand sides of one batch of solves
-  Buffer pack_lhs;        // a matrix product's packed panels
-  Buffer pack_rhs;
   std::vector<double> sweep;  // solve_in_sweeps: the permuted block of one sweep
 };
 
