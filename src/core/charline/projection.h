@@ -56,6 +56,11 @@ class ProjectionSeeds {
 // knots (another control net, e.g. the next adaptive step) that starts
 // where an earlier one ended can take them instead of computing them again.
 struct PointBases {
+  // A new one holds no bases yet (parameters NaN) and its tables are left
+  // as they are: a slot is filled by the bases it receives, so making one
+  // (one per measured sample) costs no pass over its 480 bytes of tables,
+  // which value-initialisation would zero.
+  PointBases() {}
   bspline::BSplineSurface::Basis u;
   bspline::BSplineSurface::Basis v;
 };
