@@ -57,8 +57,8 @@ int compare_basis(std::mt19937& rng) {
     for (int order = 0; order <= 2; ++order) {
       KnotVector::LowOrderBasis fixed{};
       KnotVector::LowOrderBasis general{};
-      detail::low_order_basis<P>(k.knots().data(), span, P, t, order, fixed);
-      detail::low_order_basis<0>(k.knots().data(), span, P, t, order, general);
+      detail::low_order_basis<P>(k.knots().data(), k.reciprocals(span), span, P, t, order, fixed);
+      detail::low_order_basis<0>(k.knots().data(), k.reciprocals(span), span, P, t, order, general);
       for (int row = 0; row <= order; ++row) {
         for (int j = 0; j <= P; ++j) {
           EXPECT_TRUE(same_bits(fixed[static_cast<std::size_t>(row)][static_cast<std::size_t>(j)],
@@ -80,8 +80,8 @@ int compare_basis(std::mt19937& rng) {
     }
     std::array<double, max_degree + 1> fixed{};
     std::array<double, max_degree + 1> general{};
-    detail::basis_functions_in_place<P>(k.knots().data(), span, P, t, fixed.data());
-    detail::basis_functions_in_place<0>(k.knots().data(), span, P, t, general.data());
+    detail::basis_functions_in_place<P>(k.knots().data(), k.reciprocals(span), span, P, t, fixed.data());
+    detail::basis_functions_in_place<0>(k.knots().data(), k.reciprocals(span), span, P, t, general.data());
     for (int j = 0; j <= P; ++j) EXPECT_TRUE(same_bits(fixed[static_cast<std::size_t>(j)], general[static_cast<std::size_t>(j)]));
   }
   return compared;
@@ -119,8 +119,8 @@ int compare_sums(std::mt19937& rng) {
     const double v = trial == 0 ? 1.0 : trial == 1 ? 0.0 : any(rng);
     const int su = ku.find_span(u), sv = kv.find_span(v);
     KnotVector::LowOrderBasis nu{}, nv{};
-    detail::low_order_basis<0>(ku.knots().data(), su, P, u, Order, nu);
-    detail::low_order_basis<0>(kv.knots().data(), sv, Q, v, Order, nv);
+    detail::low_order_basis<0>(ku.knots().data(), ku.reciprocals(su), su, P, u, Order, nu);
+    detail::low_order_basis<0>(kv.knots().data(), kv.reciprocals(sv), sv, Q, v, Order, nv);
     const Vec3* corner = net.data() + (su - P) * count_v + (sv - Q);
     constexpr int size = (Order + 1) * (Order + 1);
     std::array<Vec3, size> fixed{}, general{};
@@ -177,8 +177,8 @@ TEST(FixedDegreeKernels, SurfaceEvaluationRoutesToTheSameSums) {
       const double u = any(rng), v = any(rng);
       const int su = ku.find_span(u), sv = kv.find_span(v);
       KnotVector::LowOrderBasis nu{}, nv{};
-      detail::low_order_basis<0>(ku.knots().data(), su, p, u, 2, nu);
-      detail::low_order_basis<0>(kv.knots().data(), sv, q, v, 2, nv);
+      detail::low_order_basis<0>(ku.knots().data(), ku.reciprocals(su), su, p, u, 2, nu);
+      detail::low_order_basis<0>(kv.knots().data(), kv.reciprocals(sv), sv, q, v, 2, nv);
       std::array<Vec3, 9> want{};
       detail::polynomial_sums<2, 0, 0>(s.control_points().data() + s.index(su - p, sv - q),
                                        s.count_v(), p, q, nu, nv, want.data());
@@ -212,7 +212,7 @@ int compare_derivative_sums(std::mt19937& rng) {
   for (int trial = 0; trial < 25; ++trial) {
     const double v = trial == 0 ? 0.0 : trial == 1 ? 1.0 : std::uniform_real_distribution<double>(0.0, 1.0)(rng);
     KnotVector::LowOrderBasis nv{};
-    detail::low_order_basis<0>(kv.knots().data(), kv.find_span(v), Q, v, 2, nv);
+    detail::low_order_basis<0>(kv.knots().data(), kv.reciprocals(kv.find_span(v)), kv.find_span(v), Q, v, 2, nv);
     detail::RowTable row{};
     for (auto& order : row) {
       for (auto& point : order) {

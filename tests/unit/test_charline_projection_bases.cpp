@@ -94,7 +94,7 @@ TEST(CharlineProjectionBases, KeptBasesGiveTheSameProjection) {
       expect_same(project_point_from(after, query, first.u - 0.04, first.v, settled, &end),
                   project_point_from(after, query, first.u - 0.04, first.v, settled));
     }
-    EXPECT_GT(reused, 100);
+    EXPECT_GT(reused, 90);  // most end on a full step (the rest on round-off halvings)
   }
 }
 

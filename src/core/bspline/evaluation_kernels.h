@@ -39,11 +39,19 @@ inline void with_degree(int degree, F&& f) {
   }
 }
 
+// A span's knot-difference reciprocals (KnotVector::reciprocals): level j's
+// entries start at level_offset(j), and its entry r (r < j) is
+// 1 / (u_{s+r+1} - u_{s+1-j+r}), the divisor of A2.2's quotient r at degree
+// j. They depend on the knots alone, so the basis algorithms multiply by
+// them instead of dividing by a difference formed at every t: the
+// divisions' latency was most of a basis's cost (measured).
+constexpr int level_offset(int j) { return j * (j - 1) / 2; }
+
 // A2.2 in place: the p + 1 basis functions of degree p that are non-zero at
-// t in `span`, into n[0..p].
+// t in `span`, into n[0..p]; `reciprocals` are the span's.
 template <int P>
-inline void basis_functions_in_place(const double* knots, int span, int p_runtime, double t,
-                                     double* n) {
+inline void basis_functions_in_place(const double* knots, const double* reciprocals, int span,
+                                     int p_runtime, double t, double* n) {
   const int p = degree_of<P>(p_runtime);
   double left[max_degree + 1];
   double right[max_degree + 1];
@@ -51,9 +59,10 @@ inline void basis_functions_in_place(const double* knots, int span, int p_runtim
   for (int j = 1; j <= p; ++j) {
     left[j] = t - knots[span + 1 - j];
     right[j] = knots[span + j] - t;
+    const double* level = reciprocals + level_offset(j);
     double saved = 0.0;
     for (int r = 0; r < j; ++r) {
-      const double temp = n[r] / (right[r + 1] + left[j - r]);
+      const double temp = n[r] * level[r];
       n[r] = saved + right[r + 1] * temp;
       saved = left[j - r] * temp;
     }
@@ -61,11 +70,11 @@ inline void basis_functions_in_place(const double* knots, int span, int p_runtim
   }
 }
 
-// A2.3's triangle: ndu[r][j] (r <= j) the basis functions of degree j and
-// ndu[j][r] (r < j) the knot differences.
+// A2.3's triangle: ndu[r][j] (r <= j) the basis functions of degree j (the
+// same arithmetic as basis_functions_in_place).
 template <int P>
-inline void basis_triangle(const double* knots, int span, int p_runtime, double t,
-                           double (*ndu)[max_degree + 1]) {
+inline void basis_triangle(const double* knots, const double* reciprocals, int span, int p_runtime,
+                           double t, double (*ndu)[max_degree + 1]) {
   const int p = degree_of<P>(p_runtime);
   double left[max_degree + 1];
   double right[max_degree + 1];
@@ -73,10 +82,10 @@ inline void basis_triangle(const double* knots, int span, int p_runtime, double 
   for (int j = 1; j <= p; ++j) {
     left[j] = t - knots[span + 1 - j];
     right[j] = knots[span + j] - t;
+    const double* level = reciprocals + level_offset(j);
     double saved = 0.0;
     for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
+      const double temp = ndu[r][j - 1] * level[r];
       ndu[r][j] = saved + right[r + 1] * temp;
       saved = left[j - r] * temp;
     }
@@ -85,10 +94,10 @@ inline void basis_triangle(const double* knots, int span, int p_runtime, double 
 }
 
 // KnotVector::low_order_derivatives (see there) on the knots of a degree-p
-// vector.
+// vector and the span's reciprocals.
 template <int P>
-inline void low_order_basis(const double* knots, int span, int p_runtime, double t, int order,
-                            KnotVector::LowOrderBasis& ders) {
+inline void low_order_basis(const double* knots, const double* reciprocals, int span,
+                            int p_runtime, double t, int order, KnotVector::LowOrderBasis& ders) {
   const int p = degree_of<P>(p_runtime);
   const int asked = std::clamp(order, 0, 2);
   const int top = std::min(asked, p);
@@ -96,20 +105,23 @@ inline void low_order_basis(const double* knots, int span, int p_runtime, double
   constexpr int size = max_degree + 1;
   if (top == 0) {
     // A2.2 in place, as basis_function_derivatives does for order 0.
-    basis_functions_in_place<P>(knots, span, p, t, ders[0].data());
+    basis_functions_in_place<P>(knots, reciprocals, span, p, t, ders[0].data());
     return;
   }
   // The triangle of basis_function_derivatives: the functions of degrees
-  // p - 2, p - 1 and p (upper part) and the knot differences (lower part).
+  // p - 2, p - 1 and p.
   double ndu[size][size];
-  basis_triangle<P>(knots, span, p, t, ndu);
+  basis_triangle<P>(knots, reciprocals, span, p, t, ndu);
   for (int r = 0; r <= p; ++r) ders[0][static_cast<std::size_t>(r)] = ndu[r][p];
   // A2.3's loop for k = 1 and 2 written out: its coefficients a_{k,j} are
   // a_{1,0} = 1 / (u_{i+p} - u_i) and a_{1,1} = -1 / (u_{i+p+1} - u_{i+1})
   // (i = span - p + r), present where the function of degree p - 1 they
   // weigh can be non-zero, and a_{2,j} their differences over the knot
-  // differences of degree p - 1. The same operations in the same order as
-  // the general loop (including d = 0 + ... where it adds to zero).
+  // differences of degree p - 1: reciprocals of levels p and p - 1. The
+  // same operations in the same order as the general loop (including
+  // d = 0 + ... where it adds to zero, and 1 * x where it starts from 1).
+  const double* level_p = reciprocals + level_offset(p);
+  const double* level_q = reciprocals + level_offset(p - 1);
   const double first = p;
   const double second = first * (p - 1);
   for (int r = 0; r <= p; ++r) {
@@ -117,19 +129,19 @@ inline void low_order_basis(const double* knots, int span, int p_runtime, double
     double a11 = 0.0;
     double d = 0.0;
     if (r >= 1) {
-      a10 = 1.0 / ndu[p][r - 1];
+      a10 = 1.0 * level_p[r - 1];
       d = a10 * ndu[r - 1][p - 1];
     }
     if (r <= p - 1) {
-      a11 = -1.0 / ndu[p][r];
+      a11 = -1.0 * level_p[r];
       d += a11 * ndu[r][p - 1];
     }
     ders[1][static_cast<std::size_t>(r)] = d * first;
     if (top < 2) continue;
     d = 0.0;
-    if (r >= 2) d = (a10 / ndu[p - 1][r - 2]) * ndu[r - 2][p - 2];
-    if (r >= 1 && r <= p - 1) d += ((a11 - a10) / ndu[p - 1][r - 1]) * ndu[r - 1][p - 2];
-    if (r <= p - 2) d += (-a11 / ndu[p - 1][r]) * ndu[r][p - 2];
+    if (r >= 2) d = (a10 * level_q[r - 2]) * ndu[r - 2][p - 2];
+    if (r >= 1 && r <= p - 1) d += ((a11 - a10) * level_q[r - 1]) * ndu[r - 1][p - 2];
+    if (r <= p - 2) d += (-a11 * level_q[r]) * ndu[r][p - 2];
     ders[2][static_cast<std::size_t>(r)] = d * second;
   }
 }

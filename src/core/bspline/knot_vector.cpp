@@ -74,6 +74,27 @@ void validate(int degree, const std::vector<double>& knots, const std::string& n
 KnotVector::KnotVector(int degree, std::vector<double> knots, const std::string& name)
     : degree_(degree), knots_(std::move(knots)) {
   validate(degree_, knots_, name);
+  // Every span's reciprocals, level by level (detail::level_offset). An
+  // empty span (a repeated knot) is never evaluated; its entries may be
+  // infinite.
+  const int p = degree_;
+  const std::size_t per_span = static_cast<std::size_t>(detail::level_offset(p + 1));
+  reciprocals_.resize(static_cast<std::size_t>(control_count() - p) * per_span);
+  for (int span = p; span < control_count(); ++span) {
+    double* out = reciprocals_.data() + static_cast<std::size_t>(span - p) * per_span;
+    for (int j = 1; j <= p; ++j) {
+      for (int r = 0; r < j; ++r) {
+        const auto high = static_cast<std::size_t>(span + r + 1);
+        const auto low = static_cast<std::size_t>(span + 1 - j + r);
+        out[detail::level_offset(j) + r] = 1.0 / (knots_[high] - knots_[low]);
+      }
+    }
+  }
+}
+
+const double* KnotVector::reciprocals(int span) const {
+  return reciprocals_.data() +
+         static_cast<std::size_t>(span - degree_) * static_cast<std::size_t>(detail::level_offset(degree_ + 1));
 }
 
 KnotVector KnotVector::clamped_uniform(int degree, int control_count, double start, double end,
@@ -137,7 +158,7 @@ int KnotVector::find_span(double t, int hint, const char* parameter) const {
 std::vector<double> KnotVector::basis_functions(int span, double t) const {
   const int p = degree_;
   std::vector<double> n(static_cast<std::size_t>(p + 1), 0.0);
-  detail::basis_functions_in_place<0>(knots_.data(), span, p, t, n.data());
+  detail::basis_functions_in_place<0>(knots_.data(), reciprocals(span), span, p, t, n.data());
   return n;
 }
 
@@ -157,13 +178,14 @@ void KnotVector::basis_function_derivatives(int span, double t, int order, Basis
     // The functions alone (A2.2, in place): the same arithmetic as the
     // triangle below, without the table the derivatives need.
     std::array<double, max_degree + 1> n{};
-    detail::basis_functions_in_place<0>(knots_.data(), span, p, t, n.data());
+    detail::basis_functions_in_place<0>(knots_.data(), reciprocals(span), span, p, t, n.data());
     for (int j = 0; j <= p; ++j) ders(0, j) = n[j];
     return;
   }
   constexpr int size = max_degree + 1;
   double ndu[size][size];
-  detail::basis_triangle<0>(knots_.data(), span, p, t, ndu);
+  const double* rec = reciprocals(span);
+  detail::basis_triangle<0>(knots_.data(), rec, span, p, t, ndu);
   for (int j = 0; j <= p; ++j) ders(0, j) = ndu[j][p];
 
   double a[2][size];
@@ -176,17 +198,17 @@ void KnotVector::basis_function_derivatives(int span, double t, int order, Basis
       const int rk = r - k;
       const int pk = p - k;
       if (r >= k) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        a[s2][0] = a[s1][0] * rec[detail::level_offset(pk + 1) + rk];
         d = a[s2][0] * ndu[rk][pk];
       }
       const int j1 = rk >= -1 ? 1 : -rk;
       const int j2 = (r - 1 <= pk) ? k - 1 : p - r;
       for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) * rec[detail::level_offset(pk + 1) + rk + j];
         d += a[s2][j] * ndu[rk + j][pk];
       }
       if (r <= pk) {
-        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+        a[s2][k] = -a[s1][k - 1] * rec[detail::level_offset(pk + 1) + r];
         d += a[s2][k] * ndu[r][pk];
       }
       ders(k, r) = d;
@@ -205,7 +227,8 @@ void KnotVector::low_order_derivatives(int span, double t, int order, LowOrderBa
   // the others through the same code with the degree a variable: the same
   // values either way.
   detail::with_degree(degree_, [&](auto fixed) {
-    detail::low_order_basis<decltype(fixed)::value>(knots_.data(), span, degree_, t, order, ders);
+    detail::low_order_basis<decltype(fixed)::value>(knots_.data(), reciprocals(span), span, degree_,
+                                                    t, order, ders);
   });
 }
 

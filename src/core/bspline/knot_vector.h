@@ -19,7 +19,8 @@ inline constexpr int max_degree = 9;
 // p + 1 knots equal (so the curve interpolates its end control points) and
 // interior knots repeated at most p times (so the spline stays C^0). The
 // parameter domain is [u_p, u_{n+1}] = [u_0, u_m]. Algorithms follow Piegl and
-// Tiller, The NURBS Book, A2.1 to A2.3.
+// Tiller, The NURBS Book, A2.1 to A2.3, except that their divisions by knot
+// differences are multiplications by reciprocals kept for every span.
 class KnotVector {
  public:
   // Validates `knots`; errors are Error(Status::invalid_argument) with
@@ -79,9 +80,14 @@ class KnotVector {
   // the same values bit for bit. `order` is 0, 1 or 2.
   void low_order_derivatives(int span, double t, int order, LowOrderBasis& ders) const;
 
+  // The knot-difference reciprocals of `span` (p <= span <= n) that the
+  // basis algorithms multiply by (detail::level_offset gives each level's).
+  const double* reciprocals(int span) const;
+
  private:
   int degree_;
   std::vector<double> knots_;
+  std::vector<double> reciprocals_;  // level_offset(p + 1) per span p..n
 };
 
 }  // namespace linea::bspline
