@@ -524,14 +524,19 @@ std::optional<double> gaussian_of(const SurfacePoint& s) {
   const Eigen::Vector3d pu = to_eigen(s.du);
   const Eigen::Vector3d pv = to_eigen(s.dv);
   const Eigen::Vector3d cross = pu.cross(pv);
-  const double length = cross.norm();
-  if (degenerate(pu, pv, length)) return std::nullopt;
-  // The same arithmetic as curvature().
-  const Eigen::Vector3d n = cross / length;
-  const double l = to_eigen(s.duu).dot(n);
-  const double m = to_eigen(s.duv).dot(n);
-  const double nn = to_eigen(s.dvv).dot(n);
-  return (l * nn - m * m) / (length * length);
+  const double squared = cross.squaredNorm();
+  // degenerate()'s test on the squares (both sides are >= 0).
+  const double floor = 1e-12 * (pu.squaredNorm() + pv.squaredNorm());
+  if (!(squared > floor * floor)) return std::nullopt;
+  // curvature()'s K = (L N - M^2) / |Pu x Pv|^2 with the second
+  // fundamental form taken on the unnormalised normal Pu x Pv, whose
+  // length then divides out twice: the same value to rounding without the
+  // square root and the normal's divisions (the report samples the whole
+  // deformation area, and these were most of a sample's cost).
+  const double l = to_eigen(s.duu).dot(cross);
+  const double m = to_eigen(s.duv).dot(cross);
+  const double nn = to_eigen(s.dvv).dot(cross);
+  return (l * nn - m * m) / (squared * squared);
 }
 
 }  // namespace

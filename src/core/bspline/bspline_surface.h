@@ -133,7 +133,7 @@ class BSplineSurface {
   // Gaussian, mean and principal curvatures and directions from the first
   // (E, F, G) and second (L, M, N) fundamental forms.
   Curvature curvature(double u, double v) const;
-  // curvature(u, v).gaussian from one evaluation, or nullopt where
+  // curvature(u, v).gaussian (to rounding) from one evaluation, or nullopt where
   // try_normal() is nullopt (a degenerate tangent plane): what a sampled
   // curvature range needs, without the principal directions.
   std::optional<double> try_gaussian(double u, double v) const;
