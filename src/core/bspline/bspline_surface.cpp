@@ -579,6 +579,12 @@ std::optional<double> BSplineSurface::try_gaussian(const Basis& bu, const Basis&
   return gaussian_of(evaluate(bu, bv));
 }
 
+Vec3 BSplineSurface::position(const Basis& bu, const Basis& bv) const {
+  Vec3 p;
+  sum_low_order(bu.span, bu.n, bv.span, bv.n, 0, &p);
+  return p;
+}
+
 BSplineSurface::RowSums BSplineSurface::row_sums(const Basis& bu, int span_v) const {
   if (is_rational()) {
     throw Error(Status::invalid_argument,

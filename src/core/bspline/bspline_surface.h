@@ -160,6 +160,9 @@ class BSplineSurface {
   // the same sums, so the same result bit for bit.
   SurfacePoint evaluate(const Basis& bu, const Basis& bv) const;
   std::optional<double> try_gaussian(const Basis& bu, const Basis& bv) const;
+  // The position of evaluate(bu, bv) alone: the same sums, so the same bits
+  // (and point(u, v)'s).
+  Vec3 position(const Basis& bu, const Basis& bv) const;
 
   // On a polynomial surface the first half of evaluate(bu, bv): the sums
   // over u of the control columns of one v knot span, which every sample

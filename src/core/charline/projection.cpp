@@ -53,14 +53,23 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
   PointBases local[2];
   PointBases* const slots[2] = {end != nullptr ? end : &local[0], &local[1]};
   const PointBases* bases = nullptr;
-  const auto evaluate_into = [&surface, &slots, &bases](double eu, double ev) {
+  const auto bases_into = [&surface, &slots, &bases](double eu, double ev) {
     PointBases* b = bases == slots[0] ? slots[1] : slots[0];
     // Newton's steps are short: the current point's spans are tried first.
     surface.basis_u(eu, b->u, bases != nullptr ? bases->u.span : -1);
     surface.basis_v(ev, b->v, bases != nullptr ? bases->v.span : -1);
     if (SolveFootprint* f = observed_footprint()) f->note_spans(surface, b->u.span, b->v.span);
+    return b;
+  };
+  const auto evaluate_into = [&surface, &bases_into](double eu, double ev) {
+    PointBases* b = bases_into(eu, ev);
     return std::make_pair(surface.evaluate(b->u, b->v), b);
   };
+  // The longest step taken as the last (see below): the step after it
+  // would be about its square times the curvature's scale (in parameters),
+  // so about `settled` where that scale is 1, and the distance it would
+  // change is of the second order in it (flat at the minimum).
+  const double trusted = std::sqrt(settled);
   bspline::SurfacePoint sp;
   if (start != nullptr && start != end && start->u.parameter == u &&
       start->v.parameter == v && fits(start->u, surface.knots_u()) &&
@@ -125,14 +134,23 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
         break;
       }
     }
+    // A step this short is quadratic convergence's last (see `trusted`). It
+    // is taken (if it does not raise the distance) without the derivatives
+    // at its end, which only a next step would read; its bases are still
+    // made, for a caller that keeps them.
+    const bool last = settled > 0.0 && std::abs(step_u) + std::abs(step_v) < trusted * span;
     double scale = 1.0;
     bool moved = false;
+    bool taken_as_last = false;
     for (int halving = 0; halving < 30; ++halving, scale *= 0.5) {
       const double un = std::clamp(u + scale * step_u, u_lo, u_hi);
       const double vn = std::clamp(v + scale * step_v, v_lo, v_hi);
       bspline::SurfacePoint trial;
       const PointBases* trial_bases = nullptr;
-      if (halving == 0) {
+      if (halving == 0 && last) {
+        trial_bases = bases_into(un, vn);
+        trial.position = surface.position(trial_bases->u, trial_bases->v);
+      } else if (halving == 0) {
         std::tie(trial, trial_bases) = evaluate_into(un, vn);
       } else {
         if (SolveFootprint* f = observed_footprint()) f->note_point(surface, un, vn);
@@ -148,13 +166,18 @@ SurfaceProjection project_point_from(const bspline::BSplineSurface& surface, con
         at = trial.position;
         moved = change > 1e-16 * span;
         if (halving == 0) {
-          sp = trial;
+          sp = trial;  // (the position alone when the step was the last)
           bases = trial_bases;
+          taken_as_last = last;
         } else {
           stale = true;
         }
         break;
       }
+    }
+    if (taken_as_last) {
+      converged = true;
+      break;
     }
     if (!moved || std::abs(scale * step_u) + std::abs(scale * step_v) < 1e-15 * span) {
       converged = true;

@@ -72,7 +72,9 @@ struct PointBases {
 // With settled > 0 Newton stops as soon as a step is below settled times the
 // larger domain extent instead of running down to round-off: the distance is
 // then exact to far better than that (it is flat at the minimum), at a
-// fraction of the evaluations; it also stops once the step's predicted
+// fraction of the evaluations; a step below sqrt(settled) times the extent
+// is taken as the last, without the derivatives at its end (the next would
+// be about its square); it also stops once the step's predicted
 // decrease of the squared distance is below the rounding of the squared
 // distance itself (the distance is then settled to the rounding of the
 // coordinates, and trials would only halve against round-off). settled = 0
