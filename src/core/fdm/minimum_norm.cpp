@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <functional>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -95,7 +96,7 @@ struct Dependency {
 }
 
 // Whether every Gram entry of the responses the rows use is finite: then
-// rows with orthogonal directions give an exact zero entry without reading it.
+// rows whose directions share no non-zero coordinate give a zero entry without reading it.
 bool finite_responses_gram(const RowGram& gram) {
   std::vector<int> used(gram.column);
   std::sort(used.begin(), used.end());
@@ -114,6 +115,17 @@ bool finite_responses_gram(const RowGram& gram) {
 std::vector<std::vector<Eigen::Index>> coupled_blocks(const RowGram& gram) {
   const Eigen::Index n = gram.size();
   const bool finite = finite_responses_gram(gram);
+  // Which coordinates of each row's direction are not zero: two rows that
+  // share none have a direction product of zeros only, exactly zero
+  // whatever the order of its sums (the x, y and z rows of position
+  // constraints), so with finite Gram entries their entry is zero.
+  std::vector<unsigned char> support(static_cast<std::size_t>(n));
+  for (Eigen::Index r = 0; r < n; ++r) {
+    unsigned char bits = 0;
+    for (int c = 0; c < 3; ++c)
+      if (gram.directions(r, c) != 0.0) bits |= static_cast<unsigned char>(1u << c);
+    support[static_cast<std::size_t>(r)] = bits;
+  }
   std::vector<Eigen::Index> ungrouped(static_cast<std::size_t>(n));
   for (Eigen::Index r = 0; r < n; ++r) ungrouped[static_cast<std::size_t>(r)] = r;
   std::vector<std::vector<Eigen::Index>> blocks;
@@ -122,15 +134,13 @@ std::vector<std::vector<Eigen::Index>> coupled_blocks(const RowGram& gram) {
     std::vector<Eigen::Index> rows{ungrouped[first++]};
     for (std::size_t next = 0; next < rows.size(); ++next) {
       const Eigen::Index r = rows[next];
+      const unsigned char reach = support[static_cast<std::size_t>(r)];
       // Keep the rows it does not reach, in their order.
       std::size_t kept = first;
       for (std::size_t i = first; i < ungrouped.size(); ++i) {
         const Eigen::Index s = ungrouped[i];
-        // The entry's own direction product (the larger row first): zero,
-        // with a finite Gram entry, is a zero entry.
-        const double d = r > s ? gram.directions.row(r).dot(gram.directions.row(s))
-                               : gram.directions.row(s).dot(gram.directions.row(r));
-        if (!(d == 0.0 && finite) && gram(r, s) != 0.0) {
+        const bool apart = finite && (reach & support[static_cast<std::size_t>(s)]) == 0;
+        if (!apart && gram(r, s) != 0.0) {
           rows.push_back(s);
         } else {
           ungrouped[kept++] = s;
@@ -221,10 +231,43 @@ std::optional<Eigen::VectorXd> well_conditioned_multipliers(
   // the x, y and z rows of position constraints give three equal blocks.
   const std::vector<std::vector<Eigen::Index>> blocks = coupled_blocks(gram);
   std::vector<Eigen::MatrixXd> distinct;  // the scaled matrix of each factor
+  std::vector<std::size_t> source;        // the block each was made from
   std::vector<Eigen::LLT<Eigen::MatrixXd>> factors;
   std::vector<std::size_t> factor_of_block;
   factors.reserve(blocks.size());
-  for (const std::vector<Eigen::Index>& rows : blocks) {
+  // A block whose rows all have one direction, bit for bit, has entries
+  // (d . d) G(c_r, c_s) and norms from the same products: two such blocks
+  // with the same direction product and the same columns in the same
+  // order have the same scaled matrix entry for entry, found without
+  // forming the second (the x, y and z blocks of position constraints).
+  auto one_direction = [&](const std::vector<Eigen::Index>& rows) {
+    for (const Eigen::Index r : rows) {
+      for (int c = 0; c < 3; ++c) {
+        const double a = gram.directions(r, c), b = gram.directions(rows[0], c);
+        if (std::memcmp(&a, &b, sizeof a) != 0) return false;
+      }
+    }
+    return true;
+  };
+  auto same_shape = [&](const std::vector<Eigen::Index>& a, const std::vector<Eigen::Index>& b) {
+    if (a.size() != b.size() || !one_direction(a) || !one_direction(b)) return false;
+    const double da = gram.directions.row(a[0]).dot(gram.directions.row(a[0]));
+    const double db = gram.directions.row(b[0]).dot(gram.directions.row(b[0]));
+    if (std::memcmp(&da, &db, sizeof da) != 0) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (gram.column[static_cast<std::size_t>(a[i])] != gram.column[static_cast<std::size_t>(b[i])])
+        return false;
+    }
+    return true;
+  };
+  for (std::size_t block = 0; block < blocks.size(); ++block) {
+    const std::vector<Eigen::Index>& rows = blocks[block];
+    const auto like = std::find_if(source.begin(), source.end(),
+                                   [&](std::size_t k) { return same_shape(blocks[k], rows); });
+    if (like != source.end()) {
+      factor_of_block.push_back(static_cast<std::size_t>(like - source.begin()));
+      continue;
+    }
     const Eigen::Index n = static_cast<Eigen::Index>(rows.size());
     Eigen::MatrixXd scaled(n, n);
     for (Eigen::Index b = 0; b < n; ++b) {
@@ -240,8 +283,9 @@ std::optional<Eigen::VectorXd> well_conditioned_multipliers(
       continue;
     }
     factor_of_block.push_back(factors.size());
-    distinct.push_back(scaled);
+    source.push_back(block);
     factors.emplace_back(scaled);
+    distinct.push_back(std::move(scaled));
     const Eigen::LLT<Eigen::MatrixXd>& llt = factors.back();
     if (llt.info() != Eigen::Success) return std::nullopt;
     // The pivots are the squares of L's diagonal; a tiny one is a nearly
