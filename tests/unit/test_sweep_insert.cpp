@@ -200,7 +200,7 @@ TEST(SweepInsertion, InsertsIntoASurfaceWithLimitNormals) {
   EXPECT_EQ(result.edit.removed_vertices.size(), 6u);
   EXPECT_EQ(result.edit.added_vertices.size(), 24u);
   EXPECT_GE(result.insert_ms, 0.0);
-  EXPECT_EQ(surface.refined_level(), 0);  // levels are refined again on request
+  EXPECT_EQ(surface.refined_level(), 2);  // kept, updated where the feature went (test_refined_topology)
   surface.refine(2);
   EXPECT_EQ(surface.control_mesh().summary(mesh::Scheme::catmull_clark).euler_characteristic, 1);
 }

@@ -34,6 +34,24 @@ RefinedLevels::RefinedLevels(const mesh::MeshData& base, const SurfaceOptions& o
   interpolate_positions(*refiner_, base.positions, positions_);
 }
 
+std::unique_ptr<RefinedLevels> RefinedLevels::copy_editable() const {
+  if (!editable_) return nullptr;
+  std::unique_ptr<RefinedLevels> copy(new RefinedLevels(options_, level_));
+  copy->editable_ = std::make_unique<EditableLevels>(*editable_);
+  copy->positions_ = positions_;
+  return copy;
+}
+
+EditableLevels& RefinedLevels::make_editable() {
+  if (!editable_) {
+    editable_ = std::make_unique<EditableLevels>(*refiner_, options_);
+    refiner_.reset();
+    with_edges_.reset();
+    topology_ = mesh::MeshData{};
+  }
+  return *editable_;
+}
+
 const Far::TopologyRefiner& RefinedLevels::refiner_with_edges() const {
   if (!with_edges_) {
     // The factory takes its vertex count from the positions; their values do not matter.

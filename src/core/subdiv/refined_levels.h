@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/mesh/mesh_data.h"
+#include "core/subdiv/editable_levels.h"
 #include "core/subdiv/surface_options.h"
 
 namespace linea::subdiv {
@@ -18,6 +19,11 @@ namespace Far = OpenSubdiv::Far;
 // level is refined the way OpenSubdiv does by default, faces and vertices
 // only (full topology there doubles the cost of a refinement, measured);
 // its edges are built on the first query that needs them.
+//
+// A topology edit of the control mesh that meets the levels makes them
+// editable (make_editable): the topology moves into Linea's own
+// EditableLevels, the refiner is dropped, and from then on the levels are
+// read from and updated in that copy (subdiv/topology_update.h).
 class RefinedLevels {
  public:
   RefinedLevels(const mesh::MeshData& base, const SurfaceOptions& options, int level);
@@ -25,7 +31,16 @@ class RefinedLevels {
   RefinedLevels& operator=(const RefinedLevels&) = delete;
 
   int level() const { return level_; }
-  // Counts, faces and vertex sharpness of every level.
+  // Editable levels are copied as they are (their numbering is not a fresh
+  // refinement's); others are refined again by the caller (nullptr).
+  std::unique_ptr<RefinedLevels> copy_editable() const;
+  bool editable() const { return editable_ != nullptr; }
+  // Builds the own topology from the refiner (strong guarantee) and drops the refiner.
+  EditableLevels& make_editable();
+  const EditableLevels& editable_levels() const { return *editable_; }
+  EditableLevels& editable_levels() { return *editable_; }
+  std::vector<std::vector<double>>& all_positions() { return positions_; }
+  // Counts, faces and vertex sharpness of every level (levels that are not editable).
   const Far::TopologyRefiner& refiner() const { return *refiner_; }
   // The same refinement with the last level's edges too (creases, limit points).
   const Far::TopologyRefiner& refiner_with_edges() const;
@@ -35,7 +50,10 @@ class RefinedLevels {
   std::vector<double>& positions(int level) { return positions_[level]; }
 
  private:
+  RefinedLevels(const SurfaceOptions& options, int level) : options_(options), level_(level) {}
+
   std::unique_ptr<Far::TopologyRefiner> refiner_;
+  std::unique_ptr<EditableLevels> editable_;
   mutable std::unique_ptr<Far::TopologyRefiner> with_edges_;
   mesh::MeshData topology_;  // the base mesh without positions, to build with_edges_
   SurfaceOptions options_;

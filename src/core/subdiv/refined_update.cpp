@@ -41,25 +41,6 @@ std::vector<std::vector<int32_t>> affected_vertices(const Far::TopologyRefiner& 
   return out;
 }
 
-// The faces within `rings` rings of `vertices` (a face is in the next ring
-// when it shares a vertex with one in the last), in mesh order.
-std::vector<int32_t> faces_around(const mesh::ControlMesh& control, const std::vector<int32_t>& vertices, int rings) {
-  std::unordered_set<int32_t> faces, seen(vertices.begin(), vertices.end());
-  std::vector<int32_t> frontier = vertices;
-  for (int ring = 0; ring < rings; ++ring) {
-    std::vector<int32_t> next;
-    for (int32_t v : frontier)
-      for (int32_t f : control.vertex_faces(v))
-        if (faces.insert(f).second)
-          for (int32_t w : control.face(f))
-            if (seen.insert(w).second) next.push_back(w);
-    frontier = std::move(next);
-  }
-  std::vector<int32_t> sorted(faces.begin(), faces.end());
-  std::sort(sorted.begin(), sorted.end());
-  return sorted;
-}
-
 // Patch components mapped to the refinement of the whole mesh, one level at a time.
 struct LevelMap {
   std::vector<Index> vertex, face;
@@ -109,6 +90,25 @@ LevelMap child_map(const Far::TopologyRefiner& patch, const Far::TopologyRefiner
 }
 
 }  // namespace
+
+// The faces within `rings` rings of `vertices` (a face is in the next ring
+// when it shares a vertex with one in the last), in mesh order.
+std::vector<int32_t> faces_around(const mesh::ControlMesh& control, const std::vector<int32_t>& vertices, int rings) {
+  std::unordered_set<int32_t> faces, seen(vertices.begin(), vertices.end());
+  std::vector<int32_t> frontier = vertices;
+  for (int ring = 0; ring < rings; ++ring) {
+    std::vector<int32_t> next;
+    for (int32_t v : frontier)
+      for (int32_t f : control.vertex_faces(v))
+        if (faces.insert(f).second)
+          for (int32_t w : control.face(f))
+            if (seen.insert(w).second) next.push_back(w);
+    frontier = std::move(next);
+  }
+  std::vector<int32_t> sorted(faces.begin(), faces.end());
+  std::sort(sorted.begin(), sorted.end());
+  return sorted;
+}
 
 std::size_t RefinedUpdate::recomputed() const {
   std::size_t count = 0;

@@ -31,6 +31,10 @@ struct RefinedUpdate {
 RefinedUpdate plan_refined_update(const RefinedLevels& levels, const mesh::ControlMesh& control,
                                   const SurfaceOptions& options, const std::vector<int32_t>& moved);
 
+// The faces within `rings` rings of `vertices` (a face is in the next ring
+// when it shares a vertex with one in the last), in mesh order.
+std::vector<int32_t> faces_around(const mesh::ControlMesh& control, const std::vector<int32_t>& vertices, int rings);
+
 // Writes the planned positions; allocates nothing.
 void apply_refined_update(RefinedLevels& levels, RefinedUpdate& update) noexcept;
 

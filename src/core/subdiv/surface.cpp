@@ -12,9 +12,11 @@
 #include "core/error.h"
 #include "core/subdiv/level_path.h"
 #include "core/subdiv/limit_evaluator.h"
+#include "core/subdiv/osd_topology.h"
 #include "core/subdiv/point_array.h"
 #include "core/subdiv/refined_levels.h"
 #include "core/subdiv/refined_update.h"
+#include "core/subdiv/topology_update.h"
 #include "core/subdiv/vec3.h"
 
 namespace linea::subdiv {
@@ -46,8 +48,12 @@ Surface::Surface(const mesh::MeshData& data, const SurfaceOptions& options)
   check_scheme(data, options_.scheme);
 }
 
+// Editable levels are copied with their numbering; others are refined again.
 Surface::Surface(const Surface& other) : options_(other.options_), control_(other.control_) {
-  if (other.refined_) refine(other.refined_->level());
+  if (other.refined_) {
+    refined_ = other.refined_->copy_editable();
+    if (!refined_) refine(other.refined_->level());
+  }
 }
 
 Surface::Surface(Surface&& other) noexcept = default;
@@ -108,12 +114,14 @@ void Surface::check_level(int32_t level) const {
 std::size_t Surface::level_vertex_count(int32_t level) const {
   check_level(level);
   if (level == 0) return control_.vertex_count();
+  if (refined_->editable()) return refined_->editable_levels().components[level].live_vertices;
   return static_cast<std::size_t>(refined_->refiner().GetLevel(level).GetNumVertices());
 }
 
 std::size_t Surface::level_face_count(int32_t level) const {
   check_level(level);
   if (level == 0) return control_.face_count();
+  if (refined_->editable()) return refined_->editable_levels().face_count(level);
   const auto& topology = refined_->refiner().GetLevel(level);
   std::size_t count = 0;
   for (int f = 0; f < topology.GetNumFaces(); ++f)
@@ -124,6 +132,10 @@ std::size_t Surface::level_face_count(int32_t level) const {
 std::size_t Surface::level_face_vertex_count(int32_t level) const {
   check_level(level);
   if (level == 0) return control_.face_vertex_count();
+  if (refined_->editable()) {
+    const EditableLevels& own = refined_->editable_levels();
+    return own.face_count(level) * static_cast<std::size_t>(own.components[level].face_size);
+  }
   const auto& topology = refined_->refiner().GetLevel(level);
   std::size_t count = 0;
   for (int f = 0; f < topology.GetNumFaces(); ++f)
@@ -140,6 +152,10 @@ void Surface::level_positions(int32_t level, double* out) const {
     return;
   }
   const auto& positions = refined_->positions(level);
+  if (refined_->editable()) {
+    refined_->editable_levels().positions(level, positions, out);
+    return;
+  }
   std::copy(positions.begin(), positions.end(), out);
 }
 
@@ -153,6 +169,10 @@ void Surface::level_faces(int32_t level, int32_t* sizes, int32_t* vertices) cons
     std::copy(face_vertices.begin(), face_vertices.end(), vertices);
     return;
   }
+  if (refined_->editable()) {
+    refined_->editable_levels().faces(level, sizes, vertices, nullptr);
+    return;
+  }
   const auto& topology = refined_->refiner().GetLevel(level);
   for (int f = 0; f < topology.GetNumFaces(); ++f) {
     if (topology.IsFaceHole(f)) continue;
@@ -164,6 +184,15 @@ void Surface::level_faces(int32_t level, int32_t* sizes, int32_t* vertices) cons
 
 // OpenSubdiv tags the child faces of a hole as holes at every level.
 void Surface::level_faces_with_holes(int32_t level, mesh::MeshData& data) const {
+  if (refined_->editable()) {
+    const EditableLevels& own = refined_->editable_levels();
+    const LevelComponents& c = own.components[level];
+    data.face_sizes.resize(c.live_faces);
+    data.face_vertices.resize(c.live_faces * static_cast<std::size_t>(c.face_size));
+    data.holes.clear();
+    own.faces(level, data.face_sizes.data(), data.face_vertices.data(), &data.holes);
+    return;
+  }
   const auto& topology = refined_->refiner().GetLevel(level);
   data.face_sizes.clear();
   data.face_vertices.clear();
@@ -180,6 +209,10 @@ void Surface::level_creases(int32_t level, std::vector<mesh::CreaseEdge>& crease
   check_level(level);
   if (level == 0) {
     control_.copy_creases(creases);
+    return;
+  }
+  if (refined_->editable()) {
+    refined_->editable_levels().creases(level, creases);
     return;
   }
   creases.clear();
@@ -199,6 +232,10 @@ void Surface::level_corners(int32_t level, std::vector<mesh::CornerVertex>& corn
   check_level(level);
   if (level == 0) {
     control_.copy_corners(corners);
+    return;
+  }
+  if (refined_->editable()) {
+    refined_->editable_levels().corners(level, corners);
     return;
   }
   corners.clear();
@@ -237,6 +274,8 @@ std::vector<int32_t> Surface::level_path(int32_t level, const std::vector<int32_
   check_level(level);
   std::vector<int32_t> checked = checked_path(control_, path, closed);
   if (level == 0) return checked;
+  if (refined_->editable())
+    return editable_level_path(refined_->editable_levels(), control_, level, std::move(checked), closed);
   return map_path_to_level(refined_->refiner(), level, std::move(checked), closed);
 }
 
@@ -244,14 +283,62 @@ std::optional<std::vector<int32_t>> Surface::parent_level_path(int32_t level, co
                                                                bool closed) const {
   check_level(level);
   if (level < 1) throw Error(Status::out_of_range, "level: level 0 has no parent level");
+  if (refined_->editable())
+    return editable_parent_level_path(refined_->editable_levels(), control_, level, path, closed);
   return map_path_to_parent_level(refined_->refiner(), level, path, closed);
 }
 
 mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {
-  mesh::TopologyEdit report = control_.replace_region(edit);
-  refined_.reset();
+  if (!refined_) {
+    mesh::TopologyEdit report = control_.replace_region(edit);
+    invalidate();
+    return report;
+  }
+  // The corners of the removed faces, read before they go (the edit is checked only by replace_region).
+  std::vector<int32_t> corners;
+  for (int32_t f : edit.remove_faces)
+    if (f >= 0 && static_cast<std::size_t>(f) < control_.face_count())
+      corners.insert(corners.end(), control_.face(f).begin(), control_.face(f).end());
+  mesh::TopologyEdit report = control_.replace_region(edit);  // throws only before its first change
   invalidate();
+  update_levels_after(report, corners);
   return report;
+}
+
+// Out of memory while the levels follow an edit already made leaves them dropped.
+void Surface::update_levels_after(const mesh::TopologyEdit& report, const std::vector<int32_t>& corners) noexcept {
+  try {
+    const int level = refined_->level();
+    // Beyond a quarter of the faces, refining afresh costs less than the local walk.
+    const auto afresh = [&] {
+      refined_.reset();
+      refined_ = std::make_unique<RefinedLevels>(control_.to_mesh_data(), options_, level);
+      for (int l = 1; l <= level; ++l) last_recomputed_ += level_vertex_count(l);
+    };
+    last_recomputed_ = 0;
+    if (report.removed_faces.size() + report.added_faces.size() > control_.face_count() / 4) return afresh();
+    ControlChange change{report, {}};
+    std::unordered_map<int32_t, int32_t> moved(report.moved_vertices.begin(), report.moved_vertices.end());
+    const std::unordered_set<int32_t> removed(report.removed_vertices.begin(), report.removed_vertices.end());
+    std::unordered_set<int32_t> seeds;
+    for (int32_t v : corners) {
+      if (removed.count(v)) continue;
+      const auto it = moved.find(v);
+      seeds.insert(it == moved.end() ? v : it->second);
+    }
+    for (int32_t f : report.added_faces)
+      for (int32_t v : control_.face(f)) seeds.insert(v);
+    bool isolated = false;  // a kept vertex left on no face: refined afresh (rare)
+    for (int32_t v : seeds) isolated = isolated || control_.is_isolated(v);
+    if (isolated) return afresh();
+    change.seeds.assign(seeds.begin(), seeds.end());
+    std::sort(change.seeds.begin(), change.seeds.end());
+    EditableLevels& own = refined_->make_editable();
+    last_recomputed_ = update_refined_topology(own, refined_->all_positions(), control_, options_, change);
+  } catch (...) {
+    refined_.reset();
+    last_recomputed_ = 0;
+  }
 }
 
 std::unique_ptr<RefinedLevels> Surface::release_refined_levels() { return std::move(refined_); }
@@ -260,7 +347,8 @@ std::size_t Surface::restore_refined_levels(std::unique_ptr<RefinedLevels> level
                                            const std::vector<int32_t>& moved) noexcept {
   if (!levels) return 0;
   try {
-    RefinedUpdate update = plan_refined_update(*levels, control_, options_, moved);
+    RefinedUpdate update = levels->editable() ? plan_editable_update(levels->editable_levels(), control_, options_, moved)
+                                              : plan_refined_update(*levels, control_, options_, moved);
     apply_refined_update(*levels, update);
     refined_ = std::move(levels);
     invalidate();
@@ -311,7 +399,9 @@ bool Surface::adopt_refined_levels(Surface& from, std::size_t* recomputed) {
   for (int32_t v = 0; v < static_cast<int32_t>(control_.vertex_count()); ++v)
     if (std::memcmp(control_.position(v).data(), from.control_.position(v).data(), sizeof(mesh::Point3)) != 0)
       moved.push_back(v);
-  RefinedUpdate update = plan_refined_update(*from.refined_, control_, options_, moved);
+  RefinedUpdate update = from.refined_->editable()
+                             ? plan_editable_update(from.refined_->editable_levels(), control_, options_, moved)
+                             : plan_refined_update(*from.refined_, control_, options_, moved);
   apply_refined_update(*from.refined_, update);
   if (recomputed) *recomputed = update.recomputed();
   refined_ = std::move(from.refined_);
@@ -394,6 +484,13 @@ void Surface::limit_points(int32_t level, double* positions, double* normals) co
     }
     return;
   }
+  if (refined_->editable()) {
+    // The level as a control mesh of its own: OpenSubdiv's limit masks of its vertices read only the level.
+    mesh::MeshData data = level_mesh_data(level, true);
+    const std::unique_ptr<Far::TopologyRefiner> own = make_topology_refiner(data, options_);
+    write_limit_points(*own, data.positions, positions, normals);
+    return;
+  }
   // PrimvarRefiner::Limit works on the last level of a refiner, so a lower
   // level than the one held gets a refiner of its own.
   std::unique_ptr<RefinedLevels> own;
@@ -402,10 +499,16 @@ void Surface::limit_points(int32_t level, double* positions, double* normals) co
     own = std::make_unique<RefinedLevels>(control_.to_mesh_data(), options_, level);
     levels = own.get();
   }
-  const std::size_t n = level_vertex_count(level);
+  write_limit_points(levels->refiner_with_edges(), levels->positions(level), positions, normals);
+}
+
+// Limit positions (and unit normals) of the last level of `refiner`, whose vertices are at `level_positions`.
+void Surface::write_limit_points(const Far::TopologyRefiner& refiner, const std::vector<double>& level_positions,
+                                 double* positions, double* normals) {
+  const std::size_t n = level_positions.size() / 3;
   std::vector<double> du(3 * n), dv(3 * n);
-  Far::PrimvarRefinerReal<double> primvar(levels->refiner_with_edges());
-  PointArray src{const_cast<double*>(levels->positions(level).data())};
+  Far::PrimvarRefinerReal<double> primvar(refiner);
+  PointArray src{const_cast<double*>(level_positions.data())};
   PointArray dst{positions}, tan1{du.data()}, tan2{dv.data()};
   primvar.Limit(src, dst, tan1, tan2);
   if (normals) {

@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include <opensubdiv/far/topologyRefiner.h>
+
 #include "core/mesh/control_mesh.h"
 #include "core/subdiv/surface_options.h"
 
@@ -70,10 +72,18 @@ class Surface {
   std::optional<std::vector<int32_t>> parent_level_path(int32_t level, const std::vector<int32_t>& path,
                                                         bool closed) const;
 
-  // Replaces a region of the control mesh (ControlMesh::replace_region) and
-  // drops the refined levels, which the caller refines again when it needs
-  // them: the edit itself costs O(size of the edit).
+  // Replaces a region of the control mesh (ControlMesh::replace_region),
+  // in O(size of the edit). Refined levels held are kept and updated
+  // locally (subdiv/topology_update.h): the first such edit moves their
+  // topology into Linea's own copy (O(levels), once), and a level updated
+  // so numbers its components by slot (docs/feature-model.md, "Refined
+  // levels"). An edit of more than a quarter of the faces refines afresh;
+  // running out of memory after the control mesh changed drops the levels.
+  // Strong guarantee for the control mesh.
   mesh::TopologyEdit replace_region(const mesh::RegionEdit& edit);
+  // How many refined vertices the last replace_region that met refined
+  // levels gave a value (every one when it refined afresh).
+  std::size_t last_recomputed() const { return last_recomputed_; }
 
   // Keeping the refined levels across an edit of control-point positions
   // only (subdiv/refined_update.h): release them before the edit, restore
@@ -103,6 +113,9 @@ class Surface {
 
  private:
   void check_level(int32_t level) const;
+  void update_levels_after(const mesh::TopologyEdit& report, const std::vector<int32_t>& corners) noexcept;
+  static void write_limit_points(const OpenSubdiv::Far::TopologyRefiner& refiner, const std::vector<double>& level_positions,
+                                 double* positions, double* normals);
   void level_faces_with_holes(int32_t level, mesh::MeshData& data) const;
   void edit_creases(const std::function<void(mesh::ControlMesh&)>& edit);
   const LimitEvaluator& limit_evaluator() const;  // built on first use
@@ -112,6 +125,7 @@ class Surface {
   mesh::ControlMesh control_;
   std::unique_ptr<RefinedLevels> refined_;
   mutable std::unique_ptr<LimitEvaluator> limit_;
+  std::size_t last_recomputed_ = 0;
 };
 
 }  // namespace linea::subdiv

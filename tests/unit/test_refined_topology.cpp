@@ -1,0 +1,221 @@
+// Unit tests of refined levels kept through topology edits: each level equals a fresh refinement up to a renumbering.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <string>
+
+#include "core/model/feature_model.h"
+#include "core/model/vertex_move.h"
+#include "core/subdiv/surface.h"
+#include "support/core_meshes.h"
+#include "support/level_correspondence.h"
+
+namespace linea::model {
+namespace {
+
+constexpr int nx = 30, ny = 16;
+
+int32_t grid_vertex(int i, int j) { return j * (nx + 1) + i; }
+int32_t grid_face(int i, int j) { return j * nx + i; }
+
+// A bumpy grid with a semi-sharp crease (1.5) crossing row 4 and
+// running along row 6, an infinitely sharp one, and a sharp corner vertex:
+// the ribs below cut through the creases.
+subdiv::Surface creased_surface(mesh::Scheme scheme = mesh::Scheme::catmull_clark) {
+  subdiv::SurfaceOptions options;
+  options.scheme = scheme;
+  subdiv::Surface s(test::to_mesh_data(test::grid(nx, ny, test::bumpy_height)), options);
+  for (int j = 2; j < 8; ++j) s.set_edge_sharpness(grid_vertex(6, j), grid_vertex(6, j + 1), 1.5);
+  for (int i = 3; i < 13; ++i) s.set_edge_sharpness(grid_vertex(i, 6), grid_vertex(i + 1, 6), 10.0);
+  s.set_vertex_sharpness(grid_vertex(9, 3), 2.0);
+  return s;
+}
+
+test::LevelArrays level_arrays(const subdiv::Surface& s, int level) {
+  test::LevelArrays out;
+  out.positions.resize(3 * s.level_vertex_count(level));
+  s.level_positions(level, out.positions.data());
+  out.limit.resize(out.positions.size());
+  s.limit_points(level, out.limit.data(), nullptr);
+  out.face_sizes.resize(s.level_face_count(level));
+  out.face_vertices.resize(s.level_face_vertex_count(level));
+  s.level_faces(level, out.face_sizes.data(), out.face_vertices.data());
+  std::vector<mesh::CreaseEdge> creases;
+  s.level_creases(level, creases);
+  for (const auto& c : creases) out.creases.emplace_back(c.v0, c.v1, c.sharpness);
+  std::vector<mesh::CornerVertex> corners;
+  s.level_corners(level, corners);
+  for (const auto& c : corners) out.corners.emplace_back(c.vertex, c.sharpness);
+  return out;
+}
+
+// Every level of `s` against a surface refined afresh from its control mesh;
+// the vertex maps of each level. The path of level l along `path` maps onto
+// the fresh one, and back to level l - 1.
+std::vector<std::vector<int32_t>> expect_as_refined_afresh(const subdiv::Surface& s, int levels,
+                                                           const std::vector<int32_t>& path) {
+  EXPECT_EQ(s.refined_level(), levels);
+  subdiv::Surface fresh(s.control_mesh().to_mesh_data(), s.options());
+  fresh.refine(levels);
+  std::vector<std::vector<int32_t>> maps(static_cast<std::size_t>(levels) + 1);
+  for (int l = 1; l <= levels; ++l) {
+    const std::string what = "level " + std::to_string(l);
+    maps[l] = test::expect_same_level(level_arrays(s, l), level_arrays(fresh, l), what.c_str());
+    std::vector<int32_t> kept = s.level_path(l, path, false);
+    for (int32_t& v : kept) v = maps[l][static_cast<std::size_t>(v)];
+    EXPECT_EQ(kept, fresh.level_path(l, path, false)) << what;
+    const auto parent = s.parent_level_path(l, s.level_path(l, path, false), false);
+    EXPECT_TRUE(parent.has_value()) << what;
+    if (!parent) continue;
+    EXPECT_EQ(*parent, s.level_path(l - 1, path, false)) << what;
+  }
+  return maps;
+}
+
+std::vector<double> positions(const subdiv::Surface& s, int level) {
+  std::vector<double> out(3 * s.level_vertex_count(level));
+  s.level_positions(level, out.data());
+  return out;
+}
+
+// Distance in the xy plane from p to the segment a-b.
+double distance_to_segment(const double* p, const mesh::Point3& a, const mesh::Point3& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double t = std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+// Vertices of `before` farther than `radius` (in the xy plane) from the
+// directrix a-b are at the same index of `after` with the same bits (a level
+// that only grew).
+std::size_t expect_far_vertices_kept(const std::vector<double>& before, const std::vector<double>& after,
+                                     const mesh::Point3& a, const mesh::Point3& b, double radius) {
+  std::size_t far = 0;
+  for (std::size_t v = 0; v < before.size() / 3; ++v) {
+    if (distance_to_segment(&before[3 * v], a, b) <= radius) continue;
+    ++far;
+    EXPECT_EQ(0, std::memcmp(&before[3 * v], &after[3 * v], 3 * sizeof(double))) << "vertex " << v;
+  }
+  return far;
+}
+
+// How many vertices of `before` farther than `radius` from `centre` are in `after` with the same bits.
+std::size_t far_vertices_found(const std::vector<double>& before, const std::vector<double>& after,
+                               const mesh::Point3& centre, double radius, std::size_t& far) {
+  std::set<std::array<double, 3>> kept;
+  for (std::size_t v = 0; v < after.size() / 3; ++v) kept.insert({after[3 * v], after[3 * v + 1], after[3 * v + 2]});
+  std::size_t found = 0;
+  far = 0;
+  for (std::size_t v = 0; v < before.size() / 3; ++v) {
+    if (std::hypot(before[3 * v] - centre[0], before[3 * v + 1] - centre[1]) <= radius) continue;
+    ++far;
+    found += kept.count({before[3 * v], before[3 * v + 1], before[3 * v + 2]});
+  }
+  return found;
+}
+
+sweep::FeatureParams rib_along_row(int j, int from, int to) {
+  sweep::FeatureParams rib;
+  rib.section.points = {{-0.2, 0, 0}, {-0.1, 0, 0.3}, {0.1, 0, 0.3}, {0.2, 0, 0}};
+  for (int i = from; i <= to; ++i) rib.directrix.vertices.push_back(grid_vertex(i, j));
+  return rib;
+}
+
+TEST(RefinedTopology, ASweepInsertionKeepsTheLevelsAndEqualsAFreshRefinement) {
+  for (const int levels : {1, 2}) {
+    SCOPED_TRACE("levels " + std::to_string(levels));
+    subdiv::Surface s = creased_surface();
+    s.refine(levels);
+    const std::vector<int32_t> path = {grid_vertex(1, 1), grid_vertex(2, 1), grid_vertex(3, 1), grid_vertex(4, 1),
+                                       grid_vertex(5, 1), grid_vertex(6, 1), grid_vertex(7, 1)};
+    const std::vector<double> before = positions(s, levels);
+    FeatureModel model;
+    // Along row 4, across the semi-sharp crease; the path below runs into it.
+    ASSERT_TRUE(model.insert_sweep(s, rib_along_row(4, 4, 10)).diagnostics.empty());
+    EXPECT_GT(s.last_recomputed(), 0u);  // updated in place, not refined afresh
+    EXPECT_LT(s.last_recomputed(), s.level_vertex_count(levels) / 4);
+    expect_as_refined_afresh(s, levels, {grid_vertex(0, 4), grid_vertex(1, 4), grid_vertex(2, 4), grid_vertex(3, 4)});
+    EXPECT_GT(expect_far_vertices_kept(before, positions(s, levels), {4.0, 4.0, 0.0}, {10.0, 4.0, 0.0}, 2.5),
+              s.level_vertex_count(levels) / 3);
+    // A second one on the updated levels, across the infinitely sharp crease.
+    const std::vector<double> once = positions(s, levels);
+    sweep::FeatureParams cross;
+    cross.section.points = {{-0.2, 0, 0}, {0, 0, 0.25}, {0.2, 0, 0}};
+    for (int j = 2; j <= 8; ++j) cross.directrix.vertices.push_back(grid_vertex(12, j));
+    ASSERT_TRUE(model.insert_sweep(s, cross).diagnostics.empty());
+    expect_as_refined_afresh(s, levels, path);
+    EXPECT_GT(expect_far_vertices_kept(once, positions(s, levels), {12.0, 2.0, 0.0}, {12.0, 8.0, 0.0}, 2.5),
+              s.level_vertex_count(levels) / 3);
+  }
+}
+
+// An edit that removes more than it adds frees slots: the public indices
+// close up, the kept vertices keep their bits.
+TEST(RefinedTopology, RemovedFacesAndVerticesLeaveTheLevelsRight) {
+  for (const mesh::Scheme scheme : {mesh::Scheme::catmull_clark, mesh::Scheme::bilinear}) {
+    subdiv::Surface s = creased_surface(scheme);
+    s.refine(2);
+    const std::vector<double> before = positions(s, 2);
+    // The 2 x 2 block of quads round vertex (3, 7) becomes three quads, without it.
+    mesh::RegionEdit block;
+    block.remove_faces = {grid_face(2, 6), grid_face(3, 6), grid_face(2, 7), grid_face(3, 7)};
+    block.remove_vertices = {grid_vertex(3, 7)};
+    const int32_t p[8] = {grid_vertex(2, 6), grid_vertex(3, 6), grid_vertex(4, 6), grid_vertex(4, 7),
+                          grid_vertex(4, 8), grid_vertex(3, 8), grid_vertex(2, 8), grid_vertex(2, 7)};
+    block.new_faces = {{p[0], p[1], p[2], p[3]}, {p[0], p[3], p[4], p[7]}, {p[4], p[5], p[6], p[7]}};
+    const mesh::TopologyEdit edit = s.replace_region(block);
+    // The last vertex moved into the removed one's slot.
+    ASSERT_EQ(edit.moved_vertices.size(), 1u);
+    EXPECT_GT(s.last_recomputed(), 0u);
+    EXPECT_LT(s.last_recomputed(), s.level_vertex_count(2) / 4);
+    const std::vector<int32_t> path = {grid_vertex(1, 2), grid_vertex(2, 2), grid_vertex(3, 2)};
+    expect_as_refined_afresh(s, 2, path);
+    std::size_t far = 0;
+    EXPECT_EQ(far_vertices_found(before, positions(s, 2), {3.0, 7.0, 0.0}, 3.5, far), far);
+    EXPECT_GT(far, s.level_vertex_count(2) / 2);
+
+    // A hole: a face removed, nothing added (the boundary grows round it).
+    mesh::RegionEdit hole;
+    hole.remove_faces = {grid_face(10, 3)};
+    s.replace_region(hole);
+    expect_as_refined_afresh(s, 2, path);
+
+    // A copy keeps the updated numbering; a control-point move next to the hole updates it in place.
+    const subdiv::Surface copy(s);
+    EXPECT_EQ(positions(copy, 2), positions(s, 2));
+    move_control_vertex(s, grid_vertex(11, 4), {11.2, 4.1, 0.9});
+    expect_as_refined_afresh(s, 2, path);
+    // The block filled in again with four quads round a new vertex.
+    mesh::RegionEdit refill;
+    const auto& now = s.control_mesh();
+    for (int32_t f = 0; f < static_cast<int32_t>(now.face_count()); ++f) {
+      const auto& loop = now.face(f);
+      if (loop.size() == 4 && loop[0] == p[0] && (loop[1] == p[1] || loop[1] == p[3])) refill.remove_faces.push_back(f);
+      if (loop.size() == 4 && loop[0] == p[4] && loop[1] == p[5]) refill.remove_faces.push_back(f);
+    }
+    ASSERT_EQ(refill.remove_faces.size(), 3u);
+    const auto centre = static_cast<int32_t>(now.vertex_count());
+    refill.new_vertices = {{3.0, 7.0, 0.4}};
+    refill.new_faces = {{p[0], p[1], centre, p[7]}, {p[1], p[2], p[3], centre},
+                        {centre, p[3], p[4], p[5]}, {p[7], centre, p[5], p[6]}};
+    s.replace_region(refill);
+    expect_as_refined_afresh(s, 2, path);
+  }
+}
+
+TEST(RefinedTopology, AnEditOfMostFacesRefinesAfresh) {
+  subdiv::Surface s(test::to_mesh_data(test::grid(3, 2, test::bumpy_height)), {});
+  s.refine(2);
+  mesh::RegionEdit edit;
+  edit.remove_faces = {0, 1, 2};
+  s.replace_region(edit);
+  EXPECT_EQ(s.last_recomputed(), s.level_vertex_count(1) + s.level_vertex_count(2));
+  expect_as_refined_afresh(s, 2, {4, 5, 6});
+}
+
+}  // namespace
+}  // namespace linea::model
