@@ -207,6 +207,53 @@ TEST(RefinedTopology, RemovedFacesAndVerticesLeaveTheLevelsRight) {
   }
 }
 
+// Every topology change of the feature model (a deletion, a suppression,
+// a reorder, undo and redo of each) is a regeneration: the levels are carried
+// across it through the persistent vertex ids and updated where it changed.
+TEST(RefinedTopology, FeatureModelEditsKeepTheLevels) {
+  for (const int levels : {1, 2}) {
+    SCOPED_TRACE("levels " + std::to_string(levels));
+    subdiv::Surface s = creased_surface();
+    s.refine(levels);
+    const std::vector<int32_t> path = {grid_vertex(1, 1), grid_vertex(2, 1), grid_vertex(3, 1)};
+    FeatureModel model;
+    ASSERT_TRUE(model.insert_sweep(s, rib_along_row(4, 4, 10)).diagnostics.empty());
+    ASSERT_TRUE(model.insert_sweep(s, rib_along_row(11, 16, 24)).diagnostics.empty());
+    const auto local = [&](const char* what, bool moves_vertices = true) {
+      SCOPED_TRACE(what);
+      EXPECT_EQ(s.last_recomputed() > 0, moves_vertices);
+      EXPECT_LT(s.last_recomputed(), s.level_vertex_count(levels) / 4);
+      expect_as_refined_afresh(s, levels, path);
+    };
+    const std::vector<double> both = positions(s, levels);
+    model.remove(s, 0);
+    local("deleted");
+    std::size_t far = 0;
+    EXPECT_EQ(far_vertices_found(both, positions(s, levels), {7.0, 4.0, 0.0}, 6.5, far), far);
+    EXPECT_GT(far, s.level_vertex_count(levels) / 2);
+    model.undo(s);
+    local("deletion undone");
+    model.redo(s);
+    local("deletion redone");
+    model.undo(s);
+    model.set_suppressed(s, 1, true);
+    local("suppressed");
+    model.set_suppressed(s, 1, false);
+    local("unsuppressed");
+    model.reorder(s, 1, 0);
+    local("reordered", false);  // the same faces, renumbered
+    model.undo(s);
+    local("reorder undone", false);
+    model.undo(s);
+    model.undo(s);
+    local("suppression undone");
+    model.undo(s);  // the second insertion
+    local("insertion undone");
+    model.redo(s);
+    local("insertion redone");
+  }
+}
+
 TEST(RefinedTopology, AnEditOfMostFacesRefinesAfresh) {
   subdiv::Surface s(test::to_mesh_data(test::grid(3, 2, test::bumpy_height)), {});
   s.refine(2);

@@ -159,9 +159,9 @@ TEST(RefinedUpdate, ALocalRebuildAndTheUndoOfAMoveKeepTheLevels) {
   model.undo(s);  // the scale: a regeneration with the same topology
   expect_as_refined_afresh(s);
 
-  // A change of topology drops them, as before.
+  // A change of topology keeps them too, renumbered (test_refined_topology).
   model.set_suppressed(s, 0, true);
-  EXPECT_EQ(s.refined_level(), 0);
+  EXPECT_EQ(s.refined_level(), levels);
 }
 
 }  // namespace

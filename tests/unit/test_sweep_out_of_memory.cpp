@@ -203,6 +203,65 @@ TEST(SweepOutOfMemory, PatternKeepsTheSurfaceUntilEveryMemberIsIn) {
   EXPECT_TRUE(state_of(surface.control_mesh()) == state_of(spare.control_mesh()));
 }
 
+// Once the control mesh has changed, running out of memory while the refined
+// levels follow it drops them, never leaving them half updated: each attempt
+// ends unchanged (it threw), without levels, or with exactly the levels an
+// insertion with memory to spare gives.
+TEST(SweepOutOfMemory, RefinedLevelsFollowingAnInsertionAreRightOrDropped) {
+  const LeaksIgnored ignored;
+  const int gx = 16, gy = 12;
+  const auto at = [&](int i, int j) { return j * (gx + 1) + i; };
+  subdiv::Surface original(test::to_mesh_data(test::grid(gx, gy, test::bumpy_height)), {});
+  original.set_edge_sharpness(at(6, 3), at(6, 4), 1.5);
+  original.refine(1);
+  sweep::FeatureParams rib = creased_rib();
+  rib.directrix.vertices.clear();
+  for (int i = 4; i <= 9; ++i) rib.directrix.vertices.push_back(at(i, 5));
+  subdiv::Surface spare(original);
+  ASSERT_TRUE(sweep::insert_feature(spare, rib).diagnostics.empty());
+  ASSERT_GT(spare.last_recomputed(), 0u);  // a local update, not a fresh refinement
+  ASSERT_LT(spare.last_recomputed(), spare.level_vertex_count(1) / 2);
+  const auto levels = [](const subdiv::Surface& s) {
+    std::vector<double> out;
+    for (int l = 1; l <= s.refined_level(); ++l) {
+      std::vector<double> level(3 * s.level_vertex_count(l));
+      s.level_positions(l, level.data());
+      out.insert(out.end(), level.begin(), level.end());
+    }
+    return out;
+  };
+  const auto state = [&](const subdiv::Surface& s) { return std::make_pair(state_of(s.control_mesh()), levels(s)); };
+  const auto before = state(original);
+  const std::vector<double> expected = levels(spare);
+  std::size_t dropped = 0, kept = 0;
+  for (long n = 1; n < 1000000; ++n) {
+    subdiv::Surface s(original);
+    allocations = 0;
+    fail_at = n;
+    bool threw = false;
+    try {
+      sweep::insert_feature(s, rib);
+    } catch (const std::bad_alloc&) {
+      threw = true;
+    }
+    fail_at = 0;
+    if (threw) {
+      EXPECT_TRUE(state(s) == before) << "allocation " << n;
+    } else if (s.refined_level() == 0) {
+      ++dropped;
+    } else {
+      EXPECT_EQ(s.refined_level(), 1) << "allocation " << n;
+      const std::vector<double> got = levels(s);
+      ASSERT_EQ(got.size(), expected.size()) << "allocation " << n;
+      EXPECT_EQ(0, std::memcmp(got.data(), expected.data(), got.size() * sizeof(double))) << "allocation " << n;
+      ++kept;
+    }
+    if (allocations < n || ::testing::Test::HasFailure()) break;  // the n-th allocation never came: all done
+  }
+  EXPECT_GT(dropped, 10u);  // the update ran out of memory in many places
+  EXPECT_EQ(kept, 1u);      // and finished once, with memory to spare
+}
+
 // Level-k insertion replaces the whole control mesh and refines it again: that
 // is built aside and moved in, so a failure in either leaves the surface as it was.
 TEST(SweepOutOfMemory, InsertionAtALevelKeepsTheSurfaceAndItsLevels) {

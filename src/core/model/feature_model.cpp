@@ -353,10 +353,18 @@ FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, s
 
 // A regeneration that gives back the same topology (an undo of a control-point
 // move or of a local rebuild, a suppressed move, ...) keeps the refined levels
-// and recomputes only what the changed positions reach; the adoption is the
-// one step that may fail (out of memory), and it runs before anything changes.
+// and recomputes only what the changed positions reach; one that changes it
+// (an insertion undone, a feature deleted or suppressed, ...) keeps them too,
+// the faces it did not change matched through the persistent vertex ids, and
+// updates them where it did. The adoption is the one step that may fail (out
+// of memory), and it fails before anything changes.
 void FeatureModel::commit(subdiv::Surface& current, Regenerated regenerated) {
-  if (current.refined_level() > 0) regenerated.surface->adopt_refined_levels(current);
+  if (current.refined_level() > 0 && !regenerated.surface->adopt_refined_levels(current)) {
+    refresh_ids();
+    std::vector<int32_t> same(regenerated.ids.size());
+    for (std::size_t v = 0; v < same.size(); ++v) same[v] = ids_.index(regenerated.ids.id(static_cast<int32_t>(v)));
+    regenerated.surface->adopt_refined_levels_across(current, same);
+  }
   if (regenerated.checkpoint)
     checkpoint_ = std::move(regenerated.checkpoint);
   else if (checkpoint_ && checkpoint_->index > regenerated.first)

@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/subdiv/control_change.h"
 #include "core/subdiv/level_path.h"
 #include "core/subdiv/limit_evaluator.h"
 #include "core/subdiv/osd_topology.h"
@@ -308,15 +309,6 @@ mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {
 // Out of memory while the levels follow an edit already made leaves them dropped.
 void Surface::update_levels_after(const mesh::TopologyEdit& report, const std::vector<int32_t>& corners) noexcept {
   try {
-    const int level = refined_->level();
-    // Beyond a quarter of the faces, refining afresh costs less than the local walk.
-    const auto afresh = [&] {
-      refined_.reset();
-      refined_ = std::make_unique<RefinedLevels>(control_.to_mesh_data(), options_, level);
-      for (int l = 1; l <= level; ++l) last_recomputed_ += level_vertex_count(l);
-    };
-    last_recomputed_ = 0;
-    if (report.removed_faces.size() + report.added_faces.size() > control_.face_count() / 4) return afresh();
     ControlChange change{report, {}};
     std::unordered_map<int32_t, int32_t> moved(report.moved_vertices.begin(), report.moved_vertices.end());
     const std::unordered_set<int32_t> removed(report.removed_vertices.begin(), report.removed_vertices.end());
@@ -328,17 +320,45 @@ void Surface::update_levels_after(const mesh::TopologyEdit& report, const std::v
     }
     for (int32_t f : report.added_faces)
       for (int32_t v : control_.face(f)) seeds.insert(v);
-    bool isolated = false;  // a kept vertex left on no face: refined afresh (rare)
-    for (int32_t v : seeds) isolated = isolated || control_.is_isolated(v);
-    if (isolated) return afresh();
     change.seeds.assign(seeds.begin(), seeds.end());
     std::sort(change.seeds.begin(), change.seeds.end());
+    follow_change(change);
+  } catch (...) {
+    refined_.reset();
+    last_recomputed_ = 0;
+  }
+}
+
+void Surface::follow_change(const ControlChange& change) noexcept {
+  last_recomputed_ = 0;
+  try {
+    const int level = refined_->level();
+    // Beyond a quarter of the faces refining afresh costs less than the local
+    // walk; a kept vertex left on no face is rare enough to do the same.
+    bool afresh = change.edit.removed_faces.size() + change.edit.added_faces.size() > control_.face_count() / 4;
+    for (int32_t v : change.seeds) afresh = afresh || control_.is_isolated(v);
+    if (afresh) {
+      refined_.reset();
+      refined_ = std::make_unique<RefinedLevels>(control_.to_mesh_data(), options_, level);
+      for (int l = 1; l <= level; ++l) last_recomputed_ += level_vertex_count(l);
+      return;
+    }
     EditableLevels& own = refined_->make_editable();
     last_recomputed_ = update_refined_topology(own, refined_->all_positions(), control_, options_, change);
   } catch (...) {
     refined_.reset();
     last_recomputed_ = 0;
   }
+}
+
+bool Surface::adopt_refined_levels_across(Surface& from, const std::vector<int32_t>& from_vertex) {
+  if (!from.refined_ || !(options_.scheme == from.options_.scheme && options_.boundary == from.options_.boundary))
+    return false;
+  const ControlChange change = control_change(from.control_, control_, from_vertex);  // throws before any change
+  refined_ = std::move(from.refined_);
+  invalidate();
+  follow_change(change);
+  return true;
 }
 
 std::unique_ptr<RefinedLevels> Surface::release_refined_levels() { return std::move(refined_); }

@@ -17,6 +17,7 @@ namespace linea::subdiv {
 
 class RefinedLevels;
 class LimitEvaluator;
+struct ControlChange;
 
 // A point of the limit surface with its first derivatives and unit normal.
 struct LimitSample {
@@ -102,6 +103,15 @@ class Surface {
   // no levels. Strong guarantee. `recomputed` (if given) receives how many
   // refined vertices were recomputed.
   bool adopt_refined_levels(Surface& from, std::size_t* recomputed = nullptr);
+  // Takes over `from`'s refined levels across a change of topology, for a
+  // regeneration that made this control mesh afresh: this mesh's vertex v
+  // is from's vertex from_vertex[v] (-1 for a new one). The faces whose loop
+  // and hole tag did not change keep their refined descendants, the rest are
+  // updated as by replace_region (subdiv/control_change.h finds the change,
+  // O(mesh)). False when `from` holds no levels or has other options. Throws
+  // (changing nothing) only before it takes the levels; running out of
+  // memory after that leaves both surfaces without levels.
+  bool adopt_refined_levels_across(Surface& from, const std::vector<int32_t>& from_vertex);
 
   // Unit limit normals at control vertices (each from a face around it).
   std::vector<std::array<double, 3>> vertex_limit_normals(const std::vector<int32_t>& vertices) const;
@@ -114,6 +124,7 @@ class Surface {
  private:
   void check_level(int32_t level) const;
   void update_levels_after(const mesh::TopologyEdit& report, const std::vector<int32_t>& corners) noexcept;
+  void follow_change(const ControlChange& change) noexcept;
   static void write_limit_points(const OpenSubdiv::Far::TopologyRefiner& refiner, const std::vector<double>& level_positions,
                                  double* positions, double* normals);
   void level_faces_with_holes(int32_t level, mesh::MeshData& data) const;

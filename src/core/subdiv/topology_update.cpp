@@ -309,16 +309,31 @@ void renumber_control(EditableLevels& levels, const mesh::ControlMesh& control, 
   top.corner_offset.resize(top.face_child.size(), 0);
   top.corner_count.resize(top.face_child.size(), 0);
   std::vector<int32_t>& parents = levels.components[1].vertex_parent;
-  for (const auto& [before, after] : edit.moved_vertices) {
-    const int32_t child = top.vertex_child[static_cast<std::size_t>(before)];
+  // Every source is read before any target is written: the moves may permute.
+  std::vector<int32_t> vertex_children;
+  vertex_children.reserve(edit.moved_vertices.size());
+  for (const auto& moved : edit.moved_vertices) vertex_children.push_back(top.vertex_child[static_cast<std::size_t>(moved.first)]);
+  for (std::size_t i = 0; i < edit.moved_vertices.size(); ++i) {
+    const int32_t after = edit.moved_vertices[i].second, child = vertex_children[i];
     top.vertex_child[static_cast<std::size_t>(after)] = child;
     if (child >= 0) parents[static_cast<std::size_t>(child)] = after;
   }
-  for (const auto& [before, after] : edit.moved_faces) {
-    const auto b = static_cast<std::size_t>(before), a = static_cast<std::size_t>(after);
-    top.face_child[a] = top.face_child[b];
-    top.corner_offset[a] = top.corner_offset[b];
-    top.corner_count[a] = top.corner_count[b];
+  struct FaceEntry {
+    int32_t child;
+    std::size_t offset;
+    int32_t count;
+  };
+  std::vector<FaceEntry> faces;
+  faces.reserve(edit.moved_faces.size());
+  for (const auto& moved : edit.moved_faces) {
+    const auto b = static_cast<std::size_t>(moved.first);
+    faces.push_back({top.face_child[b], top.corner_offset[b], top.corner_count[b]});
+  }
+  for (std::size_t i = 0; i < edit.moved_faces.size(); ++i) {
+    const auto a = static_cast<std::size_t>(edit.moved_faces[i].second);
+    top.face_child[a] = faces[i].child;
+    top.corner_offset[a] = faces[i].offset;
+    top.corner_count[a] = faces[i].count;
   }
   for (int32_t v : edit.added_vertices) top.vertex_child[static_cast<std::size_t>(v)] = -1;
   for (int32_t f : edit.added_faces) {
@@ -341,9 +356,11 @@ void renumber_control(EditableLevels& levels, const mesh::ControlMesh& control, 
 std::size_t update_refined_topology(EditableLevels& levels, std::vector<std::vector<double>>& positions,
                                     const mesh::ControlMesh& control, const SurfaceOptions& options,
                                     const ControlChange& change) {
-  const Patch patch = make_patch(control, options, change.seeds, levels.level());
+  // No seed: only renumbered control components, or a whole piece removed.
+  const Patch patch = change.seeds.empty() ? Patch{} : make_patch(control, options, change.seeds, levels.level());
   remove_descendants(levels, change.edit);
   renumber_control(levels, control, change.edit);
+  if (change.seeds.empty()) return 0;
   PatchWalk walk(levels, &positions, options, true);
   std::size_t recomputed = 0;
   walk.run(patch, [&](int l, int32_t slot, const double* xyz) {
