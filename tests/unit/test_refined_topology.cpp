@@ -254,6 +254,42 @@ TEST(RefinedTopology, FeatureModelEditsKeepTheLevels) {
   }
 }
 
+// Loop subdivision: every quad of the grid split into two triangles; two
+// of them have their diagonal flipped, and one pair is removed (a hole).
+TEST(RefinedTopology, LoopTrianglesFlippedAndRemoved) {
+  test::TestMesh m;
+  const test::TestMesh grid = test::grid(nx, ny, test::bumpy_height);
+  m.positions = grid.positions;
+  for (std::size_t f = 0; f < grid.face_sizes.size(); ++f) {
+    const int32_t* q = grid.face_vertices.data() + 4 * f;
+    m.add_face({q[0], q[1], q[2]});
+    m.add_face({q[0], q[2], q[3]});
+  }
+  mesh::MeshData data = test::to_mesh_data(m);
+  data.scheme = mesh::Scheme::loop;
+  subdiv::Surface s(data, {});
+  s.set_edge_sharpness(grid_vertex(5, 5), grid_vertex(6, 5), 2.0);
+  s.refine(2);
+  const std::vector<int32_t> path = {grid_vertex(1, 1), grid_vertex(2, 1), grid_vertex(3, 1)};
+  // A control-point move on OpenSubdiv's levels first, then one on the updated ones.
+  move_control_vertex(s, grid_vertex(8, 8), {8.1, 8.2, 0.7});
+  expect_as_refined_afresh(s, 2, path);
+  const int32_t a = grid_vertex(5, 5), b = grid_vertex(6, 5), c = grid_vertex(6, 6), d = grid_vertex(5, 6);
+  mesh::RegionEdit flip;
+  flip.remove_faces = {2 * grid_face(5, 5), 2 * grid_face(5, 5) + 1};
+  flip.new_faces = {{a, b, d}, {b, c, d}};
+  s.replace_region(flip);
+  EXPECT_GT(s.last_recomputed(), 0u);
+  EXPECT_LT(s.last_recomputed(), s.level_vertex_count(2) / 4);
+  expect_as_refined_afresh(s, 2, path);
+  mesh::RegionEdit hole;
+  hole.remove_faces = {2 * grid_face(12, 8), 2 * grid_face(12, 8) + 1};
+  s.replace_region(hole);
+  expect_as_refined_afresh(s, 2, path);
+  move_control_vertex(s, grid_vertex(12, 7), {12.1, 7.2, 0.5});
+  expect_as_refined_afresh(s, 2, path);
+}
+
 TEST(RefinedTopology, AnEditOfMostFacesRefinesAfresh) {
   subdiv::Surface s(test::to_mesh_data(test::grid(3, 2, test::bumpy_height)), {});
   s.refine(2);

@@ -54,7 +54,7 @@ EditableLevels::EditableLevels(const Far::TopologyRefiner& refiner, const Surfac
       ch.child_faces.assign(static_cast<std::size_t>(nf) * static_cast<std::size_t>(refined_children()), -1);
     }
     for (Index f = 0; f < nf; ++f) {
-      ch.face_child[f] = parent.GetFaceChildVertex(f);
+      ch.face_child[f] = loop_scheme ? -1 : parent.GetFaceChildVertex(f);  // Loop has none (nor the array)
       const Far::ConstIndexArray edges = parent.GetFaceEdges(f);
       for (int k = 0; k < edges.size(); ++k) ch.edge_child[edge_child_index(l, f, k)] = parent.GetEdgeChildVertex(edges[k]);
       const Far::ConstIndexArray kids = parent.GetFaceChildFaces(f);

@@ -20,6 +20,7 @@ bool valid(Index i) { return i >= 0; }
 // affected vertex, of its edges and of its vertices.
 std::vector<std::vector<int32_t>> affected_vertices(const Far::TopologyRefiner& refiner, std::vector<int32_t> moved) {
   const int top = refiner.GetMaxLevel();
+  const bool loop = refiner.GetSchemeType() == OpenSubdiv::Sdc::SCHEME_LOOP;
   std::vector<std::vector<int32_t>> out(static_cast<std::size_t>(top) + 1);
   out[0] = std::move(moved);
   for (int l = 0; l < top; ++l) {
@@ -30,11 +31,10 @@ std::vector<std::vector<int32_t>> affected_vertices(const Far::TopologyRefiner& 
       children.insert(level.GetVertexChildVertex(v));
     }
     for (Index f : faces) {
-      children.insert(level.GetFaceChildVertex(f));
+      if (!loop) children.insert(level.GetFaceChildVertex(f));  // Loop has no face-child vertices (nor their array)
       for (Index e : level.GetFaceEdges(f)) children.insert(level.GetEdgeChildVertex(e));
       for (Index w : level.GetFaceVertices(f)) children.insert(level.GetVertexChildVertex(w));
     }
-    children.erase(-1);  // Loop has no face-child vertices
     out[l + 1].assign(children.begin(), children.end());
     std::sort(out[l + 1].begin(), out[l + 1].end());
   }
@@ -70,7 +70,8 @@ LevelMap child_map(const Far::TopologyRefiner& patch, const Far::TopologyRefiner
   const auto set = [&](Index patch_child, Index global_child) {
     if (valid(patch_child)) next.vertex[static_cast<std::size_t>(patch_child)] = global_child;
   };
-  for (Index f = 0; f < p.GetNumFaces(); ++f) set(p.GetFaceChildVertex(f), g.GetFaceChildVertex(map.face[f]));
+  const bool loop = patch.GetSchemeType() == OpenSubdiv::Sdc::SCHEME_LOOP;  // no face-child vertices (nor their array)
+  for (Index f = 0; f < p.GetNumFaces() && !loop; ++f) set(p.GetFaceChildVertex(f), g.GetFaceChildVertex(map.face[f]));
   for (Index e = 0; e < p.GetNumEdges(); ++e) {
     Far::ConstIndexArray ends = p.GetEdgeVertices(e);
     const Index global_edge = g.FindEdge(map.vertex[static_cast<std::size_t>(ends[0])], map.vertex[static_cast<std::size_t>(ends[1])]);

@@ -47,18 +47,17 @@ Patch make_patch(const mesh::ControlMesh& control, const SurfaceOptions& options
 
 // The patch vertices of level l + 1 whose value depends on `affected` of
 // level l: the children of every face touching one, of its edges and vertices.
-std::vector<Index> next_affected(const Far::TopologyLevel& level, const std::vector<Index>& affected) {
+std::vector<Index> next_affected(const Far::TopologyLevel& level, const std::vector<Index>& affected, bool loop) {
   std::unordered_set<Index> faces, out;
   for (Index v : affected) {
     for (Index f : level.GetVertexFaces(v)) faces.insert(f);
     out.insert(level.GetVertexChildVertex(v));
   }
   for (Index f : faces) {
-    out.insert(level.GetFaceChildVertex(f));
+    if (!loop) out.insert(level.GetFaceChildVertex(f));  // Loop has no face-child vertices (nor their array)
     for (Index e : level.GetFaceEdges(f)) out.insert(level.GetEdgeChildVertex(e));
     for (Index w : level.GetFaceVertices(f)) out.insert(level.GetVertexChildVertex(w));
   }
-  out.erase(-1);  // Loop has no face-child vertices
   std::vector<Index> sorted(out.begin(), out.end());
   std::sort(sorted.begin(), sorted.end());
   return sorted;
@@ -87,7 +86,7 @@ class PatchWalk {
       std::vector<int32_t> child_vertex = map_vertices(p, pc, l, vertex, face);
       face = map_faces(p, pc, l, face, child_vertex);
       vertex = std::move(child_vertex);
-      affected = next_affected(p, affected);
+      affected = next_affected(p, affected, levels_.loop_scheme);
       for (Index v : affected) value(l + 1, vertex[static_cast<std::size_t>(v)], patch.positions[l + 1].data() + 3 * v);
       if (edits_) refresh_sharpness(pc, l + 1, affected, vertex);
     }
@@ -162,7 +161,7 @@ class PatchWalk {
                                     const std::vector<int32_t>& vertex, const std::vector<int32_t>& face) {
     LevelChildren& ch = levels_.children[l];
     std::vector<int32_t> child(static_cast<std::size_t>(pc.GetNumVertices()), -1);
-    for (Index f = 0; f < p.GetNumFaces(); ++f) {
+    for (Index f = 0; f < p.GetNumFaces() && !levels_.loop_scheme; ++f) {
       const Index patch_child = p.GetFaceChildVertex(f);
       if (!valid(patch_child)) continue;
       int32_t& slot = ch.face_child[static_cast<std::size_t>(face[f])];
@@ -183,7 +182,7 @@ class PatchWalk {
       for (int k = 0; k < edges.size(); ++k) {
         int32_t& held = ch.edge_child[levels_.edge_child_index(l, face[f], k)];
         if (edge[edges[k]] < 0) edge[edges[k]] = new_vertex(l + 1, -1);
-        held = edge[edges[k]];
+        if (held < 0) held = edge[edges[k]];
       }
     }
     for (Index e = 0; e < p.GetNumEdges(); ++e)
