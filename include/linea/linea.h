@@ -461,7 +461,8 @@ LINEA_API linea_status linea_surface_check_sweep(linea_surface surface,
                                                  linea_diagnostics* diagnostics);
 
 /** Inserts a feature into the control mesh. On success the refined levels
- * are dropped (call linea_surface_refine() again). When a check fails the
+ * held are kept, updated where the feature went (docs/feature-model.md,
+ * "Refined levels", gives their numbering). When a check fails the
  * call returns ::LINEA_ERROR_INVALID_ARGUMENT with the first failure as the
  * message, the surface is unchanged, and @p diagnostics (if not NULL)
  * receives every failure.
@@ -1155,8 +1156,8 @@ LINEA_API linea_status linea_bspline_render_png(linea_bspline surface,
  * from 0 in history order. Any entry can be edited, suppressed, deleted or
  * moved; the surface then regenerates from the first affected entry on:
  * an entry that no longer fits is ::LINEA_ENTRY_FAILED with diagnostics,
- * never half applied. Moving control points only keeps the refined levels,
- * updated where they changed; other edits drop them. Every change can be
+ * never half applied. Every change keeps the refined levels, updated where
+ * it reached them (docs/feature-model.md, "Refined levels"). Every change can be
  * undone and redone without limit. Selections are kept as persistent
  * vertex ids, so an earlier edit that renumbers the control mesh does not
  * move them. docs/feature-model.md describes the semantics and the model

@@ -14,6 +14,9 @@
 // edit with the refined output kept (the local rebuild plus the update of
 // only the refined vertices that depend on the rib's moved vertices) against
 // refining the whole surface to level 1 again, in the same run.
+// A third inserts new ribs into the model refined to level 1 and undoes them
+// (all timed, the refined levels kept and updated where a rib goes or went),
+// against refining the whole surface to level 1 again in the same run.
 #include <benchmark/benchmark.h>
 #include <linea/linea.h>
 
@@ -134,6 +137,90 @@ void BM_edit_scale_refined(benchmark::State& state) {
 }
 BENCHMARK(BM_edit_scale_refined)->UseManualTime()->Iterations(6)->Unit(benchmark::kMillisecond);
 
+std::vector<double> insert_kept_ms, insert_plain_ms, undo_kept_ms, undo_plain_ms, rerefine_ms;
+double first_insert_ms = 0.0;
+
+// Ribs along rows clear of the model's 50 (rows 10..255), one more per
+// iteration (timed, the levels kept), then every one of them undone (timed
+// one by one: each undo is a regeneration, and its levels are carried across
+// the change of topology and updated where the rib went).
+void BM_insert_refined(benchmark::State& state) {
+  linea_surface s = model();
+  require_ok(linea_surface_refine(s, kRefinedLevel), "refine");
+  const double section[] = {-0.3, 0, 0, -0.15, 0, 0.4, 0.15, 0, 0.4, 0.3, 0, 0};
+  std::vector<int32_t> path(kRibVertices);
+  std::vector<std::size_t> counts(1);
+  require_ok(linea_surface_level_counts(s, kRefinedLevel, &counts[0], nullptr, nullptr), "counts");
+  int row = 600;
+  for (auto _ : state) {
+    const int first = (kGrid - kRibVertices) / 2;
+    for (int k = 0; k < kRibVertices; ++k) path[k] = row * (kGrid + 1) + first + k;
+    row += kRowStep;
+    linea_sweep_params p;
+    linea_sweep_params_init(&p);
+    p.section_points = section;
+    p.section_point_count = 4;
+    p.directrix = path.data();
+    p.directrix_count = path.size();
+    const auto start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_insert_sweep(s, &p, nullptr, nullptr), "insert");
+    const double insert = ms_since(start);
+    std::size_t now = 0;
+    if (refined_level(s) != kRefinedLevel ||
+        linea_surface_level_counts(s, kRefinedLevel, &now, nullptr, nullptr) != LINEA_OK || now <= counts.back()) {
+      std::fprintf(stderr, "bench_model: the insertion did not keep the refined levels\n");
+      std::exit(1);
+    }
+    counts.push_back(now);
+    state.SetIterationTime(insert / 1e3);
+    // The first insertion also moves the levels' topology out of OpenSubdiv's refiner (once).
+    if (first_insert_ms == 0.0) first_insert_ms = insert;
+    else insert_kept_ms.push_back(insert);
+  }
+  for (std::size_t k = counts.size() - 1; k > 0; --k) {
+    const auto start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_undo(s), "undo");
+    undo_kept_ms.push_back(ms_since(start));
+    std::size_t now = 0;
+    if (refined_level(s) != kRefinedLevel ||
+        linea_surface_level_counts(s, kRefinedLevel, &now, nullptr, nullptr) != LINEA_OK || now != counts[k - 1]) {
+      std::fprintf(stderr, "bench_model: the undo did not keep the refined levels\n");
+      std::exit(1);
+    }
+  }
+  // The same undos without refined levels: what a regeneration costs by itself.
+  require_ok(linea_surface_refine(s, 0), "drop the levels");
+  row = 600;
+  for (std::size_t k = 1; k < counts.size(); ++k, row += kRowStep) {
+    const int first = (kGrid - kRibVertices) / 2;
+    for (int i = 0; i < kRibVertices; ++i) path[i] = row * (kGrid + 1) + first + i;
+    linea_sweep_params p;
+    linea_sweep_params_init(&p);
+    p.section_points = section;
+    p.section_point_count = 4;
+    p.directrix = path.data();
+    p.directrix_count = path.size();
+    const auto start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_insert_sweep(s, &p, nullptr, nullptr), "insert");
+    insert_plain_ms.push_back(ms_since(start));
+  }
+  for (std::size_t k = 1; k < counts.size(); ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_undo(s), "undo");
+    undo_plain_ms.push_back(ms_since(start));
+  }
+  // What the insertion and the undo each cost on top before, when they dropped the levels.
+  for (int k = 0; k < 3; ++k) {
+    require_ok(linea_surface_refine(s, 0), "drop the levels");
+    const auto start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_refine(s, kRefinedLevel), "refine");
+    rerefine_ms.push_back(ms_since(start));
+  }
+  state.counters["quads"] = double(kGrid) * kGrid;
+  state.counters["level"] = kRefinedLevel;
+}
+BENCHMARK(BM_insert_refined)->UseManualTime()->Iterations(8)->Unit(benchmark::kMillisecond);
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -159,6 +246,17 @@ int main(int argc, char** argv) {
   std::printf("%-40s %12.3f\n", "full refinement to the level", refinement);
   std::printf("%-40s %12.1f\n", "full refinement / local update",
               refined_local > 0 ? refinement / refined_local : 0.0);
+  const double inserted = median(insert_kept_ms), undone = median(undo_kept_ms), again = median(rerefine_ms);
+  std::printf("\nRibs inserted into the model refined to level %d and undone (median of %zu insertions, %zu undos)\n",
+              kRefinedLevel, insert_kept_ms.size(), undo_kept_ms.size());
+  std::printf("%-40s %12s\n", "", "median ms");
+  std::printf("%-40s %12.3f\n", "insertion, levels kept (the first)", first_insert_ms);
+  std::printf("%-40s %12.3f\n", "insertion, levels kept (later)", inserted);
+  std::printf("%-40s %12.3f\n", "insertion into an unrefined surface", median(insert_plain_ms));
+  std::printf("%-40s %12.3f\n", "undo, levels kept", undone);
+  std::printf("%-40s %12.3f\n", "undo of an unrefined surface", median(undo_plain_ms));
+  std::printf("%-40s %12.3f\n", "full refinement to the level", again);
+  std::printf("%-40s %12.1f\n", "full refinement / insertion", inserted > 0 ? again / inserted : 0.0);
   benchmark::Shutdown();
   return 0;
 }

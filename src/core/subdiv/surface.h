@@ -28,7 +28,8 @@ struct LimitSample {
 };
 
 // Level 0 is the control mesh; levels 1..refined_level() come from
-// OpenSubdiv's uniform refinement and stay in OpenSubdiv's flat arrays.
+// OpenSubdiv's uniform refinement and stay in OpenSubdiv's flat arrays
+// until a topology edit meets them, then in Linea's own (RefinedLevels).
 // Caches (refinement, limit factory) are rebuilt lazily after an edit.
 class Surface {
  public:
@@ -82,8 +83,9 @@ class Surface {
   // running out of memory after the control mesh changed drops the levels.
   // Strong guarantee for the control mesh.
   mesh::TopologyEdit replace_region(const mesh::RegionEdit& edit);
-  // How many refined vertices the last replace_region that met refined
-  // levels gave a value (every one when it refined afresh).
+  // How many refined vertices the last topology change that met refined
+  // levels (replace_region, adopt_refined_levels_across) gave a value:
+  // every one when it refined afresh, 0 when it ran out of memory.
   std::size_t last_recomputed() const { return last_recomputed_; }
 
   // Keeping the refined levels across an edit of control-point positions
