@@ -126,7 +126,7 @@ sweep::FeatureParams rib_along_row(int j, int from, int to) {
 }
 
 TEST(RefinedTopology, ASweepInsertionKeepsTheLevelsAndEqualsAFreshRefinement) {
-  for (const int levels : {1, 2}) {
+  for (const int levels : {1, 2, 3}) {
     SCOPED_TRACE("levels " + std::to_string(levels));
     subdiv::Surface s = creased_surface();
     s.refine(levels);
@@ -251,6 +251,13 @@ TEST(RefinedTopology, FeatureModelEditsKeepTheLevels) {
     local("insertion undone");
     model.redo(s);
     local("insertion redone");
+    // A crease set refines afresh; its undo is a regeneration that changes only a crease.
+    model.set_edge_crease(s, grid_vertex(20, 3), grid_vertex(21, 3), 2.5);
+    expect_as_refined_afresh(s, levels, path);
+    model.undo(s);
+    local("crease undone");
+    model.redo(s);
+    local("crease redone");
   }
 }
 
@@ -288,6 +295,28 @@ TEST(RefinedTopology, LoopTrianglesFlippedAndRemoved) {
   expect_as_refined_afresh(s, 2, path);
   move_control_vertex(s, grid_vertex(12, 7), {12.1, 7.2, 0.5});
   expect_as_refined_afresh(s, 2, path);
+}
+
+TEST(RefinedTopology, LevelsAreNotTakenAcrossAMapThatIsNoCorrespondence) {
+  subdiv::Surface from = creased_surface();
+  from.refine(1);
+  subdiv::Surface to = creased_surface();
+  const std::size_t n = to.control_mesh().vertex_count();
+  EXPECT_FALSE(to.adopt_refined_levels_across(from, std::vector<int32_t>(n, 0)));       // every vertex to one
+  EXPECT_FALSE(to.adopt_refined_levels_across(from, std::vector<int32_t>(n - 1, -1)));  // too short
+  std::vector<int32_t> beyond(n, -1);
+  beyond[3] = static_cast<int32_t>(n);
+  EXPECT_FALSE(to.adopt_refined_levels_across(from, beyond));
+  EXPECT_EQ(from.refined_level(), 1);
+  EXPECT_EQ(to.refined_level(), 0);
+  // The identity map with nothing changed keeps every refined vertex as it was.
+  std::vector<int32_t> same(n);
+  for (std::size_t v = 0; v < n; ++v) same[v] = static_cast<int32_t>(v);
+  const std::vector<double> before = positions(from, 1);
+  EXPECT_TRUE(to.adopt_refined_levels_across(from, same));
+  EXPECT_EQ(from.refined_level(), 0);
+  EXPECT_EQ(to.last_recomputed(), 0u);
+  EXPECT_EQ(positions(to, 1), before);
 }
 
 TEST(RefinedTopology, AnEditOfMostFacesRefinesAfresh) {

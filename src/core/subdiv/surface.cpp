@@ -354,7 +354,12 @@ void Surface::follow_change(const ControlChange& change) noexcept {
 bool Surface::adopt_refined_levels_across(Surface& from, const std::vector<int32_t>& from_vertex) {
   if (!from.refined_ || !(options_.scheme == from.options_.scheme && options_.boundary == from.options_.boundary))
     return false;
-  const ControlChange change = control_change(from.control_, control_, from_vertex);  // throws before any change
+  ControlChange change;
+  try {
+    change = control_change(from.control_, control_, from_vertex);  // out of memory: before any change
+  } catch (const Error&) {
+    return false;  // not a correspondence of the two meshes
+  }
   refined_ = std::move(from.refined_);
   invalidate();
   follow_change(change);

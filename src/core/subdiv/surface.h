@@ -110,9 +110,10 @@ class Surface {
   // is from's vertex from_vertex[v] (-1 for a new one). The faces whose loop
   // and hole tag did not change keep their refined descendants, the rest are
   // updated as by replace_region (subdiv/control_change.h finds the change,
-  // O(mesh)). False when `from` holds no levels or has other options. Throws
-  // (changing nothing) only before it takes the levels; running out of
-  // memory after that leaves both surfaces without levels.
+  // O(mesh)). False, changing nothing, when `from` holds no levels, has
+  // other options or from_vertex is no one-to-one map of the vertices.
+  // Throws std::bad_alloc (changing nothing) only before it takes the
+  // levels; running out of memory after that leaves both without levels.
   bool adopt_refined_levels_across(Surface& from, const std::vector<int32_t>& from_vertex);
 
   // Unit limit normals at control vertices (each from a face around it).
