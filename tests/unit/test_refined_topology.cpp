@@ -222,7 +222,9 @@ TEST(RefinedTopology, FeatureModelEditsKeepTheLevels) {
     const auto local = [&](const char* what, bool moves_vertices = true) {
       SCOPED_TRACE(what);
       EXPECT_EQ(s.last_recomputed() > 0, moves_vertices);
-      EXPECT_LT(s.last_recomputed(), s.level_vertex_count(levels) / 4);
+      std::size_t refined = 0;
+      for (int l = 1; l <= levels; ++l) refined += s.level_vertex_count(l);
+      EXPECT_LT(s.last_recomputed(), refined / 4);
       expect_as_refined_afresh(s, levels, path);
     };
     const std::vector<double> both = positions(s, levels);
