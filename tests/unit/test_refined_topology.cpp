@@ -10,6 +10,7 @@
 
 #include "core/model/feature_model.h"
 #include "core/model/vertex_move.h"
+#include "core/sweep/insertion.h"
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
 #include "support/level_correspondence.h"
@@ -297,6 +298,37 @@ TEST(RefinedTopology, LoopTrianglesFlippedAndRemoved) {
   expect_as_refined_afresh(s, 2, path);
   move_control_vertex(s, grid_vertex(12, 7), {12.1, 7.2, 0.5});
   expect_as_refined_afresh(s, 2, path);
+}
+
+// An insertion at level 1 names level-1 vertices as the surface numbers
+// them: after a topology edit that is the updated level's numbering.
+TEST(RefinedTopology, AnInsertionAtAnUpdatedLevelReadsItsNumbering) {
+  subdiv::Surface s = creased_surface();
+  s.refine(2);
+  ASSERT_TRUE(sweep::insert_feature(s, rib_along_row(4, 4, 10)).diagnostics.empty());
+  ASSERT_GT(s.last_recomputed(), 0u);  // level 1 is an updated one now
+  subdiv::Surface fresh(s.control_mesh().to_mesh_data(), s.options());
+  fresh.refine(2);
+  const std::vector<int32_t> control_path = {grid_vertex(14, 9), grid_vertex(15, 9), grid_vertex(16, 9), grid_vertex(17, 9)};
+  std::vector<mesh::Point3> expected;
+  for (subdiv::Surface* surface : {&fresh, &s}) {
+    sweep::FeatureParams rib;
+    rib.section.points = {{-0.1, 0, 0}, {0, 0, 0.15}, {0.1, 0, 0}};
+    rib.directrix.vertices = surface->level_path(1, control_path, false);
+    rib.insertion_level = 1;
+    const sweep::InsertionResult done = sweep::insert_feature(*surface, rib);
+    ASSERT_TRUE(done.diagnostics.empty()) << done.diagnostics.front().message;
+    ASSERT_EQ(done.directrix.size(), 7u);
+    for (std::size_t i = 0; i < done.directrix.size(); ++i) {
+      const mesh::Point3 p = surface->control_mesh().position(done.directrix[i]);
+      if (surface == &fresh) {
+        expected.push_back(p);
+        continue;
+      }
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k], expected[i][k], 1e-12) << "directrix vertex " << i;
+    }
+    EXPECT_EQ(surface->refined_level(), 1);  // level 1 is the control mesh now
+  }
 }
 
 TEST(RefinedTopology, LevelsAreNotTakenAcrossAMapThatIsNoCorrespondence) {

@@ -57,10 +57,12 @@ const Far::TopologyRefiner& RefinedLevels::refiner_with_edges() const {
     // The factory takes its vertex count from the positions; their values do not matter.
     mesh::MeshData counted = topology_;
     counted.positions.assign(3 * static_cast<std::size_t>(refiner_->GetLevel(0).GetNumVertices()), 0.0);
-    with_edges_ = make_topology_refiner(counted, options_);
+    // Kept only once refined: running out of memory half-way leaves none.
+    std::unique_ptr<Far::TopologyRefiner> built = make_topology_refiner(counted, options_);
     Far::TopologyRefiner::UniformOptions uniform(level_);
     uniform.fullTopologyInLastLevel = true;
-    with_edges_->RefineUniform(uniform);
+    built->RefineUniform(uniform);
+    with_edges_ = std::move(built);
   }
   return *with_edges_;
 }

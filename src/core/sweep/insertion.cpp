@@ -182,18 +182,24 @@ PreparedInsertion prepare_at_fitting_level(const subdiv::Surface& surface, const
   const bool curve = snaps_a_curve(given);
   FeatureParams params = given;
   FeatureParams coarsest = given;  // the coarsest level whose 1-ring was too narrow
-  std::unique_ptr<subdiv::Surface> refined;  // the levels a vertex path is carried down through
-  if (!params.directrix.vertices.empty()) {
-    const DirectrixPath path = normalise_directrix(params.directrix);
-    params.directrix.vertices = path.vertices;
-    params.directrix.closed = path.closed;
-    refined = std::make_unique<subdiv::Surface>(surface);
-    refined->refine(given.insertion_level);
+  // The levels a vertex path is carried down through: the surface's own when
+  // it holds them (their numbering is the caller's), else a refined copy.
+  std::unique_ptr<subdiv::Surface> refined;
+  const bool path = !params.directrix.vertices.empty();
+  if (path) {
+    const DirectrixPath normal = normalise_directrix(params.directrix);
+    params.directrix.vertices = normal.vertices;
+    params.directrix.closed = normal.closed;
+    if (surface.refined_level() < given.insertion_level) {
+      refined = std::make_unique<subdiv::Surface>(surface);
+      refined->refine(given.insertion_level);
+    }
   }
+  const subdiv::Surface& levels = refined ? *refined : surface;
   const int32_t first_coarser = given.scaling.behaviour == Behaviour::mixed ? -1 : given.insertion_level - 1;
   for (int32_t level = first_coarser; level >= 0; --level) {
-    if (refined) {
-      auto coarser = refined->parent_level_path(level + 1, params.directrix.vertices, params.directrix.closed);
+    if (path) {
+      auto coarser = levels.parent_level_path(level + 1, params.directrix.vertices, params.directrix.closed);
       if (!coarser) break;
       params.directrix.vertices = std::move(*coarser);
     }
@@ -312,6 +318,9 @@ const char* embedding_name(DirectrixEmbedding embedding) {
 }
 
 subdiv::Surface level_surface(const subdiv::Surface& surface, int32_t level) {
+  // A held level keeps the numbering its queries gave the caller (a level
+  // updated after a topology edit numbers by slot, not as a fresh refinement).
+  if (surface.refined_level() >= level) return subdiv::Surface(surface.level_mesh_data(level, true), surface.options());
   subdiv::Surface refined(surface);
   refined.refine(level);
   return subdiv::Surface(refined.level_mesh_data(level, true), surface.options());

@@ -92,7 +92,8 @@ inline constexpr std::size_t max_curve_refinement_faces = std::size_t{1} << 20;
 InsertionResult insert_feature(subdiv::Surface& surface, const FeatureParams& params);
 
 // Level `level` of `surface` as a surface of its own: that level's mesh
-// (creases, corners and holes included) is its control mesh.
+// (creases, corners and holes included) is its control mesh, numbered as
+// `surface` numbers the level when it holds it (else as a fresh refinement).
 subdiv::Surface level_surface(const subdiv::Surface& surface, int32_t level);
 // The surface whose control mesh is `edited` (level `level` of `surface`
 // with features in it), made by replacing every vertex and face of
