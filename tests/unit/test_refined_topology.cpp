@@ -228,6 +228,14 @@ TEST(RefinedTopology, FeatureModelEditsKeepTheLevels) {
       EXPECT_LT(s.last_recomputed(), refined / 4);
       expect_as_refined_afresh(s, levels, path);
     };
+    // A scale edit on the updated levels: a local rebuild, positions only.
+    sweep::FeatureParams higher = rib_along_row(11, 16, 24);
+    higher.scaling.k = 1.5;
+    ASSERT_TRUE(model.set_params(s, 1, higher).empty());
+    ASSERT_TRUE(model.last_edit_local());
+    expect_as_refined_afresh(s, levels, path);
+    model.undo(s);
+    expect_as_refined_afresh(s, levels, path);
     const std::vector<double> both = positions(s, levels);
     model.remove(s, 0);
     local("deleted");
