@@ -34,15 +34,35 @@ RefinedLevels::RefinedLevels(const mesh::MeshData& base, const SurfaceOptions& o
   interpolate_positions(*refiner_, base.positions, positions_);
 }
 
+std::unique_ptr<RefinedLevels> RefinedLevels::copy_editable() const {
+  if (!editable_) return nullptr;
+  std::unique_ptr<RefinedLevels> copy(new RefinedLevels(options_, level_));
+  copy->editable_ = std::make_unique<EditableLevels>(*editable_);
+  copy->positions_ = positions_;
+  return copy;
+}
+
+EditableLevels& RefinedLevels::make_editable() {
+  if (!editable_) {
+    editable_ = std::make_unique<EditableLevels>(*refiner_, options_);
+    refiner_.reset();
+    with_edges_.reset();
+    topology_ = mesh::MeshData{};
+  }
+  return *editable_;
+}
+
 const Far::TopologyRefiner& RefinedLevels::refiner_with_edges() const {
   if (!with_edges_) {
     // The factory takes its vertex count from the positions; their values do not matter.
     mesh::MeshData counted = topology_;
     counted.positions.assign(3 * static_cast<std::size_t>(refiner_->GetLevel(0).GetNumVertices()), 0.0);
-    with_edges_ = make_topology_refiner(counted, options_);
+    // Kept only once refined: running out of memory half-way leaves none.
+    std::unique_ptr<Far::TopologyRefiner> built = make_topology_refiner(counted, options_);
     Far::TopologyRefiner::UniformOptions uniform(level_);
     uniform.fullTopologyInLastLevel = true;
-    with_edges_->RefineUniform(uniform);
+    built->RefineUniform(uniform);
+    with_edges_ = std::move(built);
   }
   return *with_edges_;
 }

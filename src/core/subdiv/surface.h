@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include <opensubdiv/far/topologyRefiner.h>
+
 #include "core/mesh/control_mesh.h"
 #include "core/subdiv/surface_options.h"
 
@@ -15,6 +17,7 @@ namespace linea::subdiv {
 
 class RefinedLevels;
 class LimitEvaluator;
+struct ControlChange;
 
 // A point of the limit surface with its first derivatives and unit normal.
 struct LimitSample {
@@ -25,7 +28,8 @@ struct LimitSample {
 };
 
 // Level 0 is the control mesh; levels 1..refined_level() come from
-// OpenSubdiv's uniform refinement and stay in OpenSubdiv's flat arrays.
+// OpenSubdiv's uniform refinement and stay in OpenSubdiv's flat arrays
+// until a topology edit meets them, then in Linea's own (RefinedLevels).
 // Caches (refinement, limit factory) are rebuilt lazily after an edit.
 class Surface {
  public:
@@ -70,10 +74,19 @@ class Surface {
   std::optional<std::vector<int32_t>> parent_level_path(int32_t level, const std::vector<int32_t>& path,
                                                         bool closed) const;
 
-  // Replaces a region of the control mesh (ControlMesh::replace_region) and
-  // drops the refined levels, which the caller refines again when it needs
-  // them: the edit itself costs O(size of the edit).
+  // Replaces a region of the control mesh (ControlMesh::replace_region),
+  // in O(size of the edit). Refined levels held are kept and updated
+  // locally (subdiv/topology_update.h): the first such edit moves their
+  // topology into Linea's own copy (O(levels), once), and a level updated
+  // so numbers its components by slot (docs/feature-model.md, "Refined
+  // levels"). An edit of more than a quarter of the faces refines afresh;
+  // running out of memory after the control mesh changed drops the levels.
+  // Strong guarantee for the control mesh.
   mesh::TopologyEdit replace_region(const mesh::RegionEdit& edit);
+  // How many refined vertices the last topology change that met refined
+  // levels (replace_region, adopt_refined_levels_across) gave a value:
+  // every one when it refined afresh, 0 when it ran out of memory.
+  std::size_t last_recomputed() const { return last_recomputed_; }
 
   // Keeping the refined levels across an edit of control-point positions
   // only (subdiv/refined_update.h): release them before the edit, restore
@@ -92,6 +105,16 @@ class Surface {
   // no levels. Strong guarantee. `recomputed` (if given) receives how many
   // refined vertices were recomputed.
   bool adopt_refined_levels(Surface& from, std::size_t* recomputed = nullptr);
+  // Takes over `from`'s refined levels across a change of topology, for a
+  // regeneration that made this control mesh afresh: this mesh's vertex v
+  // is from's vertex from_vertex[v] (-1 for a new one). The faces whose loop
+  // and hole tag did not change keep their refined descendants, the rest are
+  // updated as by replace_region (subdiv/control_change.h finds the change,
+  // O(mesh)). False, changing nothing, when `from` holds no levels, has
+  // other options or from_vertex is no one-to-one map of the vertices.
+  // Throws std::bad_alloc (changing nothing) only before it takes the
+  // levels; running out of memory after that leaves both without levels.
+  bool adopt_refined_levels_across(Surface& from, const std::vector<int32_t>& from_vertex);
 
   // Unit limit normals at control vertices (each from a face around it).
   std::vector<std::array<double, 3>> vertex_limit_normals(const std::vector<int32_t>& vertices) const;
@@ -103,6 +126,10 @@ class Surface {
 
  private:
   void check_level(int32_t level) const;
+  void update_levels_after(const mesh::TopologyEdit& report, const std::vector<int32_t>& corners) noexcept;
+  void follow_change(const ControlChange& change) noexcept;
+  static void write_limit_points(const OpenSubdiv::Far::TopologyRefiner& refiner, const std::vector<double>& level_positions,
+                                 double* positions, double* normals);
   void level_faces_with_holes(int32_t level, mesh::MeshData& data) const;
   void edit_creases(const std::function<void(mesh::ControlMesh&)>& edit);
   const LimitEvaluator& limit_evaluator() const;  // built on first use
@@ -112,6 +139,7 @@ class Surface {
   mesh::ControlMesh control_;
   std::unique_ptr<RefinedLevels> refined_;
   mutable std::unique_ptr<LimitEvaluator> limit_;
+  std::size_t last_recomputed_ = 0;
 };
 
 }  // namespace linea::subdiv
