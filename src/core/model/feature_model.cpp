@@ -9,8 +9,10 @@
 #include "core/error.h"
 #include "core/model/charline_entry.h"
 #include "core/model/charline_record.h"
+#include "core/model/level_directrix.h"
 #include "core/model/replay.h"
 #include "core/model/vertex_move.h"
+#include "core/sweep/directrix_path.h"
 
 namespace linea::model {
 namespace {
@@ -128,21 +130,30 @@ FeatureModel::PreparedSweep FeatureModel::prepare_sweep(const subdiv::Surface& c
   entry.id = next_id_;
   entry.kind = EntryKind::sweep;
   entry.params = params;
+  prepared.insertion = sweep::prepare_insertion(current, params);
   // A curve directrix is kept as the curve (snapped again at regeneration);
-  // a vertex path as persistent ids of the mesh before the insertion. A
-  // vertex beyond the mesh is left to the checks, which refuse it.
+  // a vertex path as persistent ids of the mesh before the insertion, and
+  // one at a refined level as the control-mesh path it refines from
+  // (model/level_directrix.h). A vertex beyond the mesh is left to the
+  // checks, which refuse it.
+  std::vector<int32_t> kept = params.directrix.vertices;
+  const bool refined_path = params.insertion_level >= 1 && !kept.empty();
+  if (refined_path && prepared.insertion.result.diagnostics.empty()) {
+    const sweep::DirectrixPath normal = sweep::normalise_directrix(params.directrix);
+    kept = control_path_of_level_path(current, params.insertion_level, normal.vertices, normal.closed);
+    entry.params.directrix.closed = normal.closed;
+  }
   bool in_range = true;
-  for (int32_t v : params.directrix.vertices) in_range = in_range && v >= 0 && static_cast<std::size_t>(v) < ids.size();
-  if (in_range && !params.directrix.vertices.empty()) {
-    entry.vertices.reserve(params.directrix.vertices.size());
-    for (int32_t v : params.directrix.vertices) entry.vertices.push_back(ids.id(v));
-    applied.vertices = params.directrix.vertices;
-    applied.patch = capture_patch(current, ids, params.directrix.vertices);
+  for (int32_t v : kept) in_range = in_range && v >= 0 && static_cast<std::size_t>(v) < ids.size();
+  if (in_range && !kept.empty()) {
+    entry.vertices.reserve(kept.size());
+    for (int32_t v : kept) entry.vertices.push_back(ids.id(v));
+    applied.vertices = kept;
+    applied.patch = capture_patch(current, ids, kept);
   }
   entry.params.directrix.vertices.clear();
   prepared.undo_copy = entry;
   reserve_append(1);
-  prepared.insertion = sweep::prepare_insertion(current, params);
   return prepared;
 }
 
@@ -329,8 +340,18 @@ FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, s
     if (pending && pending->index == i) {
       entry.vertices.clear();
       const std::size_t count = out.surface->control_mesh().vertex_count();
-      for (std::size_t k = 0; k < pending->vertices.size(); ++k) {
-        const int32_t v = pending->vertices[k];
+      // A path at a refined level is kept as the control-mesh path it refines from.
+      std::vector<int32_t> given = pending->vertices;
+      if (entry.kind == EntryKind::sweep && entry.params.insertion_level >= 1 && !given.empty()) {
+        sweep::DirectrixParams directrix = entry.params.directrix;
+        directrix.vertices = given;
+        const sweep::DirectrixPath normal = sweep::normalise_directrix(directrix);
+        given = control_path_of_level_path(*out.surface, entry.params.insertion_level, normal.vertices,
+                                           normal.closed);
+        entry.params.directrix.closed = normal.closed;
+      }
+      for (std::size_t k = 0; k < given.size(); ++k) {
+        const int32_t v = given[k];
         if (v < 0 || static_cast<std::size_t>(v) >= count)
           throw Error(Status::invalid_argument,
                       "params.directrix[" + std::to_string(k) + "]: vertex " + std::to_string(v) +

@@ -7,6 +7,7 @@
 #include "core/error_text.h"
 #include "core/model/charline_entry.h"
 #include "core/model/charline_record.h"
+#include "core/model/level_directrix.h"
 #include "core/model/vertex_move.h"
 
 namespace linea::model {
@@ -72,7 +73,13 @@ Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry
     switch (entry.kind) {
       case EntryKind::sweep: {
         if (!applied.vertices.empty()) applied.patch = capture_patch(surface, ids, applied.vertices);
-        sweep::InsertionResult result = sweep::insert_feature(surface, resolved_params(entry, applied.vertices));
+        // A path at a refined level is kept as the control-mesh path it refines from.
+        const bool refined_path = entry.params.insertion_level >= 1 && !applied.vertices.empty();
+        const std::vector<int32_t> directrix =
+            refined_path ? level_path_of_control_path(surface, entry.params.insertion_level, applied.vertices,
+                                                      entry.params.directrix.closed)
+                         : applied.vertices;
+        sweep::InsertionResult result = sweep::insert_feature(surface, resolved_params(entry, directrix));
         if (!result.diagnostics.empty()) {
           applied.state = EntryState::failed;
           applied.diagnostics = std::move(result.diagnostics);
