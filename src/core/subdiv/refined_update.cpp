@@ -24,19 +24,7 @@ std::vector<std::vector<int32_t>> affected_vertices(const Far::TopologyRefiner& 
   std::vector<std::vector<int32_t>> out(static_cast<std::size_t>(top) + 1);
   out[0] = std::move(moved);
   for (int l = 0; l < top; ++l) {
-    const Far::TopologyLevel& level = refiner.GetLevel(l);
-    std::unordered_set<Index> faces, children;
-    for (int32_t v : out[l]) {
-      for (Index f : level.GetVertexFaces(v)) faces.insert(f);
-      children.insert(level.GetVertexChildVertex(v));
-    }
-    for (Index f : faces) {
-      if (!loop) children.insert(level.GetFaceChildVertex(f));  // Loop has no face-child vertices (nor their array)
-      for (Index e : level.GetFaceEdges(f)) children.insert(level.GetEdgeChildVertex(e));
-      for (Index w : level.GetFaceVertices(f)) children.insert(level.GetVertexChildVertex(w));
-    }
-    out[l + 1].assign(children.begin(), children.end());
-    std::sort(out[l + 1].begin(), out[l + 1].end());
+    out[l + 1] = next_affected(refiner.GetLevel(l), out[l], loop);
   }
   return out;
 }
@@ -91,6 +79,25 @@ LevelMap child_map(const Far::TopologyRefiner& patch, const Far::TopologyRefiner
 }
 
 }  // namespace
+
+std::vector<Far::Index> next_affected(const Far::TopologyLevel& level, const std::vector<Far::Index>& affected,
+                                      bool loop) {
+  using Far::Index;
+  std::unordered_set<Index> faces, out;
+  for (Index v : affected) {
+    for (Index f : level.GetVertexFaces(v)) faces.insert(f);
+    out.insert(level.GetVertexChildVertex(v));
+  }
+  for (Index f : faces) {
+    if (!loop) out.insert(level.GetFaceChildVertex(f));  // Loop has no face-child vertices (nor their array)
+    for (Index e : level.GetFaceEdges(f)) out.insert(level.GetEdgeChildVertex(e));
+    for (Index w : level.GetFaceVertices(f)) out.insert(level.GetVertexChildVertex(w));
+  }
+  std::vector<Index> sorted(out.begin(), out.end());
+  std::sort(sorted.begin(), sorted.end());
+  return sorted;
+}
+
 
 // The faces within `rings` rings of `vertices` (a face is in the next ring
 // when it shares a vertex with one in the last), in mesh order.

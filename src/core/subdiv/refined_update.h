@@ -35,6 +35,13 @@ RefinedUpdate plan_refined_update(const RefinedLevels& levels, const mesh::Contr
 // when it shares a vertex with one in the last), in mesh order.
 std::vector<int32_t> faces_around(const mesh::ControlMesh& control, const std::vector<int32_t>& vertices, int rings);
 
+// The vertices of level l + 1 whose value depends on `affected` vertices
+// of `level` (l): the children of every face touching one, of its edges and
+// of its vertices, and of the affected vertices themselves; sorted. (Loop
+// has no face-child vertices.)
+std::vector<Far::Index> next_affected(const Far::TopologyLevel& level, const std::vector<Far::Index>& affected,
+                                      bool loop);
+
 // Writes the planned positions; allocates nothing.
 void apply_refined_update(RefinedLevels& levels, RefinedUpdate& update) noexcept;
 

@@ -45,24 +45,6 @@ Patch make_patch(const mesh::ControlMesh& control, const SurfaceOptions& options
   return patch;
 }
 
-// The patch vertices of level l + 1 whose value depends on `affected` of
-// level l: the children of every face touching one, of its edges and vertices.
-std::vector<Index> next_affected(const Far::TopologyLevel& level, const std::vector<Index>& affected, bool loop) {
-  std::unordered_set<Index> faces, out;
-  for (Index v : affected) {
-    for (Index f : level.GetVertexFaces(v)) faces.insert(f);
-    out.insert(level.GetVertexChildVertex(v));
-  }
-  for (Index f : faces) {
-    if (!loop) out.insert(level.GetFaceChildVertex(f));  // Loop has no face-child vertices (nor their array)
-    for (Index e : level.GetFaceEdges(f)) out.insert(level.GetEdgeChildVertex(e));
-    for (Index w : level.GetFaceVertices(f)) out.insert(level.GetVertexChildVertex(w));
-  }
-  std::vector<Index> sorted(out.begin(), out.end());
-  std::sort(sorted.begin(), sorted.end());
-  return sorted;
-}
-
 // Walks the patch's levels beside the held ones, mapping every patch
 // component to its slot. With `edits`, a component that has no slot yet (a
 // descendant of an added face) gets one and the patch's topology; without,
