@@ -5,11 +5,14 @@
 // 50 features, and that the ratio to a full regeneration be reported from
 // the same run. The model is made once (untimed): a 1000 x 1000 flat grid
 // with 50 constant 32-vertex ribs, 5 rows apart so that no rib reads another.
-// Each iteration sets the scale of the middle rib (timed: the local rebuild)
-// and undoes it (timed: undo regenerates the history from the base mesh, the
-// cost every edit would have without the local path). Both are wall-clock
-// times around the C call alone; the table printed at the end gives the
-// medians and their ratio (printed, not asserted: these machines are shared).
+// Each iteration sets the scale of the middle rib (timed: the local rebuild),
+// undoes and redoes it (timed: both done in place, as local rebuilds), and
+// suppresses the rib (timed: a regeneration from the rib on, which copies
+// the control mesh kept before it and re-applies the 25 ribs after it, the
+// cost every edit would have without the local path), then restores it
+// (untimed). All are wall-clock times around the C call alone; the table
+// printed at the end gives the medians and their ratios (printed, not
+// asserted: these machines are shared).
 // A second benchmark then refines the model to level 1 and times the same
 // edit with the refined output kept (the local rebuild plus the update of
 // only the refined vertices that depend on the rib's moved vertices) against
@@ -72,7 +75,7 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<double> local_ms, full_ms;
+std::vector<double> local_ms, full_ms, undo_ms, redo_ms;
 
 void BM_edit_scale(benchmark::State& state) {
   linea_surface s = model();
@@ -87,7 +90,15 @@ void BM_edit_scale(benchmark::State& state) {
     const double local = ms_since(start);
     const auto undo_start = std::chrono::steady_clock::now();
     require_ok(linea_surface_undo(s), "undo");
-    const double full = ms_since(undo_start);
+    undo_ms.push_back(ms_since(undo_start));
+    const auto redo_start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_redo(s), "redo");
+    redo_ms.push_back(ms_since(redo_start));
+    require_ok(linea_surface_undo(s), "undo");  // untimed: back to the model as made
+    const auto full_start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_feature_suppress(s, feature, 1), "suppress");
+    const double full = ms_since(full_start);
+    require_ok(linea_surface_feature_suppress(s, feature, 0), "unsuppress");
     state.SetIterationTime(local / 1e3);
     local_ms.push_back(local);
     full_ms.push_back(full);
@@ -142,8 +153,8 @@ double first_insert_ms = 0.0;
 
 // Ribs along rows clear of the model's 50 (rows 10..255), one more per
 // iteration (timed, the levels kept), then every one of them undone (timed
-// one by one: each undo is a regeneration, and its levels are carried across
-// the change of topology and updated where the rib went).
+// one by one: each undo reverts the last rib's edit in place, and the levels
+// follow the inverse edit where the rib went).
 void BM_insert_refined(benchmark::State& state) {
   linea_surface s = model();
   require_ok(linea_surface_refine(s, kRefinedLevel), "refine");
@@ -234,10 +245,12 @@ int main(int argc, char** argv) {
   const double local = median(local_ms), full = median(full_ms);
   std::printf("\nScale edit of feature %d of %d on %d quads (median of %zu edits)\n", kFeatures / 2, kFeatures,
               kGrid * kGrid, local_ms.size());
-  std::printf("%-28s %12s\n", "", "median ms");
-  std::printf("%-28s %12.3f\n", "local rebuild (set_params)", local);
-  std::printf("%-28s %12.3f\n", "full regeneration (undo)", full);
-  std::printf("%-28s %12.1f\n", "full / local", local > 0 ? full / local : 0.0);
+  std::printf("%-36s %12s\n", "", "median ms");
+  std::printf("%-36s %12.3f\n", "local rebuild (set_params)", local);
+  std::printf("%-36s %12.3f\n", "its undo (in place)", median(undo_ms));
+  std::printf("%-36s %12.3f\n", "its redo (in place)", median(redo_ms));
+  std::printf("%-36s %12.3f\n", "regeneration from the rib (suppress)", full);
+  std::printf("%-36s %12.1f\n", "regeneration / local rebuild", local > 0 ? full / local : 0.0);
   const double refined_local = median(refined_local_ms), refinement = median(refinement_ms);
   std::printf("\nThe same edit on the surface refined to level %d (median of %zu edits)\n", kRefinedLevel,
               refined_local_ms.size());

@@ -14,6 +14,7 @@
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
 #include "support/level_correspondence.h"
+#include "support/surface_levels.h"
 
 namespace linea::model {
 namespace {
@@ -36,23 +37,7 @@ subdiv::Surface creased_surface(mesh::Scheme scheme = mesh::Scheme::catmull_clar
   return s;
 }
 
-test::LevelArrays level_arrays(const subdiv::Surface& s, int level) {
-  test::LevelArrays out;
-  out.positions.resize(3 * s.level_vertex_count(level));
-  s.level_positions(level, out.positions.data());
-  out.limit.resize(out.positions.size());
-  s.limit_points(level, out.limit.data(), nullptr);
-  out.face_sizes.resize(s.level_face_count(level));
-  out.face_vertices.resize(s.level_face_vertex_count(level));
-  s.level_faces(level, out.face_sizes.data(), out.face_vertices.data());
-  std::vector<mesh::CreaseEdge> creases;
-  s.level_creases(level, creases);
-  for (const auto& c : creases) out.creases.emplace_back(c.v0, c.v1, c.sharpness);
-  std::vector<mesh::CornerVertex> corners;
-  s.level_corners(level, corners);
-  for (const auto& c : corners) out.corners.emplace_back(c.vertex, c.sharpness);
-  return out;
-}
+using test::level_arrays;
 
 // Every level of `s` against a surface refined afresh from its control mesh;
 // the vertex maps of each level. The path of level l along `path` maps onto

@@ -1,6 +1,8 @@
 // Unit tests of local edits of the control mesh: compact indices, reports, refusals that change nothing.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "core/error.h"
 #include "core/mesh/control_mesh.h"
 #include "support/core_meshes.h"
@@ -103,6 +105,16 @@ TEST(RegionEdit, RefusedEditsChangeNothing) {
   RegionEdit not_finite = octagon_edit(mesh);
   not_finite.new_vertices = {{NAN, 0, 0}};
   EXPECT_THROW(mesh.replace_region(not_finite), Error);
+
+  RegionEdit loose_crease = octagon_edit(mesh);
+  loose_crease.new_creases = {{6, 8, 2.0}};  // across the octagon, not along it
+  try {
+    mesh.replace_region(loose_crease);
+    ADD_FAILURE() << "a crease on no edge of a new face was taken";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.status(), Status::invalid_argument);
+    EXPECT_NE(std::string(error.what()).find("new_creases"), std::string::npos);
+  }
 
   EXPECT_TRUE(same_mesh(mesh.to_mesh_data(), before));
 }

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <map>
 #include <new>
+#include <tuple>
 #include <vector>
 
 #include "core/mesh/control_mesh.h"
@@ -23,6 +24,7 @@
 #include "core/sweep/pattern.h"
 #include "support/core_meshes.h"
 #include "support/failing_allocator.h"
+#include "support/mesh_state.h"
 
 namespace linea {
 namespace {
@@ -35,41 +37,8 @@ constexpr int nx = 8, ny = 6;
 
 int32_t grid_vertex(int i, int j) { return j * (nx + 1) + i; }
 
-// Everything of a control mesh a later call can see, in a form that compares
-// exactly: arrays, face lists per vertex (sorted: their order is not promised),
-// creases by edge and the face-vertex count.
-struct MeshState {
-  std::vector<double> positions;
-  std::vector<int32_t> face_sizes, face_vertices, holes;
-  std::vector<std::vector<int32_t>> vertex_faces;
-  std::map<std::pair<int32_t, int32_t>, double> creases;
-  std::map<int32_t, double> corners;
-  std::size_t face_vertex_count = 0;
-  bool operator==(const MeshState& o) const {
-    return std::memcmp(positions.data(), o.positions.data(), positions.size() * sizeof(double)) == 0 &&
-           positions.size() == o.positions.size() && face_sizes == o.face_sizes &&
-           face_vertices == o.face_vertices && holes == o.holes && vertex_faces == o.vertex_faces &&
-           creases == o.creases && corners == o.corners && face_vertex_count == o.face_vertex_count;
-  }
-};
-
-MeshState state_of(const mesh::ControlMesh& m) {
-  const mesh::MeshData data = m.to_mesh_data();
-  MeshState s;
-  s.positions = data.positions;
-  s.face_sizes = data.face_sizes;
-  s.face_vertices = data.face_vertices;
-  s.holes = data.holes;
-  for (const auto& c : data.creases) s.creases[{std::min(c.v0, c.v1), std::max(c.v0, c.v1)}] = c.sharpness;
-  for (const auto& c : data.corners) s.corners[c.vertex] = c.sharpness;
-  for (std::size_t v = 0; v < m.vertex_count(); ++v) {
-    std::vector<int32_t> faces = m.vertex_faces(static_cast<int32_t>(v));
-    std::sort(faces.begin(), faces.end());
-    s.vertex_faces.push_back(std::move(faces));
-  }
-  s.face_vertex_count = m.face_vertex_count();
-  return s;
-}
+using test::MeshState;
+using test::state_of;
 
 // Runs `edit` failing allocation 1, 2, ... until it succeeds; after every
 // failure `state()` must equal what it was. Returns the allocations the
@@ -174,6 +143,33 @@ TEST(SweepOutOfMemory, FeatureModelInsertionKeepsTheHistory) {
   auto state = [&] { return std::make_pair(state_of(surface.control_mesh()), history.size()); };
   EXPECT_GT(fail_every_allocation([&] { history.insert_sweep(surface, second); }, state), 20);
   EXPECT_EQ(history.size(), 2u);
+  EXPECT_EQ(history.undo_count(), 2u);
+}
+
+// Undoing the last insertion reverts its edit in place, and redoing it
+// applies it again there: a failure anywhere leaves the surface and the
+// history (entries and both stacks) as they were.
+TEST(SweepOutOfMemory, FeatureModelUndoAndRedoInPlaceKeepTheHistory) {
+  const LeaksIgnored ignored;  // the redo evaluates limit normals (OpenSubdiv)
+  subdiv::Surface surface = creased_grid();
+  model::FeatureModel history;
+  ASSERT_TRUE(history.insert_sweep(surface, creased_rib()).diagnostics.empty());
+  const MeshState one = state_of(surface.control_mesh());
+  sweep::FeatureParams second = creased_rib();
+  second.directrix.vertices.clear();
+  for (int i = 2; i <= 5; ++i) second.directrix.vertices.push_back(grid_vertex(i, 5));
+  ASSERT_TRUE(history.insert_sweep(surface, second).diagnostics.empty());
+  const MeshState two = state_of(surface.control_mesh());
+  auto state = [&] {
+    return std::make_tuple(state_of(surface.control_mesh()), history.size(), history.undo_count(),
+                           history.redo_count());
+  };
+  EXPECT_GT(fail_every_allocation([&] { history.undo(surface); }, state), 0);
+  EXPECT_TRUE(history.last_step_in_place());
+  EXPECT_TRUE(state_of(surface.control_mesh()) == one);
+  EXPECT_GT(fail_every_allocation([&] { history.redo(surface); }, state), 20);
+  EXPECT_TRUE(history.last_step_in_place());
+  EXPECT_TRUE(state_of(surface.control_mesh()) == two);
   EXPECT_EQ(history.undo_count(), 2u);
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/mesh/mesh_data.h"
 #include "core/mesh/region_edit.h"
+#include "core/mesh/region_restore.h"
 #include "core/mesh/vertex_grid.h"
 
 namespace linea::mesh {
@@ -94,7 +95,14 @@ class ControlMesh {
   // before anything changes (Error(invalid_argument/invalid_mesh) naming the
   // element); the new faces must join the rest into a 2-manifold again.
   // Strong guarantee, out of memory included: a throwing call changes nothing.
-  TopologyEdit replace_region(const RegionEdit& edit);
+  // With `restore`, it also receives what the edit replaced (for revert_region).
+  TopologyEdit replace_region(const RegionEdit& edit, RegionRestore* restore = nullptr);
+  // Undoes the replace_region that reported `report` and filled `restore`,
+  // on the mesh as that edit left it, in O(size of the edit): the mesh is
+  // then as it was before the edit, bit for bit. Throws
+  // Error(invalid_argument) naming `report` or `restore` when they do not
+  // fit this mesh. Strong guarantee, out of memory included.
+  void revert_region(const TopologyEdit& report, RegionRestore restore);
   // What replace_region(edit) will report, for an edit it accepts; changes nothing.
   TopologyEdit plan_region(const RegionEdit& edit) const;
 

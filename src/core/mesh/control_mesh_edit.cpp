@@ -103,6 +103,14 @@ void ControlMesh::check_region(const RegionEdit& edit) const {
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       refuse(Status::invalid_argument, "new_vertices: a position is not finite");
   }
+  std::unordered_set<uint64_t> new_face_edges;
+  for (const auto& loop : edit.new_faces)
+    for (std::size_t k = 0; k < loop.size(); ++k) new_face_edges.insert(undirected_edge_key(loop[k], loop[(k + 1) % loop.size()]));
+  for (const auto& crease : edit.new_creases) {
+    if (!new_face_edges.count(undirected_edge_key(crease.v0, crease.v1)))
+      refuse(Status::invalid_argument, "new_creases: (" + std::to_string(crease.v0) + ", " + std::to_string(crease.v1) +
+                                           ") is not an edge of a new face");
+  }
   // Corners after the edit, for every vertex the edit touches.
   std::unordered_map<int32_t, std::vector<FanCorner>> fans;
   auto add_corners = [&](const std::vector<int32_t>& loop) {
@@ -171,7 +179,7 @@ TopologyEdit ControlMesh::plan_region(const RegionEdit& edit) const {
 // changes themselves are swaps, moves, assignments within reserved capacity
 // and node moves in the sharpness map, none of which can throw. No step walks
 // the whole mesh: the cost follows the edit.
-TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
+TopologyEdit ControlMesh::replace_region(const RegionEdit& edit, RegionRestore* restore) {
   check_region(edit);
   TopologyEdit report = plan_region(edit);
   const auto old_vertex_count = static_cast<int32_t>(positions_.size());
@@ -228,6 +236,32 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit) {
   std::unordered_map<uint64_t, double> staged_creases;
   for (const auto& crease : edit.new_creases)
     if (crease.sharpness > 0.0) staged_creases[undirected_edge_key(resolve(crease.v0), resolve(crease.v1))] = crease.sharpness;
+
+  if (restore) {
+    RegionRestore kept;
+    for (int32_t v : report.removed_vertices) {
+      kept.vertex_positions.push_back(position(v));
+      kept.vertex_sharpness.push_back(vertex_sharpness_[v]);
+    }
+    for (int32_t f : report.removed_faces) {
+      kept.face_loops.push_back(face(f));
+      kept.face_holes.push_back(hole_[f]);
+    }
+    for (const auto& [v, list] : lists)
+      if (v < old_vertex_count) kept.vertex_faces.emplace_back(v, vertex_faces_[v]);
+    std::sort(kept.vertex_faces.begin(), kept.vertex_faces.end());
+    std::unordered_set<uint64_t> keys(new_edges);
+    for (int32_t f : edit.remove_faces) {
+      const auto& loop = face(f);
+      for (std::size_t k = 0; k < loop.size(); ++k) keys.insert(undirected_edge_key(loop[k], loop[(k + 1) % loop.size()]));
+    }
+    for (uint64_t key : keys) {
+      const auto it = edge_sharpness_.find(key);
+      if (it != edge_sharpness_.end()) kept.creases.emplace_back(key, it->second);
+    }
+    std::sort(kept.creases.begin(), kept.creases.end());
+    *restore = std::move(kept);
+  }
 
   // Room for everything, last: a failed reserve changes nothing either.
   const std::size_t vertex_room = std::max(positions_.size(), report.vertices_after);

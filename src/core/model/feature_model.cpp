@@ -152,6 +152,8 @@ FeatureModel::PreparedSweep FeatureModel::prepare_sweep(const subdiv::Surface& c
     applied.patch = capture_patch(current, ids, kept);
   }
   entry.params.directrix.vertices.clear();
+  if (prepared.insertion.result.diagnostics.empty())
+    for (int32_t v : prepared.insertion.result.edit.removed_vertices) applied.removed_ids.push_back(ids.id(v));
   prepared.undo_copy = entry;
   reserve_append(1);
   return prepared;
@@ -164,6 +166,7 @@ void FeatureModel::commit_sweep(subdiv::Surface& current, PreparedSweep& prepare
     ids_ = std::move(prepared.base_ids);
   }
   prepared.applied.edit = std::move(prepared.insertion.result.edit);  // the caller reads it back with applied()
+  prepared.applied.restore = prepared.insertion.result.restore;
   append(std::move(prepared.entry), std::move(prepared.applied), std::move(prepared.undo_copy));
 }
 
@@ -225,6 +228,7 @@ void FeatureModel::move_vertex(subdiv::Surface& current, int32_t vertex, const m
       entry.vertices = {ids_.id(vertex)};
       entry.position = position;
       applied.vertices = {vertex};
+      applied.moved_from = {current.control_mesh().position(vertex)};
       undo_copy = entry;
       reserve_append(1);
     }
@@ -260,6 +264,7 @@ charline::FeatureReport FeatureModel::apply_character_line(subdiv::Surface& curr
   applied.edit = moved_vertices_edit(current.control_mesh(), solution.moved);
   applied.report = solution.report;
   applied.charline_record = record;
+  for (int32_t v : solution.moved) applied.moved_from.push_back(current.control_mesh().position(v));
   charline::FeatureReport report = solution.report;
   reserve_append(1);
   apply_charline_solution(current, solution);  // throws only before the surface changes
@@ -362,6 +367,7 @@ FeatureModel::Regenerated FeatureModel::regenerate(std::vector<Entry> entries, s
     }
     const auto record = records.find(entry.id);
     out.applied.push_back(apply_entry(*out.surface, out.ids, entry, record == records.end() ? nullptr : record->second));
+    follow_ids(out.ids, entry, out.applied.back());
     if (entry.kind == EntryKind::character_line && out.applied.back().state == EntryState::active)
       ++(out.applied.back().reused ? reused : solved);
   }
@@ -403,9 +409,20 @@ std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current
   if (entries_[index].kind != EntryKind::sweep)
     throw Error(Status::invalid_argument, "index: entry " + std::to_string(index) + " is " +
                                               kind_name(entries_[index].kind) + ", not a sweep feature");
-  if (try_local_edit(current, index, params)) {
-    last_edit_local_ = true;
-    return {};
+  if (params.directrix.vertices == applied_[index].vertices) {
+    Step step;
+    step.kind = Step::Kind::replace;
+    step.index = index;
+    step.before = entries_[index];
+    step.after = entries_[index];
+    step.after.params = params;
+    step.after.params.directrix.vertices.clear();
+    if (rebuild_locally(current, index, step.after, undo_)) {
+      undo_.push_back(std::move(step));
+      redo_.clear();
+      last_edit_local_ = true;
+      return {};
+    }
   }
   std::vector<Entry> entries = entries_;
   entries[index].params = params;
@@ -432,15 +449,21 @@ std::vector<sweep::Diagnostic> FeatureModel::replace_entry(subdiv::Surface& curr
   return {};
 }
 
-// The local path of set_params: the same directrix, the same shape of edit,
-// and no later entry that reads a vertex this feature added (or any failed
-// one, which might fit again). Otherwise the caller regenerates.
-bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, const sweep::FeatureParams& params) {
+// The local path of set_params, and of the undo and redo of such an edit:
+// entry `index` becomes `target`, the same sweep with other parameters
+// along the same directrix, when the edit keeps the shape of its edit and no
+// later entry reads a vertex this feature added (or has failed, and might
+// fit again). Room for the step is made in `receiving` before the surface
+// changes. False, changing nothing, otherwise: the caller regenerates.
+bool FeatureModel::rebuild_locally(subdiv::Surface& current, std::size_t index, Entry target,
+                                   std::vector<Step>& receiving) {
   refresh_ids();
   const Entry& entry = entries_[index];
   const Applied& applied = applied_[index];
   if (entry.suppressed || applied.state != EntryState::active || !applied.patch) return false;
-  if (params.directrix.vertices != applied.vertices || !params.directrix.snap_curve.empty()) return false;
+  if (target.kind != EntryKind::sweep || target.id != entry.id || target.suppressed ||
+      target.vertices != entry.vertices || !target.params.directrix.snap_curve.empty())
+    return false;
   std::vector<std::size_t> lines;  // later active character lines: checked once the new positions are known
   for (std::size_t j = index + 1; j < entries_.size(); ++j) {
     if (applied_[j].state == EntryState::failed) return false;
@@ -458,7 +481,7 @@ bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, c
       if (id.owner == entry.id) return false;
   }
   const std::optional<PatchBuild> before = build_on_patch(*applied.patch, resolved_params(entry, applied.vertices));
-  const std::optional<PatchBuild> after = build_on_patch(*applied.patch, params);
+  const std::optional<PatchBuild> after = build_on_patch(*applied.patch, resolved_params(target, applied.vertices));
   if (!before || !after || before->shape != after->shape) return false;
   std::vector<int32_t> vertices;
   for (std::size_t t = 0; t < after->positions.size(); ++t) {
@@ -473,36 +496,27 @@ bool FeatureModel::try_local_edit(subdiv::Surface& current, std::size_t index, c
   std::vector<std::shared_ptr<const CharlineRecord>> records;
   for (std::size_t j : lines) {
     const CharlineRecord& record = *applied_[j].charline_record;
-    mesh::MeshData before = *record.before;
+    mesh::MeshData before_line = *record.before;
     for (std::size_t t = 0; t < after->positions.size(); ++t) {
       const int32_t v = record.ids.index({entry.id, static_cast<int32_t>(t)});
-      if (v < 0 || static_cast<std::size_t>(v) >= before.vertex_count()) return false;
+      if (v < 0 || static_cast<std::size_t>(v) >= before_line.vertex_count()) return false;
       for (std::size_t c = 0; c < 3; ++c)
-        before.positions[3 * static_cast<std::size_t>(v) + c] = after->positions[t][c];
+        before_line.positions[3 * static_cast<std::size_t>(v) + c] = after->positions[t][c];
     }
-    if (!charline_reusable(record, before, current.options())) return false;
-    records.push_back(reapplied_record(record, std::move(before), record.ids));
+    if (!charline_reusable(record, before_line, current.options())) return false;
+    records.push_back(reapplied_record(record, std::move(before_line), record.ids));
   }
-  Step step;
-  step.kind = Step::Kind::replace;
-  step.index = index;
-  step.before = entry;
-  step.after = entry;
-  step.after.params = params;
-  step.after.params.directrix.vertices.clear();
-  Entry edited = step.after;
-  undo_.reserve(undo_.size() + 1);  // nothing below may fail once the surface changed
+  target.params.directrix.vertices.clear();
+  receiving.reserve(receiving.size() + 1);  // nothing below may fail once the surface changed
   move_control_vertices(current, vertices, after->positions);
   if (checkpoint_ && checkpoint_->index > index) checkpoint_.reset();  // it holds the old positions
-  entries_[index] = std::move(edited);
+  entries_[index] = std::move(target);
   for (std::size_t k = 0; k < lines.size(); ++k) {
     applied_[lines[k]].charline_record = std::move(records[k]);
     applied_[lines[k]].reused = true;
   }
   last_charline_solves_ = 0;
   last_charline_reuses_ = lines.size();
-  undo_.push_back(std::move(step));
-  redo_.clear();
   return true;
 }
 
@@ -607,20 +621,113 @@ std::size_t FeatureModel::first_affected(const Step& step) {
   return step.kind == Step::Kind::reorder ? std::min(step.index, step.to) : step.index;
 }
 
+// An undo or redo carried out on the surface as it stands, in O(size of the
+// step), where the step allows it: the local rebuild of a sweep's
+// parameters (both ways), and the insertion of the last entry (undone by
+// reverting what it did, redone by applying it again). Either gives what
+// the regeneration would give. False, changing nothing, otherwise.
+bool FeatureModel::step_in_place(subdiv::Surface& current, const Step& step, bool forward,
+                                 std::vector<Step>& receiving) {
+  switch (step.kind) {
+    case Step::Kind::replace:
+      return step.index < entries_.size() && entries_[step.index].kind == EntryKind::sweep &&
+             rebuild_locally(current, step.index, forward ? step.after : step.before, receiving);
+    case Step::Kind::insert:
+      return forward ? reapply_last(current, step, receiving) : revert_last(current, step, receiving);
+    case Step::Kind::remove:
+    case Step::Kind::reorder:
+      break;
+  }
+  return false;
+}
+
+// The last entry taken back: a sweep's region edit reverted (the mesh and
+// the ids as they were before it, bit for bit), a move's or a line's
+// vertices put back where they were. A crease edit copies the control mesh
+// anyway (Surface::set_edge_sharpness), and a sweep that went in through a
+// finer level replaced the whole surface: both regenerate.
+bool FeatureModel::revert_last(subdiv::Surface& current, const Step& step, std::vector<Step>& receiving) {
+  if (step.index + 1 != entries_.size()) return false;
+  const Entry& entry = entries_.back();
+  const Applied& applied = applied_.back();
+  const bool active = applied.state == EntryState::active;
+  if (active && entry.kind == EntryKind::crease) return false;
+  if (active && entry.kind == EntryKind::sweep &&
+      (!applied.restore || applied.removed_ids.size() != applied.edit.removed_vertices.size()))
+    return false;
+  if (active && entry.kind != EntryKind::sweep && applied.moved_from.size() != applied.edit.added_vertices.size())
+    return false;
+  refresh_ids();
+  receiving.reserve(receiving.size() + 1);  // nothing may fail once the surface changed
+  if (active) {
+    switch (entry.kind) {
+      case EntryKind::sweep:
+        current.revert_region(applied.edit, *applied.restore);  // throws only before the surface changes
+        try {
+          ids_.revert(applied.edit, applied.removed_ids);
+        } catch (...) {
+          ids_stale_ = true;  // rebuilt from the history before next use
+        }
+        break;
+      case EntryKind::vertex_move:
+      case EntryKind::character_line:
+        move_control_vertices(current, applied.edit.added_vertices, applied.moved_from);
+        break;
+      case EntryKind::crease:
+        break;
+    }
+  }
+  entries_.pop_back();
+  applied_.pop_back();
+  if (checkpoint_ && checkpoint_->index > entries_.size()) checkpoint_.reset();
+  last_charline_solves_ = last_charline_reuses_ = 0;
+  return true;
+}
+
+// The entry of an undone insertion applied again as the last entry, on the
+// surface as it stands (what the regeneration would apply it to): a line is
+// solved again, as the regeneration would (its record went with the undo).
+bool FeatureModel::reapply_last(subdiv::Surface& current, const Step& step, std::vector<Step>& receiving) {
+  if (step.index != entries_.size() || step.after.kind == EntryKind::crease) return false;
+  refresh_ids();
+  Entry entry = step.after;
+  entries_.reserve(entries_.size() + 1);
+  applied_.reserve(applied_.size() + 1);
+  receiving.reserve(receiving.size() + 1);
+  Applied applied = apply_entry(current, ids_, entry);  // a throwing call changes nothing
+  const bool line = entry.kind == EntryKind::character_line && applied.state == EntryState::active;
+  entries_.push_back(std::move(entry));
+  applied_.push_back(std::move(applied));
+  try {
+    follow_ids(ids_, entries_.back(), applied_.back());
+  } catch (...) {
+    ids_stale_ = true;
+  }
+  last_charline_solves_ = line ? 1 : 0;
+  last_charline_reuses_ = 0;
+  return true;
+}
+
 void FeatureModel::undo(subdiv::Surface& current) {
   if (undo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to undo");
-  Regenerated regenerated = regenerate(stepped(undo_.back(), false), first_affected(undo_.back()));
-  redo_.reserve(redo_.size() + 1);
-  commit(current, std::move(regenerated));
+  last_step_in_place_ = step_in_place(current, undo_.back(), false, redo_);
+  if (!last_step_in_place_) {
+    Regenerated regenerated = regenerate(stepped(undo_.back(), false), first_affected(undo_.back()));
+    redo_.reserve(redo_.size() + 1);
+    commit(current, std::move(regenerated));
+  }
   redo_.push_back(std::move(undo_.back()));
   undo_.pop_back();
 }
 
 void FeatureModel::redo(subdiv::Surface& current) {
   if (redo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to redo");
-  Regenerated regenerated = regenerate(stepped(redo_.back(), true), first_affected(redo_.back()));
-  undo_.reserve(undo_.size() + 1);
-  commit(current, std::move(regenerated));
+  last_step_in_place_ = step_in_place(current, redo_.back(), true, undo_);
+  if (!last_step_in_place_) {
+    Regenerated regenerated = regenerate(stepped(redo_.back(), true), first_affected(redo_.back()));
+    undo_.reserve(undo_.size() + 1);
+    commit(current, std::move(regenerated));
+  }
   undo_.push_back(std::move(redo_.back()));
   redo_.pop_back();
 }

@@ -60,6 +60,14 @@ struct Applied {
   // solving again; `reused` says whether this application did.
   std::shared_ptr<const CharlineRecord> charline_record;
   bool reused = false;
+  // What undoing the entry in place needs while it is the last one
+  // (FeatureModel::undo), in O(size of the entry). A sweep made by a region
+  // edit of its own: what the edit replaced, and the ids its removed
+  // vertices had. A control-point move or a character line: the positions
+  // its moved vertices (edit.added_vertices) had before it.
+  std::shared_ptr<const mesh::RegionRestore> restore;
+  std::vector<VertexId> removed_ids;
+  std::vector<mesh::Point3> moved_from;
 };
 
 }  // namespace linea::model

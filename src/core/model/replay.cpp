@@ -56,7 +56,7 @@ sweep::FeatureParams resolved_params(const Entry& entry, const std::vector<int32
   return params;
 }
 
-Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry,
+Applied apply_entry(subdiv::Surface& surface, const VertexIds& ids, const Entry& entry,
                     const CharlineRecord* previous) {
   Applied applied;
   applied.vertices = resolve(entry, ids, applied.diagnostics);
@@ -79,16 +79,21 @@ Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry
             refined_path ? level_path_of_control_path(surface, entry.params.insertion_level, applied.vertices,
                                                       entry.params.directrix.closed)
                          : applied.vertices;
-        sweep::InsertionResult result = sweep::insert_feature(surface, resolved_params(entry, directrix));
-        if (!result.diagnostics.empty()) {
+        sweep::PreparedInsertion prepared = sweep::prepare_insertion(surface, resolved_params(entry, directrix));
+        if (!prepared.result.diagnostics.empty()) {
           applied.state = EntryState::failed;
-          applied.diagnostics = std::move(result.diagnostics);
+          applied.diagnostics = std::move(prepared.result.diagnostics);
           return applied;
         }
-        applied.edit = std::move(result.edit);
+        // The prepared report is the one the commit gives.
+        for (int32_t v : prepared.result.edit.removed_vertices) applied.removed_ids.push_back(ids.id(v));
+        sweep::commit_insertion(surface, prepared);  // throws only before the surface changes
+        applied.edit = std::move(prepared.result.edit);
+        applied.restore = std::move(prepared.result.restore);
         break;
       }
       case EntryKind::vertex_move:
+        applied.moved_from = {surface.control_mesh().position(applied.vertices.at(0))};
         applied.edit = move_control_vertex(surface, applied.vertices.at(0), entry.position);
         break;
       case EntryKind::crease:
@@ -110,21 +115,25 @@ Applied apply_entry(subdiv::Surface& surface, VertexIds& ids, const Entry& entry
         }
         if (!record) record = solve_and_record(surface, ids, entry.charline);
         applied.edit = moved_vertices_edit(surface.control_mesh(), record->solution.moved);
-        apply_charline_solution(surface, record->solution);
+        for (int32_t v : record->solution.moved) applied.moved_from.push_back(surface.control_mesh().position(v));
         applied.report = record->solution.report;
+        apply_charline_solution(surface, record->solution);  // throws only before the surface changes
         applied.charline_record = std::move(record);
         break;
       }
     }
   } catch (const Error& error) {
-    applied.state = EntryState::failed;
-    applied.diagnostics.push_back(as_diagnostic(error));
-    return applied;
+    Applied failed;  // nothing of what was prepared: the surface did not change
+    failed.state = EntryState::failed;
+    failed.vertices = std::move(applied.vertices);
+    failed.diagnostics.push_back(as_diagnostic(error));
+    return failed;
   }
-  // Only a sweep renumbers: a control-point move and a crease keep every
-  // index, and a moved vertex keeps its identity.
-  if (entry.kind == EntryKind::sweep) ids.apply(applied.edit, entry.id);
   return applied;
+}
+
+void follow_ids(VertexIds& ids, const Entry& entry, const Applied& applied) {
+  if (entry.kind == EntryKind::sweep && applied.state == EntryState::active) ids.apply(applied.edit, entry.id);
 }
 
 }  // namespace linea::model

@@ -66,4 +66,23 @@ void VertexIds::apply(const mesh::TopologyEdit& edit, int32_t owner) {
   id_of_.resize(edit.vertices_after);
 }
 
+// apply's steps backwards: the added ids go, the moved ones go back up,
+// the removed ones come back to their slots.
+void VertexIds::revert(const mesh::TopologyEdit& edit, const std::vector<VertexId>& removed) {
+  const uint64_t none = ~uint64_t{0};
+  for (int32_t v : edit.added_vertices) {
+    forget(id_of_[static_cast<std::size_t>(v)]);
+    id_of_[static_cast<std::size_t>(v)] = none;
+  }
+  if (edit.vertices_before > id_of_.size()) id_of_.resize(edit.vertices_before, none);
+  for (auto it = edit.moved_vertices.rbegin(); it != edit.moved_vertices.rend(); ++it) {
+    const uint64_t key = id_of_[static_cast<std::size_t>(it->second)];
+    id_of_[static_cast<std::size_t>(it->second)] = none;
+    place(it->first, key);
+  }
+  for (std::size_t k = 0; k < edit.removed_vertices.size() && k < removed.size(); ++k)
+    place(edit.removed_vertices[k], key_of(removed[k]));
+  id_of_.resize(edit.vertices_before);
+}
+
 }  // namespace linea::model

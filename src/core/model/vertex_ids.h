@@ -36,6 +36,9 @@ class VertexIds {
 
   // Follows a control-mesh edit made by the history entry `owner`.
   void apply(const mesh::TopologyEdit& edit, int32_t owner);
+  // Undoes apply(edit, owner) (the mesh reverted the edit in place):
+  // `removed` are the ids edit.removed_vertices had before it, in that order.
+  void revert(const mesh::TopologyEdit& edit, const std::vector<VertexId>& removed);
 
  private:
   void forget(uint64_t key);

@@ -289,9 +289,9 @@ std::optional<std::vector<int32_t>> Surface::parent_level_path(int32_t level, co
   return map_path_to_parent_level(refined_->refiner(), level, path, closed);
 }
 
-mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {
+mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit, mesh::RegionRestore* restore) {
   if (!refined_) {
-    mesh::TopologyEdit report = control_.replace_region(edit);
+    mesh::TopologyEdit report = control_.replace_region(edit, restore);
     invalidate();
     return report;
   }
@@ -300,10 +300,27 @@ mesh::TopologyEdit Surface::replace_region(const mesh::RegionEdit& edit) {
   for (int32_t f : edit.remove_faces)
     if (f >= 0 && static_cast<std::size_t>(f) < control_.face_count())
       corners.insert(corners.end(), control_.face(f).begin(), control_.face(f).end());
-  mesh::TopologyEdit report = control_.replace_region(edit);  // throws only before its first change
+  mesh::TopologyEdit report = control_.replace_region(edit, restore);  // throws only before its first change
   invalidate();
   update_levels_after(report, corners);
   return report;
+}
+
+// The levels follow the inverse edit: the reverted edit's new faces are its removed ones.
+void Surface::revert_region(const mesh::TopologyEdit& report, mesh::RegionRestore restore) {
+  if (!refined_) {
+    control_.revert_region(report, std::move(restore));
+    invalidate();
+    return;
+  }
+  const mesh::TopologyEdit inverse = mesh::inverse_edit(report);
+  std::vector<int32_t> corners;
+  for (int32_t f : report.added_faces)
+    if (f >= 0 && static_cast<std::size_t>(f) < control_.face_count())
+      corners.insert(corners.end(), control_.face(f).begin(), control_.face(f).end());
+  control_.revert_region(report, std::move(restore));  // throws only before its first change
+  invalidate();
+  update_levels_after(inverse, corners);
 }
 
 // Out of memory while the levels follow an edit already made leaves them dropped.

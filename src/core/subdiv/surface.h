@@ -82,7 +82,13 @@ class Surface {
   // levels"). An edit of more than a quarter of the faces refines afresh;
   // running out of memory after the control mesh changed drops the levels.
   // Strong guarantee for the control mesh.
-  mesh::TopologyEdit replace_region(const mesh::RegionEdit& edit);
+  // With `restore`, it also receives what the edit replaced.
+  mesh::TopologyEdit replace_region(const mesh::RegionEdit& edit, mesh::RegionRestore* restore = nullptr);
+  // Undoes the replace_region that reported `report` and filled `restore`
+  // (ControlMesh::revert_region), in O(size of the edit); refined levels
+  // held follow as they follow replace_region. Strong guarantee for the
+  // control mesh.
+  void revert_region(const mesh::TopologyEdit& report, mesh::RegionRestore restore);
   // How many refined vertices the last topology change that met refined
   // levels (replace_region, adopt_refined_levels_across) gave a value:
   // every one when it refined afresh, 0 when it ran out of memory.

@@ -360,7 +360,9 @@ void commit_insertion(subdiv::Surface& surface, PreparedInsertion& prepared) {
     surface = std::move(*prepared.replacement);
     prepared.replacement.reset();
   } else {
-    surface.replace_region(prepared.region);
+    auto restore = std::make_shared<mesh::RegionRestore>();
+    surface.replace_region(prepared.region, restore.get());
+    prepared.result.restore = std::move(restore);
   }
   prepared.result.insert_ms = prepared.prepare_ms + elapsed_ms(start);
 }

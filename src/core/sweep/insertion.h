@@ -44,6 +44,9 @@ struct InsertionResult {
   // when the directrix curve followed no edge path of the asked level.
   int32_t insertion_level = 0;
   DirectrixEmbedding embedding = DirectrixEmbedding::vertex_path;
+  // An insertion into the control mesh (not through a finer level): what its
+  // region edit replaced, so that it can be reverted in place (set by the commit).
+  std::shared_ptr<const mesh::RegionRestore> restore;
 };
 
 // A directrix curve that does not snap at the insertion level k is tried at
