@@ -6,11 +6,12 @@
 // the same run. The model is made once (untimed): a 1000 x 1000 flat grid
 // with 50 constant 32-vertex ribs, 5 rows apart so that no rib reads another.
 // Each iteration sets the scale of the middle rib (timed: the local rebuild),
-// undoes and redoes it (timed: both done in place, as local rebuilds), and
-// suppresses the rib (timed: a regeneration from the rib on, which copies
-// the control mesh kept before it and re-applies the 25 ribs after it, the
-// cost every edit would have without the local path), then restores it
-// (untimed). All are wall-clock times around the C call alone; the table
+// undoes and redoes it (timed: both done in place, as local rebuilds),
+// suppresses the first rib (timed: a full regeneration, the base mesh copied
+// and the 49 other ribs re-applied) and restores it, and suppresses the
+// middle rib and restores it (the restore timed: a regeneration from the rib
+// on, which copies the control mesh kept before it and re-applies the 25
+// ribs from there, the cost every edit would have without the local path). All are wall-clock times around the C call alone; the table
 // printed at the end gives the medians and their ratios (printed, not
 // asserted: these machines are shared).
 // A second benchmark then refines the model to level 1 and times the same
@@ -75,7 +76,7 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<double> local_ms, full_ms, undo_ms, redo_ms;
+std::vector<double> local_ms, full_ms, whole_ms, undo_ms, redo_ms;
 
 void BM_edit_scale(benchmark::State& state) {
   linea_surface s = model();
@@ -95,10 +96,15 @@ void BM_edit_scale(benchmark::State& state) {
     require_ok(linea_surface_redo(s), "redo");
     redo_ms.push_back(ms_since(redo_start));
     require_ok(linea_surface_undo(s), "undo");  // untimed: back to the model as made
-    const auto full_start = std::chrono::steady_clock::now();
+    const auto whole_start = std::chrono::steady_clock::now();
+    require_ok(linea_surface_feature_suppress(s, 0, 1), "suppress the first");
+    whole_ms.push_back(ms_since(whole_start));
+    require_ok(linea_surface_feature_suppress(s, 0, 0), "unsuppress the first");
+    // Untimed: from the base again, keeping the checkpoint before the rib.
     require_ok(linea_surface_feature_suppress(s, feature, 1), "suppress");
-    const double full = ms_since(full_start);
+    const auto full_start = std::chrono::steady_clock::now();
     require_ok(linea_surface_feature_suppress(s, feature, 0), "unsuppress");
+    const double full = ms_since(full_start);
     state.SetIterationTime(local / 1e3);
     local_ms.push_back(local);
     full_ms.push_back(full);
@@ -245,12 +251,15 @@ int main(int argc, char** argv) {
   const double local = median(local_ms), full = median(full_ms);
   std::printf("\nScale edit of feature %d of %d on %d quads (median of %zu edits)\n", kFeatures / 2, kFeatures,
               kGrid * kGrid, local_ms.size());
-  std::printf("%-36s %12s\n", "", "median ms");
-  std::printf("%-36s %12.3f\n", "local rebuild (set_params)", local);
-  std::printf("%-36s %12.3f\n", "its undo (in place)", median(undo_ms));
-  std::printf("%-36s %12.3f\n", "its redo (in place)", median(redo_ms));
-  std::printf("%-36s %12.3f\n", "regeneration from the rib (suppress)", full);
-  std::printf("%-36s %12.1f\n", "regeneration / local rebuild", local > 0 ? full / local : 0.0);
+  std::printf("%-40s %12s\n", "", "median ms");
+  std::printf("%-40s %12.3f\n", "local rebuild (set_params)", local);
+  std::printf("%-40s %12.3f\n", "its undo (in place)", median(undo_ms));
+  std::printf("%-40s %12.3f\n", "its redo (in place)", median(redo_ms));
+  std::printf("%-40s %12.3f\n", "regeneration from the rib (unsuppress)", full);
+  std::printf("%-40s %12.1f\n", "regeneration / local rebuild", local > 0 ? full / local : 0.0);
+  const double whole = median(whole_ms);
+  std::printf("%-40s %12.3f\n", "full regeneration (suppress the first)", whole);
+  std::printf("%-40s %12.1f\n", "full regeneration / local rebuild", local > 0 ? whole / local : 0.0);
   const double refined_local = median(refined_local_ms), refinement = median(refinement_ms);
   std::printf("\nThe same edit on the surface refined to level %d (median of %zu edits)\n", kRefinedLevel,
               refined_local_ms.size());

@@ -11,6 +11,7 @@
 #include "core/model/vertex_move.h"
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
+#include "support/surface_snapshot.h"
 
 namespace linea::model {
 namespace {
@@ -31,34 +32,10 @@ sweep::FeatureParams rib(int row, int from, int to, double k = 1.0) {
   return p;
 }
 
-// The control mesh as exact bytes: positions and face loops.
-struct Snapshot {
-  std::vector<double> positions;
-  std::vector<int32_t> sizes, loops;
-  std::vector<mesh::CreaseEdge> creases;
-};
-
-Snapshot snapshot(const subdiv::Surface& s) {
-  Snapshot out;
-  s.control_mesh().copy_positions(out.positions);
-  s.control_mesh().copy_faces(out.sizes, out.loops);
-  return out;
-}
-
-void expect_identical(const Snapshot& a, const Snapshot& b) {
-  ASSERT_EQ(a.positions.size(), b.positions.size());
-  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(double)));
-  EXPECT_EQ(a.sizes, b.sizes);
-  EXPECT_EQ(a.loops, b.loops);
-}
-
-void expect_close(const Snapshot& a, const Snapshot& b, double tolerance) {
-  EXPECT_EQ(a.sizes, b.sizes);
-  EXPECT_EQ(a.loops, b.loops);
-  ASSERT_EQ(a.positions.size(), b.positions.size());
-  for (std::size_t i = 0; i < a.positions.size(); ++i)
-    ASSERT_NEAR(a.positions[i], b.positions[i], tolerance) << "coordinate " << i;
-}
+using test::Snapshot;
+using test::snapshot;
+using test::expect_identical;
+using test::expect_close;
 
 // Three ribs on separate rows, inserted through the model.
 struct Modelled {

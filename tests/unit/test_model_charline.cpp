@@ -10,6 +10,7 @@
 #include "core/model/model_file.h"
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
+#include "support/surface_snapshot.h"
 
 namespace linea::model {
 namespace {
@@ -58,29 +59,10 @@ sweep::FeatureParams rib(double k) {
   return p;
 }
 
-struct Snapshot {
-  std::vector<double> positions;
-  std::vector<int32_t> sizes, loops;
-};
-
-Snapshot snapshot(const subdiv::Surface& s) {
-  Snapshot out;
-  s.control_mesh().copy_positions(out.positions);
-  s.control_mesh().copy_faces(out.sizes, out.loops);
-  return out;
-}
-
-void expect_identical(const Snapshot& a, const Snapshot& b) {
-  ASSERT_EQ(a.positions.size(), b.positions.size());
-  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(double)));
-  EXPECT_EQ(a.sizes, b.sizes);
-  EXPECT_EQ(a.loops, b.loops);
-}
-
-bool same_positions(const Snapshot& a, const Snapshot& b) {
-  return a.positions.size() == b.positions.size() &&
-         std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(double)) == 0;
-}
+using test::Snapshot;
+using test::snapshot;
+using test::expect_identical;
+using test::same_positions;
 
 TEST(ModelCharline, OneCallIsOneEntryAndOneUndoStep) {
   subdiv::Surface s = flat_surface();

@@ -9,6 +9,7 @@
 #include "core/model/feature_model.h"
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
+#include "support/surface_snapshot.h"
 
 namespace linea::model {
 namespace {
@@ -52,24 +53,9 @@ sweep::FeatureParams rib(int i, double k) {
   return p;
 }
 
-struct Snapshot {
-  std::vector<double> positions;
-  std::vector<int32_t> sizes, loops;
-};
-
-Snapshot snapshot(const subdiv::Surface& s) {
-  Snapshot out;
-  s.control_mesh().copy_positions(out.positions);
-  s.control_mesh().copy_faces(out.sizes, out.loops);
-  return out;
-}
-
-void expect_identical(const Snapshot& a, const Snapshot& b) {
-  ASSERT_EQ(a.positions.size(), b.positions.size());
-  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(double)));
-  EXPECT_EQ(a.sizes, b.sizes);
-  EXPECT_EQ(a.loops, b.loops);
-}
+using test::Snapshot;
+using test::snapshot;
+using test::expect_identical;
 
 // The history built from scratch on a fresh grid.
 Snapshot from_scratch(const std::function<void(subdiv::Surface&, FeatureModel&)>& build) {

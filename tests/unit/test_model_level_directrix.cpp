@@ -8,6 +8,7 @@
 #include "core/sweep/insertion.h"
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
+#include "support/surface_snapshot.h"
 
 namespace linea::model {
 namespace {
@@ -45,23 +46,9 @@ sweep::FeatureParams fine_rib(const subdiv::Surface& surface, int row) {
   return p;
 }
 
-struct Mesh {
-  std::vector<double> positions;
-  std::vector<int32_t> sizes, loops;
-};
-
-Mesh mesh_of(const subdiv::Surface& s) {
-  Mesh m;
-  s.control_mesh().copy_positions(m.positions);
-  s.control_mesh().copy_faces(m.sizes, m.loops);
-  return m;
-}
-
-void expect_same(const Mesh& a, const Mesh& b) {
-  EXPECT_EQ(a.sizes, b.sizes);
-  EXPECT_EQ(a.loops, b.loops);
-  EXPECT_EQ(a.positions, b.positions);  // bit for bit (no NaN here)
-}
+using test::expect_identical;
+using test::Snapshot;
+using test::snapshot;
 
 TEST(ModelLevelDirectrix, ARefinedPathIsKeptAsTheControlPathItRefinesFrom) {
   subdiv::Surface surface = bumpy_surface();
@@ -80,14 +67,14 @@ TEST(ModelLevelDirectrix, ARefinedPathIsKeptAsTheControlPathItRefinesFrom) {
 
   subdiv::Surface direct = bumpy_surface();
   ASSERT_TRUE(sweep::insert_feature(direct, rib).diagnostics.empty());
-  const Mesh inserted = mesh_of(surface);
-  expect_same(inserted, mesh_of(direct));
+  const Snapshot inserted = snapshot(surface);
+  expect_identical(inserted, snapshot(direct));
   // A regeneration (undo and redo) inserts it again where it was.
   model.undo(surface);
-  expect_same(mesh_of(surface), mesh_of(bumpy_surface()));
+  expect_identical(snapshot(surface), snapshot(bumpy_surface()));
   model.redo(surface);
   EXPECT_EQ(model.applied(0).state, EntryState::active);
-  expect_same(mesh_of(surface), inserted);
+  expect_identical(snapshot(surface), inserted);
 }
 
 TEST(ModelLevelDirectrix, AnEditBeforeItRenumbersTheLevelAndTheRibFollows) {
@@ -104,7 +91,7 @@ TEST(ModelLevelDirectrix, AnEditBeforeItRenumbersTheLevelAndTheRibFollows) {
   subdiv::Surface scratch = bumpy_surface();
   ASSERT_TRUE(sweep::insert_feature(scratch, higher).diagnostics.empty());
   ASSERT_TRUE(sweep::insert_feature(scratch, fine_rib(scratch, 7)).diagnostics.empty());
-  expect_same(mesh_of(surface), mesh_of(scratch));
+  expect_identical(snapshot(surface), snapshot(scratch));
 }
 
 TEST(ModelLevelDirectrix, OnLevelsUpdatedInPlaceUndoAndRedoGiveTheSameBits) {
@@ -116,11 +103,11 @@ TEST(ModelLevelDirectrix, OnLevelsUpdatedInPlaceUndoAndRedoGiveTheSameBits) {
   const sweep::FeatureParams rib = fine_rib(surface, 7);
   ASSERT_TRUE(model.insert_sweep(surface, rib).diagnostics.empty());
   EXPECT_EQ(model.entry(1).vertices.size(), 7u);
-  const Mesh inserted = mesh_of(surface);
+  const Snapshot inserted = snapshot(surface);
   model.undo(surface);
   model.redo(surface);
   EXPECT_EQ(model.applied(1).state, EntryState::active);
-  expect_same(mesh_of(surface), inserted);
+  expect_identical(snapshot(surface), inserted);
 }
 
 TEST(ModelLevelDirectrix, APathOffTheRefinedControlEdgesIsRefusedAndNothingChanges) {
@@ -132,7 +119,7 @@ TEST(ModelLevelDirectrix, APathOffTheRefinedControlEdgesIsRefusedAndNothingChang
   // refines to.
   sweep::FeatureParams rib = fine_rib(surface, 5);
   rib.directrix.vertices.erase(rib.directrix.vertices.begin());
-  const Mesh before = mesh_of(surface);
+  const Snapshot before = snapshot(surface);
   try {
     model.insert_sweep(surface, rib);
     FAIL() << "expected a refusal";
@@ -140,7 +127,7 @@ TEST(ModelLevelDirectrix, APathOffTheRefinedControlEdgesIsRefusedAndNothingChang
     EXPECT_EQ(e.status(), Status::invalid_argument);
     EXPECT_NE(std::string(e.what()).find("params.directrix"), std::string::npos) << e.what();
   }
-  expect_same(mesh_of(surface), before);
+  expect_identical(snapshot(surface), before);
   EXPECT_EQ(model.size(), 0u);
 }
 

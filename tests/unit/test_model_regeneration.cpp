@@ -7,6 +7,7 @@
 #include "core/model/vertex_move.h"
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
+#include "support/surface_snapshot.h"
 
 namespace linea::model {
 namespace {
@@ -31,31 +32,10 @@ sweep::FeatureParams rib(std::size_t r, double k = 1.0, bool five_points = false
   return p;
 }
 
-struct Snapshot {
-  std::vector<double> positions;
-  std::vector<int32_t> sizes, loops;
-};
-
-Snapshot snapshot(const subdiv::Surface& s) {
-  Snapshot out;
-  s.control_mesh().copy_positions(out.positions);
-  s.control_mesh().copy_faces(out.sizes, out.loops);
-  return out;
-}
-
-void expect_identical(const Snapshot& a, const Snapshot& b) {
-  ASSERT_EQ(a.positions.size(), b.positions.size());
-  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(double)));
-  EXPECT_EQ(a.sizes, b.sizes);
-  EXPECT_EQ(a.loops, b.loops);
-}
-
-void expect_close(const Snapshot& a, const Snapshot& b) {
-  ASSERT_EQ(a.sizes, b.sizes);
-  ASSERT_EQ(a.loops, b.loops);
-  ASSERT_EQ(a.positions.size(), b.positions.size());
-  for (std::size_t i = 0; i < a.positions.size(); ++i) ASSERT_NEAR(a.positions[i], b.positions[i], 1e-12) << i;
-}
+using test::Snapshot;
+using test::snapshot;
+using test::expect_identical;
+using test::expect_close;
 
 // The ribs built one after the other with no model at all.
 Snapshot scratch(const std::vector<sweep::FeatureParams>& features) {
