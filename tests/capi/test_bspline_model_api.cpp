@@ -160,7 +160,8 @@ TEST(BSplineModelApi, ARefusedEditGivesItsDiagnosticsAndChangesNothing) {
   EXPECT_EQ(undo, 1u);
 }
 
-// The 10 x 10 plate cannot follow a line in a small circle without knots: the net grows to 13 x 13.
+// The 10 x 10 plate cannot follow a line in a small circle without knots:
+// the net grows to 13 x 13 (knots 2.5/7, 3.5/7 and 4.5/7 in each direction).
 TEST(BSplineModelApi, AMoveOnTheGrownNetFailsWithoutTheKnotsAndComesBack) {
   Plate p;
   Ridge small(0.03, 0.5, 0.5, 0.2);
@@ -174,9 +175,20 @@ TEST(BSplineModelApi, AMoveOnTheGrownNetFailsWithoutTheKnotsAndComesBack) {
   ASSERT_EQ(linea_bspline_get_counts(p.s, &du, &dv, &nu, &nv), LINEA_OK);
   ASSERT_GT(nu, model_net);
   EXPECT_EQ(refined.added_vertex_count, static_cast<size_t>(nu * nv - model_net * model_net));
-  const double position[3] = {1.0, 0.0, 0.1};
-  ASSERT_EQ(linea_bspline_move_control_point(p.s, nu - 1, 0, position), LINEA_OK);
+  // Row nu - 4 has the knot window (4.5/7, 5/7, 6/7): only the inserted knots make it.
+  const double position[3] = {0.8, 0.0, 0.1};
+  ASSERT_EQ(linea_bspline_move_control_point(p.s, nu - 4, 0, position), LINEA_OK);
+  // The last row (window (6/7, 1, 1)) is the plate's last row with or without them.
+  const double corner[3] = {1.0, 0.0, 0.1};
+  ASSERT_EQ(linea_bspline_move_control_point(p.s, nu - 1, 0, corner), LINEA_OK);
   ASSERT_EQ(linea_bspline_feature_suppress(p.s, 0, 1), LINEA_OK);
+  EXPECT_EQ(info_of(p.s, 2).state, LINEA_ENTRY_ACTIVE);
+  int32_t i = -1, j = -1;
+  ASSERT_EQ(linea_bspline_feature_control_point(p.s, 2, &i, &j), LINEA_OK);
+  EXPECT_EQ(i, model_net - 1);
+  EXPECT_EQ(j, 0);
+  ASSERT_EQ(linea_bspline_feature_control_point(p.s, 1, &i, &j), LINEA_OK);
+  EXPECT_EQ(i, nu - 4);  // a failed move keeps the (i, j) it last had
   const linea_feature_info failed = info_of(p.s, 1);
   EXPECT_EQ(failed.state, LINEA_ENTRY_FAILED);
   EXPECT_EQ(failed.diagnostic_count, 1u);
@@ -189,10 +201,13 @@ TEST(BSplineModelApi, AMoveOnTheGrownNetFailsWithoutTheKnotsAndComesBack) {
   const char* parameter = nullptr;
   const char* message = nullptr;
   ASSERT_EQ(linea_diagnostics_get(diagnostics, 0, &code, &parameter, &message), LINEA_OK);
-  EXPECT_STREQ(parameter, "i");
+  EXPECT_STREQ(parameter, "control_point");
+  EXPECT_NE(std::string(message).find("knot insertion"), std::string::npos) << message;
   linea_diagnostics_release(diagnostics);
   ASSERT_EQ(linea_bspline_feature_suppress(p.s, 0, 0), LINEA_OK);
   EXPECT_EQ(info_of(p.s, 1).state, LINEA_ENTRY_ACTIVE);
+  ASSERT_EQ(linea_bspline_feature_control_point(p.s, 2, &i, &j), LINEA_OK);
+  EXPECT_EQ(i, nu - 1);
   // Moving the move before the line would make it fail: refused.
   const std::vector<double> before = net_of(p.s);
   EXPECT_EQ(linea_bspline_feature_move(p.s, 1, 0), LINEA_ERROR_INVALID_ARGUMENT);

@@ -1,7 +1,9 @@
 // Unit tests of the B-spline feature model: regeneration equals a fresh build, undo/redo bit-identity, model files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -176,8 +178,34 @@ CharlineParams refining_ridge() {
   return p;
 }
 
-// A control-point move named on the net a knot insertion grew fails once that insertion is gone.
-TEST(BSplineModel, ALaterEntryThatNoLongerFitsIsMarkedFailed) {
+// The knots of `finer` that `coarser` does not have (as multisets: both sorted).
+std::vector<double> inserted_knots(const BSplineSurface& finer, const BSplineSurface& coarser) {
+  std::vector<double> out;
+  const std::vector<double>&a = finer.knots_u().knots(), &b = coarser.knots_u().knots();
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+// The first control point along u whose window (knots i + 1 .. i + p) holds one of `values`, or -1.
+int first_point_on(const bspline::KnotVector& knots, const std::vector<double>& values) {
+  for (int i = 0; i < knots.control_count(); ++i)
+    for (int k = 1; k <= knots.degree(); ++k)
+      if (std::find(values.begin(), values.end(), knots[static_cast<std::size_t>(i + k)]) != values.end()) return i;
+  return -1;
+}
+
+// The first control point along u whose window has knots on both sides of `x` (inserting x replaces it), or -1.
+int first_point_straddling(const bspline::KnotVector& knots, double x) {
+  for (int i = 0; i < knots.control_count(); ++i)
+    if (knots[static_cast<std::size_t>(i + 1)] < x && x < knots[static_cast<std::size_t>(i + knots.degree())]) return i;
+  return -1;
+}
+
+bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof a) == 0; }
+
+// A control-point move of a point that only a knot insertion made fails once
+// that insertion is gone, naming the point, and comes back with it.
+TEST(BSplineModel, AMoveOfAPointAKnotInsertionMadeFailsWithoutIt) {
   BSplineSurface s = plate();
   BSplineModel model;
   model.apply_charline(s, refining_ridge());
@@ -186,20 +214,34 @@ TEST(BSplineModel, ALaterEntryThatNoLongerFitsIsMarkedFailed) {
   // The grown net is stored whole, to be put back when the entry is undone.
   ASSERT_TRUE(model.applied(0).change.before_net);
   EXPECT_EQ(model.applied(0).change.before_net->count_u(), net);
-  const int last = s.count_u() - 1;
-  model.move_control_point(s, last, 0, {1.0, 0.0, 0.1});
+  const int made = first_point_on(s.knots_u(), inserted_knots(s, plate()));
+  ASSERT_GE(made, 0);
+  model.move_control_point(s, made, 1, {0.5, 0.1, 0.1});
   const Snapshot with_both = snapshot(s);
 
   model.set_suppressed(s, 0, true);
   EXPECT_EQ(model.applied(1).state, EntryState::failed);
   ASSERT_EQ(model.applied(1).diagnostics.size(), 1u);
-  EXPECT_EQ(model.applied(1).diagnostics[0].parameter, "i");
+  const sweep::Diagnostic& d = model.applied(1).diagnostics[0];
+  EXPECT_EQ(d.parameter, "control_point");
+  EXPECT_NE(d.message.find("the point (" + std::to_string(made) + ", 1)"), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find("knot insertion"), std::string::npos) << d.message;
   EXPECT_TRUE(snapshot(s) == snapshot(plate()));  // the failed move is skipped
+  EXPECT_EQ(model.entry(1).i, made);              // where it last was
+
+  // Undo brings it back, redo fails it again, bit for bit.
+  model.undo(s);
+  EXPECT_EQ(model.applied(1).state, EntryState::active);
+  EXPECT_TRUE(snapshot(s) == with_both);
+  model.redo(s);
+  EXPECT_EQ(model.applied(1).state, EntryState::failed);
+  EXPECT_TRUE(snapshot(s) == snapshot(plate()));
 
   // Tried again at every regeneration: it comes back with the net it needs.
   model.set_suppressed(s, 0, false);
   EXPECT_EQ(model.applied(1).state, EntryState::active);
   EXPECT_TRUE(snapshot(s) == with_both);
+  EXPECT_TRUE(same_bits(s.control_point(made, 1), {0.5, 0.1, 0.1}));
 
   // A reorder that would make an active entry fail is refused and changes nothing.
   EXPECT_THROW(model.reorder(s, 1, 0), Error);
@@ -212,6 +254,148 @@ TEST(BSplineModel, ALaterEntryThatNoLongerFitsIsMarkedFailed) {
   model.undo(s);  // the move
   model.undo(s);  // the line
   EXPECT_TRUE(snapshot(s) == snapshot(plate()));
+}
+
+// A move of a point away from the line names it by its knot windows: when
+// the knots the line inserted go, the move stays on the same point (now
+// numbered as in the plate), and goes back with them.
+TEST(BSplineModel, AMoveKeepsItsPointWhenAnEarlierKnotInsertionGoes) {
+  BSplineSurface s = plate();
+  BSplineModel model;
+  model.apply_charline(s, refining_ridge());
+  const int nu = s.count_u();
+  ASSERT_GT(nu, net);
+  // Row nu - 2 lies past the inserted knots: row net - 2 of the plate.
+  const Vec3 position{0.9, 0.1, 0.2};
+  model.move_control_point(s, nu - 2, 1, position);
+  const Snapshot with_both = snapshot(s);
+  EXPECT_TRUE(same_bits(s.control_point(nu - 2, 1), position));
+
+  BSplineSurface fresh = plate();
+  BSplineModel scratch;
+  scratch.move_control_point(fresh, net - 2, 1, position);
+
+  model.set_suppressed(s, 0, true);
+  ASSERT_EQ(model.applied(1).state, EntryState::active);
+  EXPECT_EQ(model.entry(1).i, net - 2);
+  EXPECT_EQ(model.entry(1).j, 1);
+  EXPECT_TRUE(same_bits(s.control_point(net - 2, 1), position));
+  EXPECT_TRUE(snapshot(s) == snapshot(fresh));
+
+  model.set_suppressed(s, 0, false);
+  ASSERT_EQ(model.applied(1).state, EntryState::active);
+  EXPECT_EQ(model.entry(1).i, nu - 2);
+  EXPECT_TRUE(snapshot(s) == with_both);
+
+  // Deleting the line is the same as suppressing it; undo puts it back.
+  model.remove(s, 0);
+  EXPECT_EQ(model.entry(0).i, net - 2);
+  EXPECT_TRUE(snapshot(s) == snapshot(fresh));
+  model.undo(s);
+  EXPECT_EQ(model.entry(1).i, nu - 2);
+  EXPECT_TRUE(snapshot(s) == with_both);
+}
+
+// The other way round: a move made on the plate follows its point when a
+// line that inserts knots comes before it (restored, or moved there), where
+// the raw index would name another point.
+TEST(BSplineModel, AMoveFollowsItsPointWhenAnEarlierLineInsertsKnots) {
+  BSplineSurface line_only = plate();
+  BSplineModel probe;
+  probe.apply_charline(line_only, refining_ridge());
+  const int nu = line_only.count_u();
+  ASSERT_GT(nu, net);
+  const Vec3 position{0.8, 0.2, 0.15};
+  BSplineSurface fresh = plate();
+  BSplineModel scratch;
+  scratch.apply_charline(fresh, refining_ridge());
+  scratch.move_control_point(fresh, nu - 3, 2, position);
+
+  // Restored from suppression.
+  BSplineSurface s = plate();
+  BSplineModel model;
+  model.apply_charline(s, refining_ridge());
+  model.set_suppressed(s, 0, true);
+  model.move_control_point(s, net - 3, 2, position);
+  model.set_suppressed(s, 0, false);
+  ASSERT_EQ(model.applied(1).state, EntryState::active);
+  EXPECT_EQ(model.entry(1).i, nu - 3);
+  EXPECT_EQ(model.entry(1).j, 2);
+  EXPECT_TRUE(same_bits(s.control_point(nu - 3, 2), position));
+  EXPECT_TRUE(snapshot(s) == snapshot(fresh));
+
+  // Moved before it.
+  BSplineSurface t = plate();
+  BSplineModel reordered;
+  reordered.move_control_point(t, net - 3, 2, position);
+  reordered.apply_charline(t, refining_ridge());
+  const Snapshot move_first = snapshot(t);
+  reordered.reorder(t, 1, 0);
+  ASSERT_EQ(reordered.applied(1).state, EntryState::active);
+  EXPECT_EQ(reordered.entry(1).i, nu - 3);
+  EXPECT_TRUE(snapshot(t) == snapshot(fresh));
+  reordered.undo(t);
+  EXPECT_EQ(reordered.entry(0).i, net - 3);
+  EXPECT_TRUE(snapshot(t) == move_first);
+}
+
+// A move made on the plate whose point the line's knot insertion replaces
+// fails when the line comes before it, and comes back when it goes.
+TEST(BSplineModel, AMoveOfAPointAnEarlierKnotInsertionReplacesFails) {
+  BSplineSurface s = plate();
+  BSplineModel model;
+  model.apply_charline(s, refining_ridge());
+  const Snapshot line_only = snapshot(s);
+  const std::vector<double> inserted = inserted_knots(s, plate());
+  ASSERT_FALSE(inserted.empty());
+  model.set_suppressed(s, 0, true);
+  const int replaced = first_point_straddling(s.knots_u(), inserted.front());
+  ASSERT_GE(replaced, 0);
+  model.move_control_point(s, replaced, 3, {0.4, 0.3, 0.1});
+  const Snapshot move_only = snapshot(s);
+
+  model.set_suppressed(s, 0, false);
+  EXPECT_EQ(model.applied(1).state, EntryState::failed);
+  ASSERT_EQ(model.applied(1).diagnostics.size(), 1u);
+  EXPECT_EQ(model.applied(1).diagnostics[0].parameter, "control_point");
+  EXPECT_NE(model.applied(1).diagnostics[0].message.find("an earlier knot insertion replaced it"), std::string::npos)
+      << model.applied(1).diagnostics[0].message;
+  EXPECT_TRUE(snapshot(s) == line_only);
+  model.undo(s);
+  EXPECT_EQ(model.applied(1).state, EntryState::active);
+  EXPECT_EQ(model.entry(1).i, replaced);
+  EXPECT_TRUE(snapshot(s) == move_only);
+}
+
+// Undo and redo of edits around a knot-inserting line and the moves after it, bit for bit.
+TEST(BSplineModel, UndoAndRedoAroundAKnotInsertionBitForBit) {
+  BSplineSurface s = plate();
+  BSplineModel model;
+  std::vector<Snapshot> states{snapshot(s)};
+  model.apply_charline(s, refining_ridge());
+  states.push_back(snapshot(s));
+  const int nu = s.count_u();
+  model.move_control_point(s, nu - 2, 1, {0.9, 0.1, 0.2});
+  states.push_back(snapshot(s));
+  model.move_control_point(s, first_point_on(s.knots_u(), inserted_knots(s, plate())), 4, {0.4, 0.4, 0.1});
+  states.push_back(snapshot(s));
+  model.set_suppressed(s, 0, true);  // the second move fails
+  states.push_back(snapshot(s));
+  model.reorder(s, 0, 2);
+  states.push_back(snapshot(s));
+  model.set_suppressed(s, 2, false);  // the line last: the first move stays on the plate's row net - 2
+  states.push_back(snapshot(s));
+  model.remove(s, 2);
+  states.push_back(snapshot(s));
+  ASSERT_EQ(model.undo_count(), states.size() - 1);
+  for (std::size_t k = states.size() - 1; k > 0; --k) {
+    model.undo(s);
+    EXPECT_TRUE(snapshot(s) == states[k - 1]) << "undo to state " << k - 1;
+  }
+  for (std::size_t k = 1; k < states.size(); ++k) {
+    model.redo(s);
+    EXPECT_TRUE(snapshot(s) == states[k]) << "redo to state " << k;
+  }
 }
 
 TEST(BSplineModel, KnotInsertionIsStoredAsTheOldNet) {
@@ -328,6 +512,56 @@ TEST(BSplineModelFile, SaveLoadSaveIsByteIdentical) {
   EXPECT_NE(text.find("\"format\": \"linea-bspline-model\""), std::string::npos);
 }
 
+// Every "window_u"/"window_v" field taken out of a model file's text: a file written before they were kept.
+std::string without_windows(std::string text) {
+  for (const std::string key : {",\"window_u\":[", ",\"window_v\":["}) {
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key)) {
+      const std::size_t end = text.find(']', at);
+      text.erase(at, end + 1 - at);
+    }
+  }
+  return text;
+}
+
+// The moves' knot windows go into the file; a file without them (an older
+// one) loads with the windows of (i, j) on the net before each move.
+TEST(BSplineModelFile, MovesKeepTheirKnotWindowsAndOlderFilesLoad) {
+  BSplineSurface s = plate();
+  BSplineModel model;
+  model.apply_charline(s, refining_ridge());
+  const int nu = s.count_u();
+  const int made = first_point_on(s.knots_u(), inserted_knots(s, plate()));
+  model.move_control_point(s, nu - 2, 1, {0.9, 0.1, 0.2});
+  model.move_control_point(s, made, 4, {0.4, 0.4, 0.1});
+  model.set_suppressed(s, 0, true);  // the first move on the plate's row net - 2, the second failed
+  ASSERT_EQ(model.entry(1).i, net - 2);
+  ASSERT_EQ(model.applied(2).state, EntryState::failed);
+  const std::string text = model_to_text(model, s);
+  EXPECT_NE(text.find("\"control_point\":[8,1],\"window_u\":[0.8571428571428571,1.0,1.0],"
+                      "\"window_v\":[0.0,0.0,0.14285714285714285],\"position\":[0.9,0.1,0.2]"),
+            std::string::npos)
+      << text;
+  LoadedModel loaded = parse_model(text, "m.json");
+  EXPECT_EQ(model_to_text(loaded.model, *loaded.surface), text);
+  EXPECT_TRUE(snapshot(*loaded.surface) == snapshot(s));
+  EXPECT_EQ(loaded.model.applied(2).state, EntryState::failed);
+  // Restoring the line after loading puts both moves back on their points.
+  loaded.model.set_suppressed(*loaded.surface, 0, false);
+  model.set_suppressed(s, 0, false);
+  EXPECT_EQ(loaded.model.applied(2).state, EntryState::active);
+  EXPECT_EQ(loaded.model.entry(1).i, nu - 2);
+  EXPECT_TRUE(snapshot(*loaded.surface) == snapshot(s));
+
+  // Without the windows: taken from (i, j) at load time, so the same file comes out.
+  const std::string active = model_to_text(model, s);
+  const std::string older = without_windows(active);
+  ASSERT_EQ(older.find("window"), std::string::npos);
+  LoadedModel old = parse_model(older, "old.json");
+  EXPECT_EQ(model_to_text(old.model, *old.surface), active);
+  EXPECT_TRUE(snapshot(*old.surface) == snapshot(s));
+  EXPECT_EQ(old.model.entry(2).window_u, model.entry(2).window_u);
+}
+
 TEST(BSplineModelFile, AnUnrecordedSurfaceSavesItsNetAsTheBase) {
   const BSplineSurface s = plate();
   const BSplineModel model;
@@ -394,6 +628,13 @@ TEST(BSplineModelFile, EveryMalformedFieldIsItsOwnError) {
   expect_parse(broken("\"control_point\":[2,7]", "\"control_point\":[2]"), "features[1].control_point");
   expect_parse(broken("\"control_point\":[2,7]", "\"control_point\":[-2,7]"), "features[1].control_point[0]");
   expect_parse(broken("\"position\":[0.25", "\"position\":[0.25,1"), "features[1].position");
+  expect_parse(broken("\"window_u\":[0.0,", "\"window_u\":[\"a\","), "features[1].window_u[0]");
+  expect_parse(broken("\"window_u\":[", "\"window_u\":{},\"x\":["), "features[1].window_u: expected an array");
+  expect_parse(broken("\"window_u\":[0.0,", "\"window_u\":["), "features[1].window_u: has 2 knots");
+  expect_parse(broken("\"window_v\":[0.7142857142857143", "\"window_v\":[0.9"),
+               "features[1].window_v[1]: is smaller than the knot before it");
+  expect_parse(broken(",\"window_v\":[0.7142857142857143,0.8571428571428571,1.0]", ""), "features[1].window_v: missing");
+  expect_parse(broken("\"window_u\":[0.0,0.14285714285714285,0.2857142857142857],", ""), "features[1].window_u: missing");
   expect_parse(broken("\"features\": [", "\"features\": 3, \"x\": ["), "features");
 }
 

@@ -56,7 +56,10 @@ bool identical(const BSplineSurface& a, const BSplineSurface& b) {
 // line, to the base: building the edited history from scratch.
 BSplineSurface from_scratch(const BSplineModel& model) {
   BSplineSurface s = *model.base();
-  for (std::size_t k = 0; k < model.size(); ++k) apply_or_fail(s, model.entry(k));
+  for (std::size_t k = 0; k < model.size(); ++k) {
+    Entry entry = model.entry(k);
+    apply_or_fail(s, entry);
+  }
   return s;
 }
 

@@ -101,7 +101,7 @@ BSplineModel::Regenerated BSplineModel::regenerate(const bspline::BSplineSurface
   }
   std::size_t solves = 0, reuses = 0;
   for (std::size_t k = from; k < entries.size(); ++k) {
-    const Entry& entry = entries[k];
+    Entry& entry = entries[k];  // a control-point move keeps where its point is now
     const auto line = lines.find(entry.id);
     if (line != lines.end() && reusable(line->second, entry, *r.surface)) {
       r.applied.push_back(*line->second.applied);

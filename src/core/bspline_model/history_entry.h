@@ -25,8 +25,15 @@ struct Entry {
   EntryKind kind = EntryKind::character_line;
   bool suppressed = false;
   CharlineParams params;  // character_line
-  int32_t i = 0, j = 0;   // control_point_move: the point (i, j) of the net just before it
-  Vec3 position{};        // control_point_move: where it goes
+  // control_point_move: the point it moves is the one with these knot
+  // windows (knot_window.h) in the net just before it, the name that
+  // survives a knot insertion before it; (i, j) is where that point stood
+  // the last time the history found it there. Empty windows (a move read
+  // from a file that did not keep them, or whose (i, j) the net never had)
+  // are taken from (i, j) the first time that names a point.
+  int32_t i = 0, j = 0;
+  std::vector<double> window_u, window_v;
+  Vec3 position{};  // control_point_move: where it goes
 };
 
 // What applying an entry gave on the surface as it stood before it.

@@ -39,6 +39,11 @@ Json entry_json(const Entry& e) {
            {"suppressed", e.suppressed}};
   if (e.kind == EntryKind::control_point_move) {
     out["control_point"] = Json::array({e.i, e.j});
+    // Only a move whose (i, j) never named a point has none (a hand-edited file).
+    if (!e.window_u.empty() && !e.window_v.empty()) {
+      out["window_u"] = e.window_u;
+      out["window_v"] = e.window_v;
+    }
     out["position"] = point_json(e.position);
     return out;
   }
@@ -64,7 +69,20 @@ std::shared_ptr<const bspline::BSplineSurface> read_base(const JsonFields& r, co
   }
 }
 
-Entry read_entry(const JsonFields& r, const Json& e, const std::string& path) {
+// A move's knot window along one direction: as many knots as the degree, not decreasing.
+std::vector<double> read_window(const JsonFields& r, const Json& e, const std::string& key, const std::string& path,
+                                int degree, const char* direction) {
+  const std::string field = path + "." + key;
+  std::vector<double> window = r.numbers(e, key, path);
+  if (window.size() != static_cast<std::size_t>(degree))
+    r.fail(field, "has " + std::to_string(window.size()) + " knots; a control point's window along " + direction +
+                      " has degree_" + direction + " = " + std::to_string(degree));
+  for (std::size_t k = 1; k < window.size(); ++k)
+    if (window[k] < window[k - 1]) r.fail(JsonFields::index(field, k), "is smaller than the knot before it");
+  return window;
+}
+
+Entry read_entry(const JsonFields& r, const Json& e, const std::string& path, const bspline::BSplineSurface& base) {
   Entry entry;
   entry.id = r.integer(e, "id", path);
   if (entry.id < 1) r.fail(path + ".id", "entry ids start at 1");
@@ -81,6 +99,14 @@ Entry read_entry(const JsonFields& r, const Json& e, const std::string& path) {
   entry.j = r.integer(index[1], field + "[1]");
   if (entry.i < 0) r.fail(field + "[0]", "must not be negative");
   if (entry.j < 0) r.fail(field + "[1]", "must not be negative");
+  // Files written before the windows were kept have neither: the move then
+  // takes those of (i, j) on the net before it when the model is rebuilt.
+  const bool has_u = e.contains("window_u"), has_v = e.contains("window_v");
+  if (has_u != has_v) r.fail(path + (has_u ? ".window_v" : ".window_u"), "missing (a move has both windows or neither)");
+  if (has_u) {
+    entry.window_u = read_window(r, e, "window_u", path, base.degree_u(), "u");
+    entry.window_v = read_window(r, e, "window_v", path, base.degree_v(), "v");
+  }
   entry.position = r.point(r.member(e, "position", path), path + ".position");
   return entry;
 }
@@ -103,7 +129,10 @@ LoadedModel parse_model(const std::string& text, const std::string& source) {
   std::shared_ptr<const bspline::BSplineSurface> base = read_base(r, doc);
   const int32_t next_id = r.integer(doc, "next_id", "");
   if (next_id < 1) r.fail("next_id", "must be at least 1");
-  std::vector<Entry> entries = io::read_entries<Entry>(r, doc, next_id, read_entry);
+  std::vector<Entry> entries = io::read_entries<Entry>(
+      r, doc, next_id, [&](const JsonFields& fields, const Json& e, const std::string& path) {
+        return read_entry(fields, e, path, *base);
+      });
   LoadedModel loaded;
   loaded.model = BSplineModel::rebuild(std::move(base), std::move(entries), next_id, loaded.surface);
   return loaded;
