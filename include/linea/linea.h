@@ -1365,8 +1365,11 @@ LINEA_API linea_status linea_bspline_feature_count(linea_bspline surface, size_t
 LINEA_API linea_status linea_bspline_feature_info(linea_bspline surface, size_t index,
                                                   linea_feature_info* info);
 
-/** The control point a control-point move entry moves: (i, j) of the net
- * just before the entry.
+/** The control point a control-point move entry moves: its (i, j) in the
+ * net just before the entry, as the history now stands. The entry names
+ * its point by the point's knot windows, so a knot insertion before it
+ * renumbers (i, j) but keeps the point; a failed entry gives the (i, j) it
+ * last had (docs/feature-model.md).
  * @param surface the B-spline surface.
  * @param index a control-point move entry.
  * @param i receives the index along u.
@@ -1425,7 +1428,8 @@ LINEA_API linea_status linea_bspline_feature_delete(linea_bspline surface, size_
  * @param to its position afterwards. */
 LINEA_API linea_status linea_bspline_feature_move(linea_bspline surface, size_t from, size_t to);
 
-/** Moves control point (i, j) to @p position, recorded in the history.
+/** Moves control point (i, j) to @p position, recorded in the history
+ * (by the point's knot windows, which later knot insertions keep).
  * @param surface the B-spline surface.
  * @param i index along u, 0 to count_u − 1.
  * @param j index along v, 0 to count_v − 1.
