@@ -294,6 +294,19 @@ TEST(BSplineModel, AMoveKeepsItsPointWhenAnEarlierKnotInsertionGoes) {
   model.undo(s);
   EXPECT_EQ(model.entry(1).i, nu - 2);
   EXPECT_TRUE(snapshot(s) == with_both);
+
+  // Editing the line into one that inserts no knots: the move is on the plate's row again.
+  ASSERT_TRUE(model.set_params(s, 0, ridge(0.05)).empty());
+  ASSERT_EQ(model.applied(1).state, EntryState::active);
+  EXPECT_EQ(model.entry(1).i, net - 2);
+  EXPECT_TRUE(same_bits(s.control_point(net - 2, 1), position));
+  BSplineSurface edited = plate();
+  BSplineModel edited_scratch;
+  edited_scratch.apply_charline(edited, ridge(0.05));
+  edited_scratch.move_control_point(edited, net - 2, 1, position);
+  EXPECT_TRUE(snapshot(s) == snapshot(edited));
+  model.undo(s);
+  EXPECT_TRUE(snapshot(s) == with_both);
 }
 
 // The other way round: a move made on the plate follows its point when a
