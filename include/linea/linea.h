@@ -1158,7 +1158,11 @@ LINEA_API linea_status linea_bspline_render_png(linea_bspline surface,
  * an entry that no longer fits is ::LINEA_ENTRY_FAILED with diagnostics,
  * never half applied. Every change keeps the refined levels, updated where
  * it reached them (docs/feature-model.md, "Refined levels"). Every change can be
- * undone and redone without limit. Selections are kept as persistent
+ * undone and redone without limit. A parameter edit that keeps a feature's
+ * shape and that no later entry reads, a change of the last entry alone
+ * (undoing or redoing its insertion, suppressing or deleting it) and the
+ * undo and redo of both are done in place, in the size of the change, with
+ * the result a regeneration would give. Selections are kept as persistent
  * vertex ids, so an earlier edit that renumbers the control mesh does not
  * move them. docs/feature-model.md describes the semantics and the model
  * file. @{ */

@@ -117,13 +117,15 @@ TEST(ModelRegeneration, DeletingAndReorderingLateEntriesEqualFreshBuilds) {
 
 TEST(ModelRegeneration, AnEditBeforeTheCheckpointStartsEarlierAndStillEqualsAFreshBuild) {
   Modelled m;
-  m.model.set_suppressed(m.surface, ribs - 1, true);
-  ASSERT_EQ(m.model.checkpoint_index(), ribs - 1);
   // A control-point move on a vertex the fourth rib added: the fourth rib is
   // now read by a later entry, so editing it regenerates.
   const int32_t added = m.model.applied(3).edit.added_vertices.at(4);
   const mesh::Point3 moved{7.0, 8.0, 1.1};
   m.model.move_vertex(m.surface, added, moved);
+  // The last rib, no longer the last entry, suppressed by a regeneration.
+  m.model.set_suppressed(m.surface, ribs - 1, true);
+  ASSERT_FALSE(m.model.last_change_in_place());
+  ASSERT_EQ(m.model.checkpoint_index(), ribs - 1);
   sweep::FeatureParams edited = rib(3, 1.4);
   ASSERT_TRUE(m.model.set_params(m.surface, 3, edited).empty());
   EXPECT_FALSE(m.model.last_edit_local());
@@ -142,12 +144,12 @@ TEST(ModelRegeneration, AnEditBeforeTheCheckpointStartsEarlierAndStillEqualsAFre
   expect_close(snapshot(m.surface), snapshot(s));
   // A local edit of an entry before the checkpoint makes it stale: it is
   // dropped, and the next regeneration starts from the base again.
-  m.model.set_suppressed(m.surface, ribs, true);  // the move
-  ASSERT_EQ(m.model.checkpoint_index(), ribs);
+  ASSERT_TRUE(m.model.set_params(m.surface, ribs - 1, rib(ribs - 1, 0.9)).empty());  // suppressed: regenerated
+  ASSERT_EQ(m.model.checkpoint_index(), ribs - 1);
   ASSERT_TRUE(m.model.set_params(m.surface, ribs - 2, rib(ribs - 2, 0.7)).empty());
   EXPECT_TRUE(m.model.last_edit_local());
   EXPECT_EQ(m.model.checkpoint_index(), 0u);
-  m.model.set_suppressed(m.surface, ribs, false);
+  m.model.set_suppressed(m.surface, ribs - 1, false);
   EXPECT_EQ(m.model.last_regeneration_start(), 0u);
 }
 

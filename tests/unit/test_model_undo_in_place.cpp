@@ -57,13 +57,13 @@ TEST(ModelUndoInPlace, TheLastRibsAreRevertedAndAppliedAgainBitForBit) {
   }
   for (std::size_t back = states.size() - 1; back > 0; --back) {
     model.undo(surface);
-    EXPECT_TRUE(model.last_step_in_place()) << "undo " << back;
+    EXPECT_TRUE(model.last_change_in_place()) << "undo " << back;
     EXPECT_TRUE(state(surface) == states[back - 1]) << "undo " << back;
   }
   EXPECT_EQ(model.size(), 0u);
   for (std::size_t forward = 1; forward < states.size(); ++forward) {
     model.redo(surface);
-    EXPECT_TRUE(model.last_step_in_place()) << "redo " << forward;
+    EXPECT_TRUE(model.last_change_in_place()) << "redo " << forward;
     EXPECT_TRUE(state(surface) == states[forward]) << "redo " << forward;
   }
   EXPECT_TRUE(state(*rebuilt(model)) == states.back());
@@ -81,12 +81,12 @@ TEST(ModelUndoInPlace, VertexIdsFollowTheRevertedEdit) {
   model.move_vertex(surface, added, {6.0, 5.0, 1.2});
   const test::MeshState all = state(surface);
   model.undo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   model.undo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   model.redo(surface);
   model.redo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == all);
   EXPECT_EQ(surface.control_mesh().position(added)[2], 1.2);
 
@@ -132,14 +132,14 @@ TEST(ModelUndoInPlace, AMoveAndACharacterLineAreTakenBackAndSolvedAgain) {
   const test::MeshState with_line = state(surface);
   ASSERT_FALSE(state(surface) == with_move);  // the line moved vertices
   model.undo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == with_move);
   model.undo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == with_rib);
   model.redo(surface);
   model.redo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   EXPECT_EQ(model.last_charline_solves(), 1u);
   EXPECT_EQ(model.applied(2).state, EntryState::active);
   EXPECT_TRUE(state(surface) == with_line);
@@ -154,14 +154,58 @@ TEST(ModelUndoInPlace, TheUndoAndRedoOfALocalScaleEditAreLocalToo) {
   ASSERT_TRUE(model.last_edit_local());
   const test::MeshState after = state(surface);
   model.undo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == before);
   EXPECT_EQ(model.entry(1).params.scaling.k, 1.0);
   model.redo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == after);
   EXPECT_EQ(model.entry(1).params.scaling.k, 1.6);
   EXPECT_TRUE(state(*rebuilt(model)) == after);
+}
+
+// Suppressing, restoring and deleting the last entry, and the undo and
+// redo of each, change it alone: done in place, each state equal to the
+// history built from scratch.
+TEST(ModelUndoInPlace, TheLastEntrySuppressedRestoredAndDeletedInPlace) {
+  subdiv::Surface surface = creased_surface();
+  FeatureModel model;
+  ASSERT_TRUE(model.insert_sweep(surface, rib(2, 3, 10)).diagnostics.empty());
+  const test::MeshState one = state(surface);
+  ASSERT_TRUE(model.insert_sweep(surface, rib(5, 3, 10)).diagnostics.empty());
+  const test::MeshState two = state(surface);
+  const std::vector<int32_t> directrix = model.applied(1).vertices;
+  model.set_suppressed(surface, 1, true);
+  EXPECT_TRUE(model.last_change_in_place());
+  EXPECT_EQ(model.applied(1).state, EntryState::suppressed);
+  EXPECT_EQ(model.applied(1).vertices, directrix);  // as a regeneration resolves them
+  EXPECT_TRUE(state(surface) == one);
+  EXPECT_TRUE(state(*rebuilt(model)) == one);
+  model.set_suppressed(surface, 1, false);
+  EXPECT_TRUE(model.last_change_in_place());
+  EXPECT_EQ(model.applied(1).state, EntryState::active);
+  EXPECT_TRUE(state(surface) == two);
+  model.undo(surface);  // the restore
+  EXPECT_TRUE(model.last_change_in_place());
+  EXPECT_TRUE(state(surface) == one);
+  model.undo(surface);  // the suppression
+  EXPECT_TRUE(model.last_change_in_place());
+  EXPECT_TRUE(state(surface) == two);
+  model.remove(surface, 1);
+  EXPECT_TRUE(model.last_change_in_place());
+  EXPECT_EQ(model.size(), 1u);
+  EXPECT_TRUE(state(surface) == one);
+  model.undo(surface);
+  EXPECT_TRUE(model.last_change_in_place());
+  EXPECT_TRUE(state(surface) == two);
+  model.redo(surface);
+  EXPECT_TRUE(model.last_change_in_place());
+  EXPECT_TRUE(state(surface) == one);
+  // Not the last entry: a regeneration.
+  ASSERT_TRUE(model.insert_sweep(surface, rib(8, 3, 10)).diagnostics.empty());
+  model.set_suppressed(surface, 0, true);
+  EXPECT_FALSE(model.last_change_in_place());
+  EXPECT_TRUE(state(*rebuilt(model)) == state(surface));
 }
 
 TEST(ModelUndoInPlace, StepsThatCannotBeDoneInPlaceRegenerate) {
@@ -171,18 +215,18 @@ TEST(ModelUndoInPlace, StepsThatCannotBeDoneInPlaceRegenerate) {
   const test::MeshState two = state(surface);
   model.set_suppressed(surface, 0, true);
   model.undo(surface);  // a suppression: the entries after it are applied again
-  EXPECT_FALSE(model.last_step_in_place());
+  EXPECT_FALSE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == two);
   model.set_edge_crease(surface, grid_vertex(12, 1), grid_vertex(13, 1), 3.0);
   model.undo(surface);  // a crease edit copies the control mesh anyway
-  EXPECT_FALSE(model.last_step_in_place());
+  EXPECT_FALSE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == two);
   model.reorder(surface, 1, 0);
   model.insert_sweep(surface, rib(8, 3, 10));
   model.undo(surface);  // the last insertion, in place
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   model.undo(surface);  // the reorder
-  EXPECT_FALSE(model.last_step_in_place());
+  EXPECT_FALSE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == two);
 }
 
@@ -206,12 +250,12 @@ TEST(ModelUndoInPlace, RefinedLevelsFollowTheRevertedEdit) {
     }
   };
   model.undo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == one);
   expect_as_refined_afresh("after the undo");
   EXPECT_GT(surface.last_recomputed(), 0u);
   model.redo(surface);
-  EXPECT_TRUE(model.last_step_in_place());
+  EXPECT_TRUE(model.last_change_in_place());
   EXPECT_TRUE(state(surface) == two);
   expect_as_refined_afresh("after the redo");
 }

@@ -147,8 +147,9 @@ TEST(SweepOutOfMemory, FeatureModelInsertionKeepsTheHistory) {
 }
 
 // Undoing the last insertion reverts its edit in place, and redoing it
-// applies it again there: a failure anywhere leaves the surface and the
-// history (entries and both stacks) as they were.
+// applies it again there (as do suppressing and restoring it): a failure
+// anywhere leaves the surface and the history (entries and both stacks) as
+// they were.
 TEST(SweepOutOfMemory, FeatureModelUndoAndRedoInPlaceKeepTheHistory) {
   const LeaksIgnored ignored;  // the redo evaluates limit normals (OpenSubdiv)
   subdiv::Surface surface = creased_grid();
@@ -165,12 +166,19 @@ TEST(SweepOutOfMemory, FeatureModelUndoAndRedoInPlaceKeepTheHistory) {
                            history.redo_count());
   };
   EXPECT_GT(fail_every_allocation([&] { history.undo(surface); }, state), 0);
-  EXPECT_TRUE(history.last_step_in_place());
+  EXPECT_TRUE(history.last_change_in_place());
   EXPECT_TRUE(state_of(surface.control_mesh()) == one);
   EXPECT_GT(fail_every_allocation([&] { history.redo(surface); }, state), 20);
-  EXPECT_TRUE(history.last_step_in_place());
+  EXPECT_TRUE(history.last_change_in_place());
   EXPECT_TRUE(state_of(surface.control_mesh()) == two);
   EXPECT_EQ(history.undo_count(), 2u);
+  // Suppressing and restoring the last entry go the same ways.
+  EXPECT_GT(fail_every_allocation([&] { history.set_suppressed(surface, 1, true); }, state), 0);
+  EXPECT_TRUE(history.last_change_in_place());
+  EXPECT_TRUE(state_of(surface.control_mesh()) == one);
+  EXPECT_GT(fail_every_allocation([&] { history.set_suppressed(surface, 1, false); }, state), 20);
+  EXPECT_TRUE(history.last_change_in_place());
+  EXPECT_TRUE(state_of(surface.control_mesh()) == two);
 }
 
 // A pattern goes in as one edit of the control mesh: all members or, when the

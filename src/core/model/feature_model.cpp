@@ -540,6 +540,12 @@ void FeatureModel::set_suppressed(subdiv::Surface& current, std::size_t index, b
   step.before = entries_[index];
   step.after = entries_[index];
   step.after.suppressed = suppressed;
+  last_change_in_place_ = index + 1 == entries_.size() && change_last_in_place(current, true, &step.after, undo_);
+  if (last_change_in_place_) {
+    undo_.push_back(std::move(step));
+    redo_.clear();
+    return;
+  }
   Regenerated regenerated = regenerate(stepped(step, true), index);
   undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
   commit(current, std::move(regenerated));
@@ -553,6 +559,12 @@ void FeatureModel::remove(subdiv::Surface& current, std::size_t index) {
   step.kind = Step::Kind::remove;
   step.index = index;
   step.before = entries_[index];
+  last_change_in_place_ = index + 1 == entries_.size() && change_last_in_place(current, true, nullptr, undo_);
+  if (last_change_in_place_) {
+    undo_.push_back(std::move(step));
+    redo_.clear();
+    return;
+  }
   Regenerated regenerated = regenerate(stepped(step, true), index);
   undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
   commit(current, std::move(regenerated));
@@ -623,95 +635,132 @@ std::size_t FeatureModel::first_affected(const Step& step) {
 
 // An undo or redo carried out on the surface as it stands, in O(size of the
 // step), where the step allows it: the local rebuild of a sweep's
-// parameters (both ways), and the insertion of the last entry (undone by
-// reverting what it did, redone by applying it again). Either gives what
-// the regeneration would give. False, changing nothing, otherwise.
+// parameters (both ways), and any step that changes the last entry alone
+// (change_last_in_place). Either gives what the regeneration would give.
+// False, changing nothing, otherwise.
 bool FeatureModel::step_in_place(subdiv::Surface& current, const Step& step, bool forward,
                                  std::vector<Step>& receiving) {
+  const std::size_t size = entries_.size();
   switch (step.kind) {
-    case Step::Kind::replace:
-      return step.index < entries_.size() && entries_[step.index].kind == EntryKind::sweep &&
-             rebuild_locally(current, step.index, forward ? step.after : step.before, receiving);
+    case Step::Kind::replace: {
+      const Entry& target = forward ? step.after : step.before;
+      if (step.index < size && entries_[step.index].kind == EntryKind::sweep &&
+          rebuild_locally(current, step.index, target, receiving))
+        return true;
+      return step.index + 1 == size && change_last_in_place(current, true, &target, receiving);
+    }
     case Step::Kind::insert:
-      return forward ? reapply_last(current, step, receiving) : revert_last(current, step, receiving);
+      if (forward) return step.index == size && change_last_in_place(current, false, &step.after, receiving);
+      return step.index + 1 == size && change_last_in_place(current, true, nullptr, receiving);
     case Step::Kind::remove:
+      if (forward) return step.index + 1 == size && change_last_in_place(current, true, nullptr, receiving);
+      return step.index == size && change_last_in_place(current, false, &step.before, receiving);
     case Step::Kind::reorder:
       break;
   }
   return false;
 }
 
-// The last entry taken back: a sweep's region edit reverted (the mesh and
-// the ids as they were before it, bit for bit), a move's or a line's
-// vertices put back where they were. A crease edit copies the control mesh
-// anyway (Surface::set_edge_sharpness), and a sweep that went in through a
-// finer level replaced the whole surface: both regenerate.
-bool FeatureModel::revert_last(subdiv::Surface& current, const Step& step, std::vector<Step>& receiving) {
-  if (step.index + 1 != entries_.size()) return false;
+// Whether the surface can be given back as it was before the last entry,
+// in place: a sweep made by a region edit of its own (not through a finer
+// level, whose insertion replaced the whole surface, nor as a pattern
+// member), a control-point move, a character line. A crease edit copies
+// the control mesh anyway (Surface::set_edge_sharpness): it regenerates.
+bool FeatureModel::last_revertible() const {
   const Entry& entry = entries_.back();
   const Applied& applied = applied_.back();
-  const bool active = applied.state == EntryState::active;
-  if (active && entry.kind == EntryKind::crease) return false;
-  if (active && entry.kind == EntryKind::sweep &&
-      (!applied.restore || applied.removed_ids.size() != applied.edit.removed_vertices.size()))
-    return false;
-  if (active && entry.kind != EntryKind::sweep && applied.moved_from.size() != applied.edit.added_vertices.size())
-    return false;
-  refresh_ids();
-  receiving.reserve(receiving.size() + 1);  // nothing may fail once the surface changed
-  if (active) {
-    switch (entry.kind) {
-      case EntryKind::sweep:
-        current.revert_region(applied.edit, *applied.restore);  // throws only before the surface changes
-        try {
-          ids_.revert(applied.edit, applied.removed_ids);
-        } catch (...) {
-          ids_stale_ = true;  // rebuilt from the history before next use
-        }
-        break;
-      case EntryKind::vertex_move:
-      case EntryKind::character_line:
-        move_control_vertices(current, applied.edit.added_vertices, applied.moved_from);
-        break;
-      case EntryKind::crease:
-        break;
-    }
+  switch (entry.kind) {
+    case EntryKind::sweep:
+      return applied.restore && applied.removed_ids.size() == applied.edit.removed_vertices.size();
+    case EntryKind::vertex_move:
+    case EntryKind::character_line:
+      return applied.moved_from.size() == applied.edit.added_vertices.size();
+    case EntryKind::crease:
+      break;
   }
-  entries_.pop_back();
-  applied_.pop_back();
-  if (checkpoint_ && checkpoint_->index > entries_.size()) checkpoint_.reset();
-  last_charline_solves_ = last_charline_reuses_ = 0;
-  return true;
+  return false;
 }
 
-// The entry of an undone insertion applied again as the last entry, on the
-// surface as it stands (what the regeneration would apply it to): a line is
-// solved again, as the regeneration would (its record went with the undo).
-bool FeatureModel::reapply_last(subdiv::Surface& current, const Step& step, std::vector<Step>& receiving) {
-  if (step.index != entries_.size() || step.after.kind == EntryKind::crease) return false;
+// The last entry, active, taken back: a sweep's region edit reverted (the
+// mesh and the ids as they were before it, bit for bit), a move's or a
+// line's vertices put back where they were. Throws only before the surface
+// changes.
+void FeatureModel::take_back_last(subdiv::Surface& current) {
+  const Applied& applied = applied_.back();
+  if (entries_.back().kind != EntryKind::sweep) {
+    move_control_vertices(current, applied.edit.added_vertices, applied.moved_from);
+    return;
+  }
+  current.revert_region(applied.edit, *applied.restore);
+  try {
+    ids_.revert(applied.edit, applied.removed_ids);
+  } catch (...) {
+    ids_stale_ = true;  // rebuilt from the history before next use
+  }
+}
+
+// A change of the last entry alone (the entries before it stay as they
+// are): the entry there now (`replaces_last`) gives way to `after` (nullptr:
+// none), on the surface as it stands, which is what a regeneration would
+// re-apply `after` to. Done when at most one side touches the surface: an
+// active entry taken back (its new form, if any, suppressed), or a new form
+// applied where the old one was not active (a line is solved again, as the
+// regeneration would: its record went with its old form). False, changing
+// nothing, otherwise.
+bool FeatureModel::change_last_in_place(subdiv::Surface& current, bool replaces_last, const Entry* after,
+                                        std::vector<Step>& receiving) {
+  if (replaces_last && entries_.empty()) return false;
+  const bool old_active = replaces_last && applied_.back().state == EntryState::active;
+  const bool new_applies = after && !after->suppressed;
+  if (old_active && (new_applies || !last_revertible())) return false;
+  if (old_active && after && after->vertices != entries_.back().vertices) return false;
+  if (new_applies && after->kind == EntryKind::crease) return false;
   refresh_ids();
-  Entry entry = step.after;
   entries_.reserve(entries_.size() + 1);
   applied_.reserve(applied_.size() + 1);
   receiving.reserve(receiving.size() + 1);
-  Applied applied = apply_entry(current, ids_, entry);  // a throwing call changes nothing
-  const bool line = entry.kind == EntryKind::character_line && applied.state == EntryState::active;
-  entries_.push_back(std::move(entry));
-  applied_.push_back(std::move(applied));
-  try {
-    follow_ids(ids_, entries_.back(), applied_.back());
-  } catch (...) {
-    ids_stale_ = true;
+  Entry next;
+  Applied applied;
+  if (after) {
+    next = *after;
+    // An entry taken back leaves the mesh before it, where its selection
+    // resolves to what it did before; apply_entry changes nothing otherwise.
+    if (old_active) {
+      applied.state = EntryState::suppressed;
+      applied.vertices = applied_.back().vertices;
+    } else {
+      applied = apply_entry(current, ids_, next);  // a throwing call changes nothing
+    }
   }
-  last_charline_solves_ = line ? 1 : 0;
+  if (old_active) take_back_last(current);  // the one change that may throw, before it changes anything
+  if (replaces_last) {
+    entries_.pop_back();
+    applied_.pop_back();
+  }
+  if (after) {
+    const bool line = next.kind == EntryKind::character_line && applied.state == EntryState::active;
+    entries_.push_back(std::move(next));
+    applied_.push_back(std::move(applied));
+    if (!old_active) {
+      try {
+        follow_ids(ids_, entries_.back(), applied_.back());
+      } catch (...) {
+        ids_stale_ = true;
+      }
+    }
+    last_charline_solves_ = line ? 1 : 0;
+  } else {
+    last_charline_solves_ = 0;
+  }
   last_charline_reuses_ = 0;
+  if (checkpoint_ && checkpoint_->index > entries_.size()) checkpoint_.reset();
   return true;
 }
 
 void FeatureModel::undo(subdiv::Surface& current) {
   if (undo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to undo");
-  last_step_in_place_ = step_in_place(current, undo_.back(), false, redo_);
-  if (!last_step_in_place_) {
+  last_change_in_place_ = step_in_place(current, undo_.back(), false, redo_);
+  if (!last_change_in_place_) {
     Regenerated regenerated = regenerate(stepped(undo_.back(), false), first_affected(undo_.back()));
     redo_.reserve(redo_.size() + 1);
     commit(current, std::move(regenerated));
@@ -722,8 +771,8 @@ void FeatureModel::undo(subdiv::Surface& current) {
 
 void FeatureModel::redo(subdiv::Surface& current) {
   if (redo_.empty()) throw Error(Status::out_of_range, "surface: there is nothing to redo");
-  last_step_in_place_ = step_in_place(current, redo_.back(), true, undo_);
-  if (!last_step_in_place_) {
+  last_change_in_place_ = step_in_place(current, redo_.back(), true, undo_);
+  if (!last_change_in_place_) {
     Regenerated regenerated = regenerate(stepped(redo_.back(), true), first_affected(redo_.back()));
     undo_.reserve(undo_.size() + 1);
     commit(current, std::move(regenerated));

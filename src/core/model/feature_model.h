@@ -19,8 +19,9 @@ namespace linea::model {
 // first affected entry on: the entries from there are re-applied to the
 // surface as it was just before it (a kept checkpoint, else the base), and
 // one that no longer fits is marked failed with its diagnostics instead of
-// stopping the others. The undo and redo of the last insertion and of a
-// local rebuild are done in place instead (step_in_place). Every
+// stopping the others. A change of the last entry alone (its insertion
+// undone, its suppression, ...) and the undo and redo of a local rebuild
+// are done in place instead (step_in_place). Every
 // operation builds the new state completely before it commits, so a refused
 // one changes nothing. Undo steps keep the entries they changed, never
 // meshes: O(size of the change) each.
@@ -109,11 +110,13 @@ class FeatureModel {
   std::size_t redo_count() const { return redo_.size(); }
   // Whether the last successful set_params was rebuilt locally (else: regenerated).
   bool last_edit_local() const { return last_edit_local_; }
-  // Whether the last undo or redo was carried out in place, in O(size of
-  // its step), without a regeneration: the undo and redo of a local
-  // rebuild, and of the insertion of the last entry (not a crease edit, nor
-  // a sweep inserted through a finer level or as a pattern member).
-  bool last_step_in_place() const { return last_step_in_place_; }
+  // Whether the last undo, redo, suppression or deletion was carried out in
+  // place, in O(size of its step), without a regeneration: the undo and
+  // redo of a local rebuild, and any of them that changes the last entry
+  // alone (its insertion undone or redone, its suppression, ...) where at
+  // most one of its two forms is applied (not a crease edit, nor a sweep
+  // inserted through a finer level or as a pattern member).
+  bool last_change_in_place() const { return last_change_in_place_; }
   // The last regeneration (committed or not): the entry it started from and
   // how many entries it re-applied (those before the start were not).
   std::size_t last_regeneration_start() const { return last_start_; }
@@ -173,8 +176,10 @@ class FeatureModel {
   void check_index(std::size_t index, const char* parameter) const;
   bool rebuild_locally(subdiv::Surface& current, std::size_t index, Entry target, std::vector<Step>& receiving);
   bool step_in_place(subdiv::Surface& current, const Step& step, bool forward, std::vector<Step>& receiving);
-  bool revert_last(subdiv::Surface& current, const Step& step, std::vector<Step>& receiving);
-  bool reapply_last(subdiv::Surface& current, const Step& step, std::vector<Step>& receiving);
+  bool last_revertible() const;
+  void take_back_last(subdiv::Surface& current);
+  bool change_last_in_place(subdiv::Surface& current, bool replaces_last, const Entry* after,
+                            std::vector<Step>& receiving);
   std::vector<Entry> stepped(const Step& step, bool forward) const;
   static std::size_t first_affected(const Step& step);
 
@@ -185,7 +190,7 @@ class FeatureModel {
   int32_t next_id_ = 1;
   std::vector<Step> undo_, redo_;
   bool last_edit_local_ = false;
-  bool last_step_in_place_ = false;
+  bool last_change_in_place_ = false;
   std::shared_ptr<const Checkpoint> checkpoint_;  // one, before the last regeneration's first affected entry
   std::size_t last_start_ = 0, last_reapplied_ = 0;
   std::size_t last_charline_solves_ = 0, last_charline_reuses_ = 0;
