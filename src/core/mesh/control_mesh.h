@@ -108,6 +108,7 @@ class ControlMesh {
 
  private:
   void check_region(const RegionEdit& edit) const;
+  void make_room(std::size_t vertex_room, std::size_t face_room, std::size_t new_creases);
   void move_vertex(int32_t from, int32_t to) noexcept;
   void update_grid(const TopologyEdit& report, const std::vector<Point3>& removed_positions) noexcept;
   void move_face(int32_t from, int32_t to) noexcept;

@@ -266,17 +266,7 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit, RegionRestore* 
   // Room for everything, last: a failed reserve changes nothing either.
   const std::size_t vertex_room = std::max(positions_.size(), report.vertices_after);
   const std::size_t face_room = std::max(faces_.size(), report.faces_after);
-  positions_.reserve(vertex_room);
-  vertex_faces_.reserve(vertex_room);
-  vertex_sharpness_.reserve(vertex_room);
-  faces_.reserve(face_room);
-  hole_.reserve(face_room);
-  // (The map only grows when it must, so that its order stays as it was otherwise;
-  // re-keying a node keeps the size, so the moves need no room of their own.)
-  const std::size_t creases_after = edge_sharpness_.size() + staged_creases.size() + 1;
-  if (static_cast<double>(creases_after) >
-      static_cast<double>(edge_sharpness_.bucket_count()) * edge_sharpness_.max_load_factor())
-    edge_sharpness_.reserve(creases_after);
+  make_room(vertex_room, face_room, staged_creases.size());
 
   // The grid's update after the commit must not allocate: room for the added
   // vertices now, and where the removed ones were. A grid that could not
@@ -333,6 +323,22 @@ TopologyEdit ControlMesh::replace_region(const RegionEdit& edit, RegionRestore* 
     grid_.drop();
   }
   return report;
+}
+
+// Room in every array for `vertex_room` vertices and `face_room` faces, and
+// in the sharpness map for `new_creases` more. The map only grows when it
+// must, so that its order stays as it was otherwise; re-keying a node keeps
+// the size, so moved vertices need no room of their own.
+void ControlMesh::make_room(std::size_t vertex_room, std::size_t face_room, std::size_t new_creases) {
+  positions_.reserve(vertex_room);
+  vertex_faces_.reserve(vertex_room);
+  vertex_sharpness_.reserve(vertex_room);
+  faces_.reserve(face_room);
+  hole_.reserve(face_room);
+  const std::size_t creases_after = edge_sharpness_.size() + new_creases + 1;
+  if (static_cast<double>(creases_after) >
+      static_cast<double>(edge_sharpness_.bucket_count()) * edge_sharpness_.max_load_factor())
+    edge_sharpness_.reserve(creases_after);
 }
 
 // The same steps as the commit, in its order: removed vertices leave, added

@@ -95,16 +95,7 @@ void ControlMesh::revert_region(const TopologyEdit& report, RegionRestore restor
   for (const auto& loop : restore.face_loops)
     for (std::size_t k = 0; k < loop.size(); ++k) erased.push_back(undirected_edge_key(loop[k], loop[(k + 1) % loop.size()]));
   std::unordered_map<uint64_t, double> staged(restore.creases.begin(), restore.creases.end());
-  const std::size_t creases_after = edge_sharpness_.size() + staged.size() + 1;
-  if (static_cast<double>(creases_after) >
-      static_cast<double>(edge_sharpness_.bucket_count()) * edge_sharpness_.max_load_factor())
-    edge_sharpness_.reserve(creases_after);
-
-  positions_.reserve(vertex_room);
-  vertex_faces_.reserve(vertex_room);
-  vertex_sharpness_.reserve(vertex_room);
-  faces_.reserve(face_room);
-  hole_.reserve(face_room);
+  make_room(vertex_room, face_room, staged.size());
 
   // The grid follows without allocating: room for the vertices coming back,
   // and the positions of those leaving, read before they are overwritten.
