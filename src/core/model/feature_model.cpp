@@ -403,6 +403,16 @@ void FeatureModel::commit(subdiv::Surface& current, Regenerated regenerated) {
   ids_stale_ = false;
 }
 
+// The step that replaces entry `index` as it is now by `after`.
+FeatureModel::Step FeatureModel::replacing(std::size_t index, Entry after) const {
+  Step step;
+  step.kind = Step::Kind::replace;
+  step.index = index;
+  step.before = entries_[index];
+  step.after = std::move(after);
+  return step;
+}
+
 std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current, std::size_t index,
                                                         const sweep::FeatureParams& params) {
   check_index(index, "index");
@@ -410,11 +420,7 @@ std::vector<sweep::Diagnostic> FeatureModel::set_params(subdiv::Surface& current
     throw Error(Status::invalid_argument, "index: entry " + std::to_string(index) + " is " +
                                               kind_name(entries_[index].kind) + ", not a sweep feature");
   if (params.directrix.vertices == applied_[index].vertices) {
-    Step step;
-    step.kind = Step::Kind::replace;
-    step.index = index;
-    step.before = entries_[index];
-    step.after = entries_[index];
+    Step step = replacing(index, entries_[index]);
     step.after.params = params;
     step.after.params.directrix.vertices.clear();
     if (rebuild_locally(current, index, step.after, undo_)) {
@@ -436,11 +442,7 @@ std::vector<sweep::Diagnostic> FeatureModel::replace_entry(subdiv::Surface& curr
   Regenerated regenerated = regenerate(std::move(entries), index, pending);
   const Applied& edited = regenerated.applied[index];
   if (edited.state == EntryState::failed) return edited.diagnostics;
-  Step step;
-  step.kind = Step::Kind::replace;
-  step.index = index;
-  step.before = entries_[index];
-  step.after = regenerated.entries[index];
+  Step step = replacing(index, regenerated.entries[index]);
   undo_.reserve(undo_.size() + 1);  // nothing may fail once the surface changed
   commit(current, std::move(regenerated));
   undo_.push_back(std::move(step));
@@ -534,11 +536,7 @@ std::vector<sweep::Diagnostic> FeatureModel::set_charline_params(subdiv::Surface
 void FeatureModel::set_suppressed(subdiv::Surface& current, std::size_t index, bool suppressed) {
   check_index(index, "index");
   if (entries_[index].suppressed == suppressed) return;  // nothing to do, nothing to undo
-  Step step;
-  step.kind = Step::Kind::replace;
-  step.index = index;
-  step.before = entries_[index];
-  step.after = entries_[index];
+  Step step = replacing(index, entries_[index]);
   step.after.suppressed = suppressed;
   last_change_in_place_ = index + 1 == entries_.size() && change_last_in_place(current, true, &step.after, undo_);
   if (last_change_in_place_) {

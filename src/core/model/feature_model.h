@@ -174,6 +174,7 @@ class FeatureModel {
   std::vector<sweep::Diagnostic> replace_entry(subdiv::Surface& current, std::vector<Entry> entries,
                                                std::size_t index, const PendingDirectrix* pending = nullptr);
   void check_index(std::size_t index, const char* parameter) const;
+  Step replacing(std::size_t index, Entry after) const;
   bool rebuild_locally(subdiv::Surface& current, std::size_t index, Entry target, std::vector<Step>& receiving);
   bool step_in_place(subdiv::Surface& current, const Step& step, bool forward, std::vector<Step>& receiving);
   bool last_revertible() const;
