@@ -11,6 +11,7 @@
 #include "core/model/vertex_move.h"
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
+#include "support/lifted_line.h"
 #include "support/surface_snapshot.h"
 
 namespace linea::model {
@@ -237,27 +238,7 @@ TEST(FeatureModel, CreasesAfterTheFirstFeatureAreHistoryEntries) {
   EXPECT_EQ(m.surface.edge_sharpness(a, b), 0.0);
 }
 
-// The bumpy grid's height at any (x, y) (test::bumpy_height between its vertices).
-double height_at(double x, double y) { return 0.3 * std::sin(1.3 * x + 0.7 * y) + 0.1 * x * y / 7.0 - 0.05 * y; }
-
-// A short lifted line over (cx, cy) inside a circle of radius 2.5 drawn on the grid.
-bspline_model::CharlineParams lifted_line(double cx, double cy, double lift) {
-  bspline_model::CharlineParams p;
-  p.targets.push_back({{{cx - 1.0, cy - 0.5, height_at(cx - 1.0, cy - 0.5) + lift},
-                        {cx + 1.0, cy + 0.5, height_at(cx + 1.0, cy + 0.5) + lift}},
-                       {}});
-  std::vector<bspline_model::Vec3> circle;
-  for (int k = 0; k < 24; ++k) {
-    const double a = 2.0 * M_PI * k / 24, x = cx + 2.5 * std::cos(a), y = cy + 2.5 * std::sin(a);
-    circle.push_back({x, y, height_at(x, y)});
-  }
-  circle.push_back(circle.front());
-  p.limiting.push_back(circle);
-  p.target_points = 4;
-  p.limiting_points = 12;
-  p.max_steps = 0;
-  return p;
-}
+using test::lifted_line;
 
 // 200 random operations, character lines among them: the surface stays a
 // valid 2-manifold with the grid's Euler characteristic, each recorded

@@ -9,6 +9,7 @@
 #include "core/subdiv/surface.h"
 #include "support/core_meshes.h"
 #include "support/level_correspondence.h"
+#include "support/lifted_line.h"
 #include "support/mesh_state.h"
 #include "support/surface_levels.h"
 
@@ -104,23 +105,6 @@ TEST(ModelUndoInPlace, VertexIdsFollowTheRevertedEdit) {
   EXPECT_TRUE(state(*rebuilt(model)) == state(surface));
 }
 
-bspline_model::CharlineParams lifted_line() {
-  const auto height = [](double x, double y) { return 0.3 * std::sin(1.3 * x + 0.7 * y) + 0.1 * x * y / 7.0 - 0.05 * y; };
-  bspline_model::CharlineParams p;
-  p.targets.push_back({{{10.0, 6.5, height(10.0, 6.5) + 0.2}, {12.0, 7.5, height(12.0, 7.5) + 0.2}}, {}});
-  std::vector<bspline_model::Vec3> circle;
-  for (int k = 0; k < 24; ++k) {
-    const double a = 2.0 * M_PI * k / 24, x = 11.0 + 2.5 * std::cos(a), y = 7.0 + 2.5 * std::sin(a);
-    circle.push_back({x, y, height(x, y)});
-  }
-  circle.push_back(circle.front());
-  p.limiting.push_back(circle);
-  p.target_points = 4;
-  p.limiting_points = 12;
-  p.max_steps = 0;
-  return p;
-}
-
 TEST(ModelUndoInPlace, AMoveAndACharacterLineAreTakenBackAndSolvedAgain) {
   subdiv::Surface surface = creased_surface();
   FeatureModel model;
@@ -128,7 +112,7 @@ TEST(ModelUndoInPlace, AMoveAndACharacterLineAreTakenBackAndSolvedAgain) {
   const test::MeshState with_rib = state(surface);
   model.move_vertex(surface, grid_vertex(1, 8), {1.0, 8.0, 0.9});
   const test::MeshState with_move = state(surface);
-  model.apply_character_line(surface, lifted_line());
+  model.apply_character_line(surface, test::lifted_line(11.0, 7.0, 0.2));
   const test::MeshState with_line = state(surface);
   ASSERT_FALSE(state(surface) == with_move);  // the line moved vertices
   model.undo(surface);
